@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(fieldcov VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FIELDCOV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FIELDCOV_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(FIELDCOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FIELDCOV_WERROR "Treat warnings as errors" OFF)
+
+# Determinism: no fused multiply-add contraction, so results do not depend on the compiler's choice.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(FIELDCOV_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FIELDCOV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(absl REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+
+configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
+
+# One library per module; include paths from the repository root.
+function(fieldcov_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(fieldcov_${name} STATIC ${M_SOURCES})
+  target_include_directories(fieldcov_${name} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(fieldcov_${name} PUBLIC ${M_DEPS})
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(discretizer)
+add_subdirectory(env)
+add_subdirectory(learner)
+add_subdirectory(app)
+
+if(FIELDCOV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FIELDCOV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

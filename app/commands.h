@@ -1,0 +1,49 @@
+#pragma once
+// The fieldcov subcommands. Each returns the process exit status and throws core::InputError
+// for bad input (main turns it into one line on stderr and exit status 2).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scenario.h"
+
+namespace fieldcov::app {
+
+/// Options shared by the commands that run a scenario.
+struct RunOptions {
+  std::string scenario;                  ///< path of a .toml scenario
+  std::string world = "grid";            ///< "grid" or "physics"
+  std::optional<int> robots;             ///< --robots: robots.count
+  std::optional<int> delta;              ///< --delta: sensing.radius (cells)
+  std::optional<int> episodes;           ///< --episodes: learner.episodes (train) / episode count (eval)
+  std::uint64_t seed = 1;                ///< --seed: exploration seed
+  std::vector<std::string> sets;         ///< --set KEY=VALUE
+  std::string out;                       ///< --out DIR ("" = default run directory)
+  bool quiet = false;                    ///< --quiet: no progress bar
+};
+
+/// Loads the scenario of `o` with its flags applied as overrides.
+core::Scenario load_with_flags(const RunOptions& o);
+
+/// `fieldcov train`.
+int cmd_train(const RunOptions& o);
+
+/// Extra options of `fieldcov eval`.
+struct EvalOptions {
+  std::string policy;                 ///< qtable.bin path, or "random" / "frontier" / "planner"
+  std::optional<std::int64_t> max_steps;  ///< step cap per episode (default learner.max_steps)
+};
+/// `fieldcov eval`.
+int cmd_eval(const RunOptions& o, const EvalOptions& e);
+
+/// `fieldcov validate`.
+int cmd_validate(const RunOptions& o);
+
+/// `fieldcov replay`: plays `actions_csv`, writes the trace to `trace_out`.
+int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::string& trace_out);
+
+/// `fieldcov bench`: training throughput on the paper field, printed as a table.
+int cmd_bench(const std::string& scenario, bool quick);
+
+}  // namespace fieldcov::app

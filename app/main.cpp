@@ -1,0 +1,96 @@
+// fieldcov: multi-robot field coverage studies from the command line.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+#include "core/error.h"
+#include "core/version.h"
+
+namespace {
+
+using fieldcov::app::RunOptions;
+
+void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_learning) {
+  cmd->add_option("scenario", o.scenario, "scenario file (.toml)")->required();
+  cmd->add_option("--world", o.world, "grid or physics")
+      ->check(CLI::IsMember({"grid", "physics"}));
+  cmd->add_option("--robots", o.robots, "number of robots (robots.count)");
+  cmd->add_option("--delta", o.delta, "observation radius delta in cells (sensing.radius)");
+  cmd->add_option("--set", o.sets, "override a scenario key: --set learner.alpha=0.1")
+      ->type_name("KEY=VALUE");
+  if (with_learning) {
+    cmd->add_option("--seed", o.seed, "exploration seed");
+    cmd->add_flag("--quiet", o.quiet, "no progress bar");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fieldcov: multi-robot field coverage by observation-based Q-learning"};
+  app.set_version_flag("--version", fieldcov::kVersion);
+  app.require_subcommand(1);
+
+  RunOptions train_o;
+  auto* train = app.add_subcommand("train", "train a Q-table on a scenario");
+  add_scenario_options(train, train_o, true);
+  train->add_option("--episodes", train_o.episodes, "training episodes (learner.episodes)");
+  train->add_option("--out", train_o.out, "run directory (default runs/<scenario>-<world>-N<n>-d<delta>-s<seed>)");
+
+  RunOptions eval_o;
+  fieldcov::app::EvalOptions eval_e;
+  auto* eval = app.add_subcommand("eval", "evaluate a policy greedily");
+  add_scenario_options(eval, eval_o, true);
+  eval->add_option("--policy", eval_e.policy, "qtable.bin, or random")->required();
+  eval->add_option("--episodes", eval_o.episodes, "evaluation episodes (default 10)");
+  eval->add_option("--max-steps", eval_e.max_steps, "step cap per episode (default learner.max_steps)");
+  eval->add_option("--out", eval_o.out, "write episodes.csv and summary.json here");
+
+  RunOptions validate_o;
+  auto* validate = app.add_subcommand("validate", "load and check a scenario, print a summary");
+  add_scenario_options(validate, validate_o, false);
+
+  RunOptions replay_o;
+  std::string actions_csv, trace_out;
+  auto* replay = app.add_subcommand("replay", "play a given action sequence and write the trace");
+  add_scenario_options(replay, replay_o, false);
+  replay->add_option("--actions", actions_csv, "CSV with header step,robot,action")->required();
+  replay->add_option("--out", trace_out, "trace CSV to write")->required();
+
+  bool quick = false;
+  std::string bench_scenario = "scenarios/paper-12x12.toml";
+  auto* bench = app.add_subcommand("bench", "training throughput figures, printed as a table");
+  bench->add_flag("--quick", quick, "fewer episodes and repeats");
+  bench->add_option("--scenario", bench_scenario, "scenario to measure on");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "fieldcov: %s\n", e.what());
+    return 2;
+  }
+
+  try {
+    if (*train) return fieldcov::app::cmd_train(train_o);
+    if (*eval) return fieldcov::app::cmd_eval(eval_o, eval_e);
+    if (*validate) return fieldcov::app::cmd_validate(validate_o);
+    if (*replay) return fieldcov::app::cmd_replay(replay_o, actions_csv, trace_out);
+    if (*bench) return fieldcov::app::cmd_bench(bench_scenario, quick);
+  } catch (const fieldcov::core::InputError& e) {
+    std::fprintf(stderr, "fieldcov: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fieldcov: error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,35 @@
+#include "core/rng.h"
+
+namespace fieldcov::core {
+
+std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+namespace {
+std::uint64_t fnv1a(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+}  // namespace
+
+Rng::Rng(std::uint64_t seed, std::string_view stream)
+    : m_engine(mix64(mix64(seed) ^ fnv1a(stream))) {}
+
+std::uint64_t Rng::below(std::uint64_t n) {
+  // Rejection of the low 2^64 mod n values makes every residue equally likely.
+  const std::uint64_t threshold = (0 - n) % n;
+  for (;;) {
+    const std::uint64_t r = m_engine();
+    if (r >= threshold) return r % n;
+  }
+}
+
+}  // namespace fieldcov::core

@@ -1,0 +1,885 @@
+#include "core/scenario.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <tuple>
+#include <utility>
+
+#include <toml++/toml.h>
+
+#include "core/geometry.h"
+
+namespace fieldcov::core {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// The schema: every key a scenario may contain. Unknown keys, "did you mean" and known_keys() all
+// come from this one tree.
+
+enum class Kind : std::uint8_t { Value, Table, TableArray };
+
+struct KeySpec {
+  std::string_view name;
+  Kind kind = Kind::Value;
+  std::vector<KeySpec> children;
+};
+
+const KeySpec& schema() {
+  static const KeySpec root{
+      "",
+      Kind::Table,
+      {
+          {"name", Kind::Value, {}},
+          {"description", Kind::Value, {}},
+          {"seed", Kind::Value, {}},
+          {"field",
+           Kind::Table,
+           {
+               {"cell_size", Kind::Value, {}},
+               {"map", Kind::Value, {}},
+               {"map_file", Kind::Value, {}},
+               {"boundary", Kind::Value, {}},
+               {"holes", Kind::Value, {}},
+               {"obstacle", Kind::TableArray, {{"polygon", Kind::Value, {}}}},
+           }},
+          {"robots",
+           Kind::Table,
+           {
+               {"count", Kind::Value, {}},
+               {"actions", Kind::Value, {}},
+               {"radius", Kind::Value, {}},
+               {"max_speed", Kind::Value, {}},
+               {"max_accel", Kind::Value, {}},
+           }},
+          {"sensing",
+           Kind::Table,
+           {
+               {"radius", Kind::Value, {}},
+               {"shape", Kind::Value, {}},
+               {"occlusion", Kind::Value, {}},
+               {"memory", Kind::Value, {}},
+           }},
+          {"reward",
+           Kind::Table,
+           {
+               {"new_cell", Kind::Value, {}},
+               {"revisit", Kind::Value, {}},
+           }},
+          {"learner",
+           Kind::Table,
+           {
+               {"alpha", Kind::Value, {}},
+               {"gamma", Kind::Value, {}},
+               {"epsilon", Kind::Value, {}},
+               {"decay", Kind::Value, {}},
+               {"episodes", Kind::Value, {}},
+               {"max_steps", Kind::Value, {}},
+           }},
+          {"physics",
+           Kind::Table,
+           {
+               {"dt", Kind::Value, {}},
+               {"velocity_iterations", Kind::Value, {}},
+               {"position_iterations", Kind::Value, {}},
+           }},
+      }};
+  return root;
+}
+
+const KeySpec* find_child(const KeySpec& level, std::string_view name) {
+  for (const KeySpec& child : level.children) {
+    if (child.name == name) return &child;
+  }
+  return nullptr;
+}
+
+std::string join_key(std::string_view prefix, std::string_view name) {
+  return prefix.empty() ? std::string(name) : std::string(prefix) + "." + std::string(name);
+}
+
+void collect_keys(const KeySpec& level, const std::string& prefix, std::vector<std::string>& out) {
+  for (const KeySpec& child : level.children) {
+    const std::string key = join_key(prefix, child.name);
+    if (child.kind == Kind::Value) {
+      out.push_back(key);
+    } else {
+      collect_keys(child, key, out);
+    }
+  }
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// "; did you mean 'learner.alpha'?" for a close key at the same level, or for the same name
+// at another level (a key put in the wrong table); "" when nothing is close.
+std::string suggestion(const KeySpec& level, std::string_view prefix, std::string_view key) {
+  const std::string wanted = lower(key);
+  const KeySpec* best = nullptr;
+  std::size_t best_distance = 3;
+  for (const KeySpec& child : level.children) {
+    const std::size_t d = edit_distance(wanted, lower(child.name));
+    if (d < best_distance && d < std::max<std::size_t>(wanted.size(), 1)) {
+      best = &child;
+      best_distance = d;
+    }
+  }
+  if (best != nullptr) return "; did you mean '" + join_key(prefix, best->name) + "'?";
+  for (const std::string& known : known_keys()) {
+    const std::size_t dot = known.rfind('.');
+    const std::string leaf = dot == std::string::npos ? known : known.substr(dot + 1);
+    if (lower(leaf) == wanted) return "; did you mean '" + known + "'?";
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Locations and value descriptions.
+
+struct Context {
+  std::string source;                   // file name in messages
+  std::string_view text;                // the TOML text as read, for map row positions
+  std::set<std::string> override_names;  // pseudo-sources "--set KEY=VALUE"
+
+  SourceLocation where(const toml::source_region& region) const {
+    const std::string path = region.path ? *region.path : source;
+    if (override_names.count(path) != 0 || region.begin.line == 0) return {path, 0, 0};
+    return {path, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
+  }
+  SourceLocation where(const toml::node& node) const { return where(node.source()); }
+  bool from_file(const toml::node& node) const {
+    const auto& path = node.source().path;
+    return (!path || *path == source) && node.source().begin.line > 0;
+  }
+};
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::array<char, 64> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
+  return std::string(buffer.data(), result.ptr);
+}
+
+std::string quote(std::string_view s) {
+  constexpr std::size_t kMax = 40;
+  if (s.size() > kMax) return "\"" + std::string(s.substr(0, kMax)) + "...\"";
+  return "\"" + std::string(s) + "\"";
+}
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    case toml::node_type::date: return "date";
+    case toml::node_type::time: return "time";
+    case toml::node_type::date_time: return "date-time";
+    case toml::node_type::array: return "array";
+    case toml::node_type::table: return "table";
+    default: return "nothing";
+  }
+}
+
+// The value as a user would write it: -0.3, 5, "disc", true.
+std::string value_text(const toml::node& node) {
+  if (const auto* v = node.as_integer()) return std::to_string(v->get());
+  if (const auto* v = node.as_floating_point()) return format_number(v->get());
+  if (const auto* v = node.as_string()) return quote(v->get());
+  if (const auto* v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (const auto* v = node.as_array()) return "array of " + std::to_string(v->size());
+  return type_name(node);
+}
+
+// For type errors: the type, then the value (string "abc", integer 3).
+std::string found_text(const toml::node& node) {
+  if (node.is_array() || node.is_table()) return type_name(node);
+  return type_name(node) + " " + value_text(node);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Typed reads with range checks. Every error names the dotted key and the value's location.
+
+struct Reader {
+  const Context& ctx;
+
+  [[noreturn]] void fail(const toml::node& node, const std::string& key, const std::string& expected,
+                         const std::string& found) const {
+    throw InputError(ctx.where(node), key, expected, found);
+  }
+
+  const toml::table* table(const toml::table& parent, std::string_view name,
+                           const std::string& key) const {
+    const toml::node* node = parent.get(name);
+    if (node == nullptr) return nullptr;
+    if (!node->is_table()) fail(*node, key, "a table", found_text(*node));
+    return node->as_table();
+  }
+
+  double number(const toml::node& node, const std::string& key) const {
+    if (const auto* v = node.as_integer()) return static_cast<double>(v->get());
+    if (const auto* v = node.as_floating_point()) {
+      if (!std::isfinite(v->get())) fail(node, key, "a finite number", value_text(node));
+      return v->get();
+    }
+    fail(node, key, "a number", found_text(node));
+  }
+
+  std::int64_t integer(const toml::node& node, const std::string& key) const {
+    if (const auto* v = node.as_integer()) return v->get();
+    fail(node, key, "an integer", found_text(node));
+  }
+
+  std::string string(const toml::node& node, const std::string& key) const {
+    if (const auto* v = node.as_string()) return v->get();
+    fail(node, key, "a string", found_text(node));
+  }
+
+  // A finite number in a range; lo/hi may be infinite, each end open or closed.
+  void read(const toml::table* t, std::string_view name, const std::string& prefix, double& out,
+            double lo, bool lo_open, double hi = std::numeric_limits<double>::infinity(),
+            bool hi_open = true) const {
+    if (t == nullptr) return;
+    const toml::node* node = t->get(name);
+    if (node == nullptr) return;
+    const std::string key = join_key(prefix, name);
+    const double v = number(*node, key);
+    const bool ok = (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+    if (!ok) {
+      std::string expected;
+      if (std::isinf(hi)) {
+        expected = (lo_open ? "> " : ">= ") + format_number(lo);
+      } else {
+        expected = std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
+                   format_number(hi) + (hi_open ? ")" : "]");
+      }
+      fail(*node, key, expected, value_text(*node));
+    }
+    out = v;
+  }
+
+  // An integer in [lo, hi]; without hi, up to what T holds.
+  template <typename T>
+  const toml::node* read_int(const toml::table* t, std::string_view name, const std::string& prefix,
+                             T& out, std::int64_t lo,
+                             std::optional<std::int64_t> hi = std::nullopt) const {
+    if (t == nullptr) return nullptr;
+    const toml::node* node = t->get(name);
+    if (node == nullptr) return nullptr;
+    const std::string key = join_key(prefix, name);
+    const std::int64_t v = integer(*node, key);
+    constexpr std::int64_t kTypeMax =
+        std::cmp_greater(std::numeric_limits<T>::max(), std::numeric_limits<std::int64_t>::max())
+            ? std::numeric_limits<std::int64_t>::max()
+            : static_cast<std::int64_t>(std::numeric_limits<T>::max());
+    if (v < lo || v > hi.value_or(kTypeMax)) {
+      std::string expected;
+      if (hi) {
+        expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(*hi) + "]";
+      } else {
+        expected = v < lo ? ">= " + std::to_string(lo) : "at most " + std::to_string(kTypeMax);
+      }
+      fail(*node, key, expected, value_text(*node));
+    }
+    out = static_cast<T>(v);
+    return node;
+  }
+
+  void read(const toml::table* t, std::string_view name, const std::string& prefix,
+            std::string& out) const {
+    if (t == nullptr) return;
+    if (const toml::node* node = t->get(name)) out = string(*node, join_key(prefix, name));
+  }
+
+  void read(const toml::table* t, std::string_view name, const std::string& prefix,
+            bool& out) const {
+    if (t == nullptr) return;
+    const toml::node* node = t->get(name);
+    if (node == nullptr) return;
+    const auto* v = node->as_boolean();
+    if (v == nullptr) fail(*node, join_key(prefix, name), "true or false", found_text(*node));
+    out = v->get();
+  }
+
+  // One of a few words; returns the index into `choices`, or -1 when absent.
+  template <std::size_t N>
+  int read_choice(const toml::table* t, std::string_view name, const std::string& prefix,
+                  const std::array<std::string_view, N>& choices) const {
+    if (t == nullptr) return -1;
+    const toml::node* node = t->get(name);
+    if (node == nullptr) return -1;
+    const std::string key = join_key(prefix, name);
+    std::string expected;
+    for (std::size_t i = 0; i < N; ++i) {
+      expected += (i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + quote(choices[i]);
+    }
+    const auto* v = node->as_string();
+    if (v == nullptr) fail(*node, key, expected, found_text(*node));
+    for (std::size_t i = 0; i < N; ++i) {
+      if (v->get() == choices[i]) return static_cast<int>(i);
+    }
+    fail(*node, key, expected, value_text(*node));
+  }
+
+  // ---- polygons ----
+
+  Polygon polygon(const toml::node& node, const std::string& key) const {
+    const auto* array = node.as_array();
+    if (array == nullptr) fail(node, key, "an array of [x, y] pairs", found_text(node));
+    if (array->size() < 3) {
+      fail(node, key, "at least 3 vertices", std::to_string(array->size()));
+    }
+    Polygon polygon;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& vertex = *array->get(i);
+      const std::string vkey = key + "[" + std::to_string(i) + "]";
+      const auto* pair = vertex.as_array();
+      if (pair == nullptr || pair->size() != 2) {
+        fail(vertex, vkey, "a pair [x, y] of numbers", found_text(vertex));
+      }
+      polygon.emplace_back(number(*pair->get(0), vkey), number(*pair->get(1), vkey));
+      for (std::size_t j = 0; j < i; ++j) {
+        if (polygon[j] == polygon[i]) {
+          throw InputError::message(ctx.where(vertex), vkey,
+                                    "vertex " + std::to_string(i) + " repeats vertex " +
+                                        std::to_string(j) + " (a polygon must be simple)");
+        }
+      }
+    }
+    if (is_collinear(polygon)) {
+      fail(node, key, "a polygon with non-zero area", "all vertices on one line (area 0)");
+    }
+    if (const auto crossing = find_self_intersection(polygon)) {
+      const std::size_t n = polygon.size();
+      auto edge = [n](std::size_t e) {
+        return std::to_string(e) + "-" + std::to_string((e + 1) % n);
+      };
+      fail(node, key, "a simple polygon (edges may not cross or touch)",
+           "edge " + edge(crossing->first) + " meeting edge " + edge(crossing->second) +
+               " (edge i-j joins vertices i and j, from 0)");
+    }
+    return counter_clockwise(std::move(polygon));
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Unknown keys.
+
+struct Unknown {
+  SourceLocation where;
+  std::string key;
+  std::string hint;
+};
+
+void find_unknown(const Context& ctx, const toml::table& table, const KeySpec& level,
+                  const std::string& prefix, std::vector<Unknown>& out) {
+  for (const auto& [k, node] : table) {
+    const std::string key = join_key(prefix, k.str());
+    const KeySpec* spec = find_child(level, k.str());
+    if (spec == nullptr) {
+      const SourceLocation at = k.source().begin.line > 0 ? ctx.where(k.source()) : ctx.where(node);
+      out.push_back({at, key, suggestion(level, prefix, k.str())});
+      continue;
+    }
+    if (spec->kind == Kind::Table && node.is_table()) {
+      find_unknown(ctx, *node.as_table(), *spec, key, out);
+    } else if (spec->kind == Kind::TableArray && node.is_array()) {
+      const toml::array& array = *node.as_array();
+      for (std::size_t i = 0; i < array.size(); ++i) {
+        if (const toml::table* element = array.get(i)->as_table()) {
+          find_unknown(ctx, *element, *spec, key + "[" + std::to_string(i) + "]", out);
+        }
+      }
+    }
+  }
+}
+
+// Reports the unknown key that comes first in the file (toml++ iterates tables by name).
+void check_unknown_keys(const Context& ctx, const toml::table& root) {
+  std::vector<Unknown> unknown;
+  find_unknown(ctx, root, schema(), "", unknown);
+  if (unknown.empty()) return;
+  const auto first = std::min_element(unknown.begin(), unknown.end(), [](auto& a, auto& b) {
+    auto rank = [](const Unknown& u) {
+      return std::tuple(u.where.line == 0, u.where.line, u.where.column);
+    };
+    return rank(a) < rank(b);
+  });
+  throw InputError::message(first->where, first->key, "unknown key" + first->hint);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Overrides.
+
+// A TOML basic string holding `s` verbatim.
+std::string toml_quote(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      std::array<char, 8> buffer{};
+      std::snprintf(buffer.data(), buffer.size(), "\\u%04x", u);
+      out += buffer.data();
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+void apply_override(Context& ctx, toml::table& root, const Override& o) {
+  const std::string name = "--set " + o.key + "=" + o.value;
+  ctx.override_names.insert(name);
+  const SourceLocation here{name, 0, 0};
+
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = o.key.find('.', start);
+    parts.push_back(o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+
+  // Check the path against the schema first, so a typo gets "did you mean".
+  const KeySpec* level = &schema();
+  std::string prefix;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].empty()) {
+      throw InputError(here, o.key, "a dotted key such as learner.alpha", quote(o.key));
+    }
+    const KeySpec* spec = find_child(*level, parts[i]);
+    const std::string key = join_key(prefix, parts[i]);
+    if (spec == nullptr) {
+      throw InputError::message(here, key, "unknown key" + suggestion(*level, prefix, parts[i]));
+    }
+    if (i + 1 < parts.size() && spec->kind == Kind::TableArray) {
+      throw InputError::message(here, key,
+                                "cannot set a key inside an array of tables; set all of '" + key +
+                                    "' instead, e.g. " + key + "=[{polygon=[[0,0],[1,0],[0,1]]}]");
+    }
+    if (i + 1 < parts.size() && spec->kind == Kind::Value) {
+      throw InputError::message(here, key, "is a value, not a table");
+    }
+    level = spec;
+    prefix = key;
+  }
+
+  toml::table* table = &root;
+  prefix.clear();
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    prefix = join_key(prefix, parts[i]);
+    toml::node* node = table->get(parts[i]);
+    if (node == nullptr) {
+      node = table->insert_or_assign(parts[i], toml::table{}).first->second.as_table();
+    }
+    if (!node->is_table()) throw InputError(ctx.where(*node), prefix, "a table", found_text(*node));
+    table = node->as_table();
+  }
+
+  // The value as TOML ("0.1", "true", "[1, 2]"); failing that, the text as a string.
+  std::optional<toml::table> parsed;
+  try {
+    toml::table doc = toml::parse("v = " + o.value, std::string_view(name));
+    if (doc.size() == 1 && doc.contains("v")) parsed = std::move(doc);
+  } catch (const toml::parse_error&) {
+  }
+  if (!parsed) {
+    try {
+      parsed = toml::parse("v = " + toml_quote(o.value), std::string_view(name));
+    } catch (const toml::parse_error& e) {
+      throw InputError::message(here, o.key, "cannot read the value: " + std::string(e.description()));
+    }
+  }
+  // Moving (not copying) keeps the node's source, so later errors name the --set.
+  table->insert_or_assign(parts.back(), std::move(*parsed->get("v")));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The ASCII map.
+
+struct MapPosition {
+  int line = 0;    // file line of the first row, 0 when unknown
+  int column = 0;  // file column of the first row's first character
+};
+
+// Where the first map row sits in the file, when the map is a multi-line string in the file.
+MapPosition first_row_position(const Context& ctx, const toml::node& node) {
+  if (!ctx.from_file(node) || ctx.text.empty()) return {};
+  const auto& begin = node.source().begin;
+  std::size_t offset = 0;
+  for (std::uint32_t line = 1; line < begin.line; ++line) {
+    offset = ctx.text.find('\n', offset);
+    if (offset == std::string_view::npos) return {};
+    ++offset;
+  }
+  offset += begin.column - 1;
+  const std::string_view rest = ctx.text.substr(std::min(offset, ctx.text.size()));
+  if (!rest.starts_with("\"\"\"") && !rest.starts_with("'''")) return {};
+  // TOML trims a newline right after the opening delimiter.
+  if (rest.substr(3).starts_with("\n") || rest.substr(3).starts_with("\r\n")) {
+    return {static_cast<int>(begin.line) + 1, 1};
+  }
+  return {static_cast<int>(begin.line), static_cast<int>(begin.column) + 3};
+}
+
+std::string char_text(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 0x21 && u < 0x7f) return std::string("'") + c + "'";
+  std::array<char, 16> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "byte 0x%02x", u);
+  return buffer.data();
+}
+
+void read_map(const Reader& r, const toml::node& node, FieldSpec& field) {
+  const std::string key = "field.map";
+  std::string text = r.string(node, key);
+  MapPosition pos = first_row_position(r.ctx, node);
+  if (text.starts_with("\r\n") || text.starts_with("\n")) {
+    text.erase(0, text[0] == '\r' ? 2 : 1);
+    if (pos.line > 0) pos = {pos.line + 1, 1};
+  }
+  std::vector<std::string> rows;
+  std::istringstream lines(text);
+  for (std::string row; std::getline(lines, row);) {
+    while (!row.empty() && (row.back() == '\r' || row.back() == ' ' || row.back() == '\t')) {
+      row.pop_back();
+    }
+    rows.push_back(std::move(row));
+  }
+  while (!rows.empty() && rows.back().empty()) rows.pop_back();
+  if (rows.empty()) r.fail(node, key, "a picture of the field, one line per row", "an empty map");
+
+  // Location of map row k (from 0), column j (from 0); the value's own location when unknown.
+  auto where = [&](std::size_t k, std::size_t j) {
+    SourceLocation at = r.ctx.where(node);
+    if (pos.line > 0) {
+      at.line = pos.line + static_cast<int>(k);
+      at.column = (k == 0 ? pos.column : 1) + static_cast<int>(j);
+    }
+    return at;
+  };
+  auto cell_name = [](std::size_t k, std::size_t j) {
+    return "row " + std::to_string(k + 1) + ", column " + std::to_string(j + 1);
+  };
+
+  const std::size_t width = rows[0].size();
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (rows[k].size() != width) {
+      SourceLocation at = where(k, 0);
+      if (pos.line > 0) at.column = 0;
+      throw InputError(at, key,
+                       "every row " + std::to_string(width) + " cells wide (as row 1)",
+                       "row " + std::to_string(k + 1) + " with " + std::to_string(rows[k].size()));
+    }
+  }
+
+  field.cols = static_cast<int>(width);
+  field.rows = static_cast<int>(rows.size());
+  field.cells.assign(width * rows.size(), MapCell::Free);
+  std::array<std::optional<std::pair<std::size_t, std::size_t>>, 10> digits{};
+  std::array<SourceLocation, 10> digit_where{};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    for (std::size_t j = 0; j < width; ++j) {
+      const char c = rows[k][j];
+      MapCell cell = MapCell::Free;
+      if (c == '#') {
+        cell = MapCell::Blocked;
+      } else if (c == '@') {
+        cell = MapCell::Outside;
+      } else if (c >= '1' && c <= '9') {
+        const int d = c - '0';
+        if (digits[d]) {
+          throw InputError::message(where(k, j), key,
+                                    cell_name(k, j) + ": start digit '" + std::string(1, c) +
+                                        "' appears twice (first at " +
+                                        cell_name(digits[d]->first, digits[d]->second) + ")");
+        }
+        digits[d] = std::pair{k, j};
+        digit_where[d] = where(k, j);
+      } else if (c != '.') {
+        throw InputError(where(k, j), key,
+                         "'#' (blocked), '.' (free), '@' (outside) or a start digit 1-9 at " +
+                             cell_name(k, j),
+                         char_text(c));
+      }
+      field.cells[k * width + j] = cell;
+    }
+  }
+
+  int highest = 0;
+  for (int d = 1; d <= 9; ++d) {
+    if (digits[d]) highest = d;
+  }
+  for (int d = 1; d < highest; ++d) {
+    if (digits[d]) continue;
+    int next = d + 1;
+    while (!digits[next]) ++next;
+    throw InputError(digit_where[next], key, "start digits numbered 1, 2, 3, ... without gaps",
+                     "'" + std::to_string(next) + "' without '" + std::to_string(d) + "'");
+  }
+  field.map_starts.assign(static_cast<std::size_t>(highest), std::nullopt);
+  for (int d = 1; d <= highest; ++d) {
+    field.map_starts[d - 1] = Cell{static_cast<int>(digits[d]->second),
+                                   static_cast<int>(digits[d]->first)};
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sections.
+
+void read_field(const Reader& r, const toml::table& root, FieldSpec& field) {
+  const toml::table* t = r.table(root, "field", "field");
+  r.read(t, "cell_size", "field", field.cell_size, 0.0, true);
+  const toml::node* map = t ? t->get("map") : nullptr;
+  const toml::node* boundary = t ? t->get("boundary") : nullptr;
+  const toml::node* holes = t ? t->get("holes") : nullptr;
+  const toml::node* obstacles = t ? t->get("obstacle") : nullptr;
+
+  if (const toml::node* map_file = t ? t->get("map_file") : nullptr) {
+    throw InputError::message(r.ctx.where(*map_file), "field.map_file",
+                              "MovingAI maps are not supported yet (a later version adds them); "
+                              "draw the field with field.map or give field.boundary");
+  }
+  if (map != nullptr && boundary != nullptr) {
+    throw InputError::message(r.ctx.where(*boundary), "field.boundary",
+                              "give either field.map or field.boundary, not both (field.map is at " +
+                                  format_location(r.ctx.where(*map)) + ")");
+  }
+  if (map == nullptr && boundary == nullptr) {
+    const SourceLocation at = t ? r.ctx.where(*t) : SourceLocation{r.ctx.source, 0, 0};
+    throw InputError(at, "field", "field.map (an ASCII picture) or field.boundary (metres)",
+                     "neither");
+  }
+
+  if (map != nullptr) {
+    for (const auto& [node, key] : {std::pair{holes, "field.holes"},
+                                    std::pair{obstacles, "field.obstacle"}}) {
+      if (node != nullptr) {
+        throw InputError::message(r.ctx.where(*node), key,
+                                  "only allowed with field.boundary (a metric field), not with "
+                                  "field.map");
+      }
+    }
+    read_map(r, *map, field);
+    return;
+  }
+
+  field.boundary = r.polygon(*boundary, "field.boundary");
+  auto check_inside = [&](const Polygon& p, const toml::node& node, const std::string& key) {
+    if (!polygon_within(p, field.boundary)) {
+      r.fail(node, key, "a polygon inside field.boundary", "one reaching outside it");
+    }
+  };
+  if (holes != nullptr) {
+    const auto* array = holes->as_array();
+    if (array == nullptr) r.fail(*holes, "field.holes", "an array of polygons", found_text(*holes));
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const std::string key = "field.holes[" + std::to_string(i) + "]";
+      field.holes.push_back(r.polygon(*array->get(i), key));
+      check_inside(field.holes.back(), *array->get(i), key);
+    }
+  }
+  if (obstacles != nullptr) {
+    const auto* array = obstacles->as_array();
+    if (array == nullptr) {
+      r.fail(*obstacles, "field.obstacle", "an array of tables ([[field.obstacle]])",
+             found_text(*obstacles));
+    }
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& element = *array->get(i);
+      const std::string key = "field.obstacle[" + std::to_string(i) + "]";
+      const auto* table = element.as_table();
+      if (table == nullptr) r.fail(element, key, "a table with a polygon", found_text(element));
+      const toml::node* polygon = table->get("polygon");
+      if (polygon == nullptr) {
+        r.fail(element, key + ".polygon", "a polygon (an array of [x, y] pairs)", "none");
+      }
+      field.obstacles.push_back(r.polygon(*polygon, key + ".polygon"));
+      check_inside(field.obstacles.back(), *polygon, key + ".polygon");
+    }
+  }
+}
+
+void read_robots(const Reader& r, const toml::table& root, const FieldSpec& field,
+                 RobotsSpec& robots) {
+  const toml::table* t = r.table(root, "robots", "robots");
+  const int digits = static_cast<int>(field.map_starts.size());
+  robots.count = digits > 0 ? digits : 1;
+  const toml::node* count = r.read_int(t, "count", "robots", robots.count, 1);
+  if (count != nullptr && digits > 0 && robots.count > digits) {
+    r.fail(*count, "robots.count", "at most " + std::to_string(digits) + " (start digits in field.map)",
+           std::to_string(robots.count));
+  }
+  if (field.has_map()) {
+    const auto free = std::count(field.cells.begin(), field.cells.end(), MapCell::Free);
+    if (robots.count > free) {
+      const SourceLocation at = count ? r.ctx.where(*count)
+                                      : r.ctx.where(*root["field"]["map"].node());
+      throw InputError(at, "robots.count",
+                       "at most " + std::to_string(free) + " (free cells in field.map)",
+                       std::to_string(robots.count));
+    }
+  }
+  if (const toml::node* actions = t ? t->get("actions") : nullptr) {
+    const std::int64_t v = r.integer(*actions, "robots.actions");
+    if (v != 4 && v != 8) r.fail(*actions, "robots.actions", "4 or 8", value_text(*actions));
+    robots.actions = static_cast<int>(v);
+  }
+  r.read(t, "radius", "robots", robots.radius, 0.0, true);
+  r.read(t, "max_speed", "robots", robots.max_speed, 0.0, true);
+  r.read(t, "max_accel", "robots", robots.max_accel, 0.0, true);
+}
+
+void read_sensing(const Reader& r, const toml::table& root, SensingSpec& sensing) {
+  const toml::table* t = r.table(root, "sensing", "sensing");
+  r.read_int(t, "radius", "sensing", sensing.radius, 1, 6);
+  constexpr std::array<std::string_view, 2> kShapes{"square", "disc"};
+  constexpr std::array<std::string_view, 2> kMemory{"shared", "none"};
+  if (const int i = r.read_choice(t, "shape", "sensing", kShapes); i >= 0) {
+    sensing.shape = i == 0 ? SensingShape::Square : SensingShape::Disc;
+  }
+  r.read(t, "occlusion", "sensing", sensing.occlusion);
+  if (const int i = r.read_choice(t, "memory", "sensing", kMemory); i >= 0) {
+    sensing.memory = i == 0 ? SensingMemory::Shared : SensingMemory::None;
+  }
+}
+
+void read_reward(const Reader& r, const toml::table& root, RewardSpec& reward) {
+  const toml::table* t = r.table(root, "reward", "reward");
+  r.read(t, "new_cell", "reward", reward.new_cell, 0.0, false);
+  r.read(t, "revisit", "reward", reward.revisit, 0.0, false);
+}
+
+void read_learner(const Reader& r, const toml::table& root, LearnerSpec& learner) {
+  const toml::table* t = r.table(root, "learner", "learner");
+  r.read(t, "alpha", "learner", learner.alpha, 0.0, true, 1.0, false);
+  r.read(t, "gamma", "learner", learner.gamma, 0.0, false, 1.0, true);
+  r.read(t, "epsilon", "learner", learner.epsilon, 0.0, false, 1.0, false);
+  r.read(t, "decay", "learner", learner.decay, 0.0, true, 1.0, false);
+  r.read_int(t, "episodes", "learner", learner.episodes, 1);
+  r.read_int(t, "max_steps", "learner", learner.max_steps, 1);
+}
+
+void read_physics(const Reader& r, const toml::table& root, PhysicsSpec& physics) {
+  const toml::table* t = r.table(root, "physics", "physics");
+  r.read(t, "dt", "physics", physics.dt, 0.0, true);
+  r.read_int(t, "velocity_iterations", "physics", physics.velocity_iterations, 1);
+  r.read_int(t, "position_iterations", "physics", physics.position_iterations, 1);
+}
+
+Scenario validate(const Context& ctx, const toml::table& root) {
+  const Reader r{ctx};
+  Scenario s;
+  s.source = ctx.source;
+  s.name = std::filesystem::path(ctx.source).stem().string();
+  r.read(&root, "name", "", s.name);
+  r.read(&root, "description", "", s.description);
+  r.read_int(&root, "seed", "", s.seed, 0);
+  read_field(r, root, s.field);
+  read_robots(r, root, s.field, s.robots);
+  read_sensing(r, root, s.sensing);
+  read_reward(r, root, s.reward);
+  read_learner(r, root, s.learner);
+  read_physics(r, root, s.physics);
+  return s;
+}
+
+std::string trim(std::string_view s) {
+  const auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  while (!s.empty() && space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && space(s.back())) s.remove_suffix(1);
+  return std::string(s);
+}
+
+}  // namespace
+
+Override parse_override(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  const SourceLocation here{"--set " + text, 0, 0};
+  if (eq == std::string::npos) {
+    throw InputError(here, "", "KEY=VALUE (e.g. learner.alpha=0.1)", quote(text));
+  }
+  Override o{trim(std::string_view(text).substr(0, eq)), trim(std::string_view(text).substr(eq + 1))};
+  if (o.key.empty()) throw InputError(here, "", "a key before '=' (e.g. learner.alpha=0.1)", quote(text));
+  return o;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw InputError::message({path, 0, 0}, "", "cannot read the scenario: no such file");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError::message({path, 0, 0}, "", "cannot read the scenario: it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError::message({path, 0, 0}, "",
+                              std::string("cannot read the scenario: ") + std::strerror(errno));
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return load_scenario_string(text, path, overrides);
+}
+
+Scenario load_scenario_string(const std::string& toml_text, const std::string& source_name,
+                              const std::vector<Override>& overrides) {
+  Context ctx{source_name, toml_text, {}};
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, std::string_view(source_name));
+  } catch (const toml::parse_error& e) {
+    const auto& begin = e.source().begin;
+    throw InputError::message(
+        {source_name, static_cast<int>(begin.line), static_cast<int>(begin.column)}, "",
+        "invalid TOML: " + std::string(e.description()));
+  }
+  for (const Override& o : overrides) apply_override(ctx, root, o);
+  check_unknown_keys(ctx, root);
+  return validate(ctx, root);
+}
+
+const std::vector<std::string>& known_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out;
+    collect_keys(schema(), "", out);
+    return out;
+  }();
+  return keys;
+}
+
+}  // namespace fieldcov::core

@@ -1,0 +1,3 @@
+fieldcov_module(env
+  SOURCES actions.cpp grid_world.cpp
+  DEPS fieldcov_discretizer)

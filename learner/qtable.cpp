@@ -1,0 +1,219 @@
+#include "learner/qtable.h"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+#include <zlib.h>
+
+#include "core/io.h"
+
+namespace fieldcov::learner {
+
+static_assert(std::endian::native == std::endian::little, "qtable.bin is written little-endian");
+
+namespace {
+
+constexpr char kMagic[8] = {'F', 'C', 'Q', 'T', 'A', 'B', 'L', 'E'};
+constexpr std::uint32_t kFormatVersion = 1;
+// magic, version, delta, window side, cell types, actions, key words, state design, entries
+constexpr std::size_t kHeaderBytes = 8 + 7 * 4 + 8;
+constexpr std::uint32_t kStateObservation = 0;
+
+template <typename T>
+void put(std::string& out, T v) {
+  char buf[sizeof(T)];
+  std::memcpy(buf, &v, sizeof(T));
+  out.append(buf, sizeof(T));
+}
+
+template <typename T>
+T get(const std::string& in, std::size_t& at) {
+  T v;
+  std::memcpy(&v, in.data() + at, sizeof(T));
+  at += sizeof(T);
+  return v;
+}
+
+std::uint32_t crc(const char* data, std::size_t n) {
+  uLong c = crc32(0L, Z_NULL, 0);
+  // zlib takes uInt lengths; feed in chunks.
+  while (n > 0) {
+    const uInt chunk = static_cast<uInt>(std::min<std::size_t>(n, 1u << 30));
+    c = crc32(c, reinterpret_cast<const Bytef*>(data), chunk);
+    data += chunk;
+    n -= chunk;
+  }
+  return static_cast<std::uint32_t>(c);
+}
+
+core::InputError corrupt(const std::string& name, const std::string& key, const std::string& expected,
+                         const std::string& found) {
+  return core::InputError({name, 0, 0}, "qtable." + key, expected, found);
+}
+
+// 6^n, the exclusive upper limit of a key word holding n cells.
+std::uint64_t word_limit(int n) {
+  std::uint64_t v = 1;
+  for (int i = 0; i < n; ++i) v *= discretizer::kCellTypes;
+  return v;
+}
+
+template <int W>
+AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInfo& info,
+                       const std::string& name) {
+  QTable<W> table(info.delta, info.actions);
+  const int cells = discretizer::key_cells(info.delta);
+  typename QTable<W>::Key prev{};
+  for (std::uint64_t e = 0; e < info.entries; ++e) {
+    typename QTable<W>::Key key;
+    for (int j = 0; j < W; ++j) {
+      key.w[j] = get<std::uint64_t>(bytes, at);
+      const int in_word = std::max(0, std::min(discretizer::kCellsPerWord,
+                                               cells - j * discretizer::kCellsPerWord));
+      if (in_word < discretizer::kCellsPerWord && key.w[j] >= word_limit(in_word)) {
+        throw corrupt(name, "entry[" + std::to_string(e) + "].key",
+                      "a packed window of " + std::to_string(cells) + " cells",
+                      "an out-of-range key word");
+      }
+    }
+    if (e > 0 && !(prev < key)) {
+      throw corrupt(name, "entry[" + std::to_string(e) + "].key", "keys in strictly increasing order",
+                    "a duplicate or unsorted key");
+    }
+    prev = key;
+    const std::uint32_t r = table.find_or_insert(key);
+    double* row = table.row(r);
+    for (int a = 0; a < info.actions; ++a) {
+      row[a] = get<double>(bytes, at);
+      if (!std::isfinite(row[a])) {
+        throw corrupt(name, "entry[" + std::to_string(e) + "].value", "a finite number", "NaN or infinity");
+      }
+    }
+  }
+  return table;
+}
+
+}  // namespace
+
+AnyQTable make_qtable(int delta, int actions) {
+  switch (discretizer::key_words(delta)) {
+    case 1: return QTable<1>(delta, actions);
+    case 2: return QTable<2>(delta, actions);
+    case 4: return QTable<4>(delta, actions);
+    default: return QTable<8>(delta, actions);
+  }
+}
+
+int table_delta(const AnyQTable& t) {
+  return std::visit([](const auto& q) { return q.delta(); }, t);
+}
+int table_actions(const AnyQTable& t) {
+  return std::visit([](const auto& q) { return q.actions(); }, t);
+}
+std::size_t table_states(const AnyQTable& t) {
+  return std::visit([](const auto& q) { return q.states(); }, t);
+}
+
+std::string serialize_qtable(const AnyQTable& any) {
+  return std::visit(
+      [](const auto& q) {
+        constexpr int W = std::decay_t<decltype(q)>::kWords;
+        std::string out;
+        const auto keys = q.sorted_keys();
+        out.reserve(kHeaderBytes + keys.size() * (W * 8 + q.actions() * 8) + 4);
+        out.append(kMagic, sizeof(kMagic));
+        put<std::uint32_t>(out, kFormatVersion);
+        put<std::uint32_t>(out, static_cast<std::uint32_t>(q.delta()));
+        put<std::uint32_t>(out, static_cast<std::uint32_t>(discretizer::window_side(q.delta())));
+        put<std::uint32_t>(out, discretizer::kCellTypes);
+        put<std::uint32_t>(out, static_cast<std::uint32_t>(q.actions()));
+        put<std::uint32_t>(out, W);
+        put<std::uint32_t>(out, kStateObservation);
+        put<std::uint64_t>(out, keys.size());
+        for (const auto& k : keys) {
+          for (int j = 0; j < W; ++j) put<std::uint64_t>(out, k.w[j]);
+          const double* row = q.row(q.find(k));
+          for (int a = 0; a < q.actions(); ++a) put<double>(out, row[a]);
+        }
+        put<std::uint32_t>(out, crc(out.data(), out.size()));
+        return out;
+      },
+      any);
+}
+
+void save_qtable(const AnyQTable& table, const std::string& path) {
+  core::write_file_atomic(path, serialize_qtable(table));
+}
+
+AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name, QTableInfo* out_info) {
+  if (bytes.size() < kHeaderBytes + 4) {
+    throw corrupt(name, "header", "at least " + std::to_string(kHeaderBytes + 4) + " bytes",
+                  std::to_string(bytes.size()) + " bytes (truncated file?)");
+  }
+  if (std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
+    throw corrupt(name, "header.magic", "a fieldcov qtable.bin (magic FCQTABLE)", "other bytes");
+  }
+  std::size_t at = sizeof(kMagic);
+  QTableInfo info;
+  info.format_version = get<std::uint32_t>(bytes, at);
+  if (info.format_version != kFormatVersion) {
+    throw corrupt(name, "header.version", "format version " + std::to_string(kFormatVersion),
+                  std::to_string(info.format_version));
+  }
+  info.delta = static_cast<int>(get<std::uint32_t>(bytes, at));
+  info.window_side = static_cast<int>(get<std::uint32_t>(bytes, at));
+  info.cell_types = static_cast<int>(get<std::uint32_t>(bytes, at));
+  info.actions = static_cast<int>(get<std::uint32_t>(bytes, at));
+  info.key_words = static_cast<int>(get<std::uint32_t>(bytes, at));
+  const std::uint32_t design = get<std::uint32_t>(bytes, at);
+  info.entries = get<std::uint64_t>(bytes, at);
+  if (info.delta < 1 || info.delta > discretizer::kMaxDelta) {
+    throw corrupt(name, "header.delta", "1.." + std::to_string(discretizer::kMaxDelta),
+                  std::to_string(info.delta));
+  }
+  if (info.window_side != discretizer::window_side(info.delta)) {
+    throw corrupt(name, "header.window_side", std::to_string(discretizer::window_side(info.delta)),
+                  std::to_string(info.window_side));
+  }
+  if (info.cell_types != discretizer::kCellTypes) {
+    throw corrupt(name, "header.cell_types", std::to_string(discretizer::kCellTypes),
+                  std::to_string(info.cell_types));
+  }
+  if (info.actions != 4 && info.actions != 8) {
+    throw corrupt(name, "header.actions", "4 or 8", std::to_string(info.actions));
+  }
+  if (info.key_words != discretizer::key_words(info.delta)) {
+    throw corrupt(name, "header.key_words", std::to_string(discretizer::key_words(info.delta)),
+                  std::to_string(info.key_words));
+  }
+  if (design != kStateObservation) {
+    throw corrupt(name, "header.state", "0 (observation-based state)", std::to_string(design));
+  }
+  const std::uint64_t entry_bytes = 8ull * info.key_words + 8ull * info.actions;
+  const std::uint64_t payload = bytes.size() - kHeaderBytes - 4;
+  if (info.entries > payload / entry_bytes || info.entries * entry_bytes != payload) {
+    throw corrupt(name, "header.entries",
+                  std::to_string(payload / entry_bytes) + " entries (from the file size)",
+                  std::to_string(info.entries) + " (truncated or padded file?)");
+  }
+  std::size_t crc_at = bytes.size() - 4;
+  const std::uint32_t stored = get<std::uint32_t>(bytes, crc_at);
+  const std::uint32_t actual = crc(bytes.data(), bytes.size() - 4);
+  if (stored != actual) {
+    throw corrupt(name, "checksum", "CRC-32 " + std::to_string(actual), std::to_string(stored) + " (corrupt file)");
+  }
+  if (out_info) *out_info = info;
+  switch (info.key_words) {
+    case 1: return read_entries<1>(bytes, at, info, name);
+    case 2: return read_entries<2>(bytes, at, info, name);
+    case 4: return read_entries<4>(bytes, at, info, name);
+    default: return read_entries<8>(bytes, at, info, name);
+  }
+}
+
+AnyQTable load_qtable(const std::string& path, QTableInfo* info) {
+  return load_qtable_bytes(core::read_file(path, "policy"), path, info);
+}
+
+}  // namespace fieldcov::learner

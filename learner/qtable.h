@@ -1,0 +1,117 @@
+#pragma once
+// One Q-table shared by all robots, keyed by the packed observation. Keys map to a dense row
+// index in an Abseil flat hash map; the rows live in one contiguous array, so row indices stay
+// valid while the table grows.
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <absl/container/flat_hash_map.h>
+
+#include "core/error.h"
+#include "discretizer/observation.h"
+
+namespace fieldcov::learner {
+
+/// A Q-table for keys of W 64-bit words.
+template <int W>
+class QTable {
+ public:
+  using Key = discretizer::ObsKey<W>;
+  /// Key width in 64-bit words.
+  static constexpr int kWords = W;
+  /// Row index meaning "state never seen": its values read as zero.
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+
+  /// An empty table for observation radius `delta` (cells) and `actions` moves.
+  QTable(int delta, int actions) : m_delta(delta), m_actions(actions) {
+    FIELDCOV_ASSERT(discretizer::key_words(delta) == W);
+    m_zero.assign(static_cast<std::size_t>(actions), 0.0);
+  }
+
+  int delta() const { return m_delta; }
+  int actions() const { return m_actions; }
+  /// Number of states (rows).
+  std::size_t states() const { return m_index.size(); }
+
+  /// Row of `key`, inserted with zeros when unseen (the paper's defaultdict).
+  std::uint32_t find_or_insert(const Key& key) {
+    const auto [it, inserted] = m_index.try_emplace(key, static_cast<std::uint32_t>(m_index.size()));
+    if (inserted) m_values.resize(m_values.size() + static_cast<std::size_t>(m_actions), 0.0);
+    return it->second;
+  }
+  /// Row of `key`, or kNone.
+  std::uint32_t find(const Key& key) const {
+    const auto it = m_index.find(key);
+    return it == m_index.end() ? kNone : it->second;
+  }
+  /// The action values of a row (kNone gives zeros).
+  const double* row(std::uint32_t r) const {
+    return r == kNone ? m_zero.data() : m_values.data() + static_cast<std::size_t>(r) * m_actions;
+  }
+  double* row(std::uint32_t r) {
+    FIELDCOV_ASSERT(r != kNone);
+    return m_values.data() + static_cast<std::size_t>(r) * m_actions;
+  }
+
+  /// All keys, sorted (for saving and for anything whose result must not depend on hash order).
+  std::vector<Key> sorted_keys() const {
+    std::vector<Key> keys;
+    keys.reserve(m_index.size());
+    for (const auto& kv : m_index) keys.push_back(kv.first);
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  }
+
+  /// Bytes held per state: hash slot (key, index, control byte) at the current load plus the row.
+  double bytes_per_state() const {
+    if (m_index.empty()) return 0.0;
+    const double slot = sizeof(Key) + sizeof(std::uint32_t) + 1.0;
+    return slot * static_cast<double>(m_index.capacity()) / static_cast<double>(m_index.size()) +
+           sizeof(double) * m_actions;
+  }
+
+ private:
+  int m_delta;
+  int m_actions;
+  absl::flat_hash_map<Key, std::uint32_t> m_index;
+  std::vector<double> m_values;
+  std::vector<double> m_zero;
+};
+
+/// A Q-table of whichever key width its radius needs.
+using AnyQTable = std::variant<QTable<1>, QTable<2>, QTable<4>, QTable<8>>;
+
+/// An empty table of the right key width for `delta`.
+AnyQTable make_qtable(int delta, int actions);
+
+/// What a qtable.bin header says.
+struct QTableInfo {
+  std::uint32_t format_version = 0;
+  int delta = 0;
+  int window_side = 0;
+  int cell_types = 0;
+  int actions = 0;
+  int key_words = 0;
+  std::uint64_t entries = 0;
+};
+
+/// Writes the table to `path` atomically: header, entries sorted by key, CRC-32 trailer.
+void save_qtable(const AnyQTable& table, const std::string& path);
+/// Reads a table; throws core::InputError naming the file and what is wrong with it.
+AnyQTable load_qtable(const std::string& path, QTableInfo* info = nullptr);
+/// The same from bytes in memory (`name` is used in messages).
+AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
+                            QTableInfo* info = nullptr);
+/// The bytes save_qtable writes.
+std::string serialize_qtable(const AnyQTable& table);
+
+/// Radius and action count of any table.
+int table_delta(const AnyQTable& t);
+int table_actions(const AnyQTable& t);
+std::size_t table_states(const AnyQTable& t);
+
+}  // namespace fieldcov::learner

@@ -1,0 +1,23 @@
+#pragma once
+// Non-template entry points: pick the key width for a radius and run the templated loops.
+#include <cstdint>
+
+#include "env/grid_world.h"
+#include "learner/qlearning.h"
+#include "learner/qtable.h"
+
+namespace fieldcov::learner {
+
+/// Trains a fresh table on the grid world.
+TrainResult train_grid(const env::GridWorld& world, const TrainOptions& options, AnyQTable& table,
+                       const EpisodeCallback& on_episode = {});
+
+/// One greedy episode (epsilon 0, no updates) of `table` on the grid world.
+EpisodeStats greedy_episode_grid(const env::GridWorld& world, AnyQTable& table,
+                                 std::int64_t max_steps);
+
+/// One episode of uniformly random moves on the grid world (the baseline floor).
+EpisodeStats random_episode_grid(const env::GridWorld& world, core::Rng& rng,
+                                 std::int64_t max_steps);
+
+}  // namespace fieldcov::learner
