@@ -38,64 +38,63 @@ struct KeySpec {
 };
 
 const KeySpec& schema() {
-  static const KeySpec root{
-      "",
-      Kind::Table,
-      {
-          {"name", Kind::Value, {}},
-          {"description", Kind::Value, {}},
-          {"seed", Kind::Value, {}},
-          {"field",
-           Kind::Table,
-           {
-               {"cell_size", Kind::Value, {}},
-               {"map", Kind::Value, {}},
-               {"map_file", Kind::Value, {}},
-               {"boundary", Kind::Value, {}},
-               {"holes", Kind::Value, {}},
-               {"obstacle", Kind::TableArray, {{"polygon", Kind::Value, {}}}},
-           }},
-          {"robots",
-           Kind::Table,
-           {
-               {"count", Kind::Value, {}},
-               {"actions", Kind::Value, {}},
-               {"radius", Kind::Value, {}},
-               {"max_speed", Kind::Value, {}},
-               {"max_accel", Kind::Value, {}},
-           }},
-          {"sensing",
-           Kind::Table,
-           {
-               {"radius", Kind::Value, {}},
-               {"shape", Kind::Value, {}},
-               {"occlusion", Kind::Value, {}},
-               {"memory", Kind::Value, {}},
-           }},
-          {"reward",
-           Kind::Table,
-           {
-               {"new_cell", Kind::Value, {}},
-               {"revisit", Kind::Value, {}},
-           }},
-          {"learner",
-           Kind::Table,
-           {
-               {"alpha", Kind::Value, {}},
-               {"gamma", Kind::Value, {}},
-               {"epsilon", Kind::Value, {}},
-               {"decay", Kind::Value, {}},
-               {"episodes", Kind::Value, {}},
-               {"max_steps", Kind::Value, {}},
-           }},
-          {"physics",
-           Kind::Table,
-           {
-               {"dt", Kind::Value, {}},
-               {"velocity_iterations", Kind::Value, {}},
-               {"position_iterations", Kind::Value, {}},
-           }},
-      }};
+  static const KeySpec root{"",
+                            Kind::Table,
+                            {
+                                {"name", Kind::Value, {}},
+                                {"description", Kind::Value, {}},
+                                {"seed", Kind::Value, {}},
+                                {"field",
+                                 Kind::Table,
+                                 {
+                                     {"cell_size", Kind::Value, {}},
+                                     {"map", Kind::Value, {}},
+                                     {"map_file", Kind::Value, {}},
+                                     {"boundary", Kind::Value, {}},
+                                     {"holes", Kind::Value, {}},
+                                     {"obstacle", Kind::TableArray, {{"polygon", Kind::Value, {}}}},
+                                 }},
+                                {"robots",
+                                 Kind::Table,
+                                 {
+                                     {"count", Kind::Value, {}},
+                                     {"actions", Kind::Value, {}},
+                                     {"radius", Kind::Value, {}},
+                                     {"max_speed", Kind::Value, {}},
+                                     {"max_accel", Kind::Value, {}},
+                                 }},
+                                {"sensing",
+                                 Kind::Table,
+                                 {
+                                     {"radius", Kind::Value, {}},
+                                     {"shape", Kind::Value, {}},
+                                     {"occlusion", Kind::Value, {}},
+                                     {"memory", Kind::Value, {}},
+                                 }},
+                                {"reward",
+                                 Kind::Table,
+                                 {
+                                     {"new_cell", Kind::Value, {}},
+                                     {"revisit", Kind::Value, {}},
+                                 }},
+                                {"learner",
+                                 Kind::Table,
+                                 {
+                                     {"alpha", Kind::Value, {}},
+                                     {"gamma", Kind::Value, {}},
+                                     {"epsilon", Kind::Value, {}},
+                                     {"decay", Kind::Value, {}},
+                                     {"episodes", Kind::Value, {}},
+                                     {"max_steps", Kind::Value, {}},
+                                 }},
+                                {"physics",
+                                 Kind::Table,
+                                 {
+                                     {"dt", Kind::Value, {}},
+                                     {"velocity_iterations", Kind::Value, {}},
+                                     {"position_iterations", Kind::Value, {}},
+                                 }},
+                            }};
   return root;
 }
 
@@ -168,8 +167,8 @@ std::string suggestion(const KeySpec& level, std::string_view prefix, std::strin
 // Locations and value descriptions.
 
 struct Context {
-  std::string source;                   // file name in messages
-  std::string_view text;                // the TOML text as read, for map row positions
+  std::string source;                    // file name in messages
+  std::string_view text;                 // the TOML text as read, for map row positions
   std::set<std::string> override_names;  // pseudo-sources "--set KEY=VALUE"
 
   SourceLocation where(const toml::source_region& region) const {
@@ -200,16 +199,26 @@ std::string quote(std::string_view s) {
 
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::string: return "string";
-    case toml::node_type::integer: return "integer";
-    case toml::node_type::floating_point: return "float";
-    case toml::node_type::boolean: return "boolean";
-    case toml::node_type::date: return "date";
-    case toml::node_type::time: return "time";
-    case toml::node_type::date_time: return "date-time";
-    case toml::node_type::array: return "array";
-    case toml::node_type::table: return "table";
-    default: return "nothing";
+    case toml::node_type::string:
+      return "string";
+    case toml::node_type::integer:
+      return "integer";
+    case toml::node_type::floating_point:
+      return "float";
+    case toml::node_type::boolean:
+      return "boolean";
+    case toml::node_type::date:
+      return "date";
+    case toml::node_type::time:
+      return "time";
+    case toml::node_type::date_time:
+      return "date-time";
+    case toml::node_type::array:
+      return "array";
+    case toml::node_type::table:
+      return "table";
+    default:
+      return "nothing";
   }
 }
 
@@ -235,8 +244,8 @@ std::string found_text(const toml::node& node) {
 struct Reader {
   const Context& ctx;
 
-  [[noreturn]] void fail(const toml::node& node, const std::string& key, const std::string& expected,
-                         const std::string& found) const {
+  [[noreturn]] void fail(const toml::node& node, const std::string& key,
+                         const std::string& expected, const std::string& found) const {
     throw InputError(ctx.where(node), key, expected, found);
   }
 
@@ -470,7 +479,8 @@ void apply_override(Context& ctx, toml::table& root, const Override& o) {
   std::vector<std::string> parts;
   for (std::size_t start = 0;;) {
     const std::size_t dot = o.key.find('.', start);
-    parts.push_back(o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    parts.push_back(
+        o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
@@ -522,7 +532,8 @@ void apply_override(Context& ctx, toml::table& root, const Override& o) {
     try {
       parsed = toml::parse("v = " + toml_quote(o.value), std::string_view(name));
     } catch (const toml::parse_error& e) {
-      throw InputError::message(here, o.key, "cannot read the value: " + std::string(e.description()));
+      throw InputError::message(here, o.key,
+                                "cannot read the value: " + std::string(e.description()));
     }
   }
   // Moving (not copying) keeps the node's source, so later errors name the --set.
@@ -602,8 +613,7 @@ void read_map(const Reader& r, const toml::node& node, FieldSpec& field) {
     if (rows[k].size() != width) {
       SourceLocation at = where(k, 0);
       if (pos.line > 0) at.column = 0;
-      throw InputError(at, key,
-                       "every row " + std::to_string(width) + " cells wide (as row 1)",
+      throw InputError(at, key, "every row " + std::to_string(width) + " cells wide (as row 1)",
                        "row " + std::to_string(k + 1) + " with " + std::to_string(rows[k].size()));
     }
   }
@@ -632,10 +642,10 @@ void read_map(const Reader& r, const toml::node& node, FieldSpec& field) {
         digits[d] = std::pair{k, j};
         digit_where[d] = where(k, j);
       } else if (c != '.') {
-        throw InputError(where(k, j), key,
-                         "'#' (blocked), '.' (free), '@' (outside) or a start digit 1-9 at " +
-                             cell_name(k, j),
-                         char_text(c));
+        throw InputError(
+            where(k, j), key,
+            "'#' (blocked), '.' (free), '@' (outside) or a start digit 1-9 at " + cell_name(k, j),
+            char_text(c));
       }
       field.cells[k * width + j] = cell;
     }
@@ -654,8 +664,8 @@ void read_map(const Reader& r, const toml::node& node, FieldSpec& field) {
   }
   field.map_starts.assign(static_cast<std::size_t>(highest), std::nullopt);
   for (int d = 1; d <= highest; ++d) {
-    field.map_starts[d - 1] = Cell{static_cast<int>(digits[d]->second),
-                                   static_cast<int>(digits[d]->first)};
+    field.map_starts[d - 1] =
+        Cell{static_cast<int>(digits[d]->second), static_cast<int>(digits[d]->first)};
   }
 }
 
@@ -676,9 +686,10 @@ void read_field(const Reader& r, const toml::table& root, FieldSpec& field) {
                               "draw the field with field.map or give field.boundary");
   }
   if (map != nullptr && boundary != nullptr) {
-    throw InputError::message(r.ctx.where(*boundary), "field.boundary",
-                              "give either field.map or field.boundary, not both (field.map is at " +
-                                  format_location(r.ctx.where(*map)) + ")");
+    throw InputError::message(
+        r.ctx.where(*boundary), "field.boundary",
+        "give either field.map or field.boundary, not both (field.map is at " +
+            format_location(r.ctx.where(*map)) + ")");
   }
   if (map == nullptr && boundary == nullptr) {
     const SourceLocation at = t ? r.ctx.where(*t) : SourceLocation{r.ctx.source, 0, 0};
@@ -687,8 +698,8 @@ void read_field(const Reader& r, const toml::table& root, FieldSpec& field) {
   }
 
   if (map != nullptr) {
-    for (const auto& [node, key] : {std::pair{holes, "field.holes"},
-                                    std::pair{obstacles, "field.obstacle"}}) {
+    for (const auto& [node, key] :
+         {std::pair{holes, "field.holes"}, std::pair{obstacles, "field.obstacle"}}) {
       if (node != nullptr) {
         throw InputError::message(r.ctx.where(*node), key,
                                   "only allowed with field.boundary (a metric field), not with "
@@ -742,16 +753,17 @@ void read_robots(const Reader& r, const toml::table& root, const FieldSpec& fiel
   robots.count = digits > 0 ? digits : 1;
   const toml::node* count = r.read_int(t, "count", "robots", robots.count, 1);
   if (count != nullptr && digits > 0 && robots.count > digits) {
-    r.fail(*count, "robots.count", "at most " + std::to_string(digits) + " (start digits in field.map)",
+    r.fail(*count, "robots.count",
+           "at most " + std::to_string(digits) + " (start digits in field.map)",
            std::to_string(robots.count));
   }
   if (field.has_map()) {
-    const auto free = std::count(field.cells.begin(), field.cells.end(), MapCell::Free);
-    if (robots.count > free) {
-      const SourceLocation at = count ? r.ctx.where(*count)
-                                      : r.ctx.where(*root["field"]["map"].node());
+    const auto free_cells = std::count(field.cells.begin(), field.cells.end(), MapCell::Free);
+    if (robots.count > free_cells) {
+      const SourceLocation at =
+          count ? r.ctx.where(*count) : r.ctx.where(*root["field"]["map"].node());
       throw InputError(at, "robots.count",
-                       "at most " + std::to_string(free) + " (free cells in field.map)",
+                       "at most " + std::to_string(free_cells) + " (free cells in field.map)",
                        std::to_string(robots.count));
     }
   }
@@ -834,8 +846,11 @@ Override parse_override(const std::string& text) {
   if (eq == std::string::npos) {
     throw InputError(here, "", "KEY=VALUE (e.g. learner.alpha=0.1)", quote(text));
   }
-  Override o{trim(std::string_view(text).substr(0, eq)), trim(std::string_view(text).substr(eq + 1))};
-  if (o.key.empty()) throw InputError(here, "", "a key before '=' (e.g. learner.alpha=0.1)", quote(text));
+  Override o{trim(std::string_view(text).substr(0, eq)),
+             trim(std::string_view(text).substr(eq + 1))};
+  if (o.key.empty()) {
+    throw InputError(here, "", "a key before '=' (e.g. learner.alpha=0.1)", quote(text));
+  }
   return o;
 }
 

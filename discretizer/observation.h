@@ -43,8 +43,19 @@ template <int W>
 struct ObsKey {
   std::array<std::uint64_t, W> w{};
 
-  bool operator==(const ObsKey&) const = default;
-  auto operator<=>(const ObsKey&) const = default;
+  // Word-wise comparisons: the defaulted std::array ones call memcmp, which dominated profiles.
+  friend bool operator==(const ObsKey& a, const ObsKey& b) {
+    for (int j = 0; j < W; ++j) {
+      if (a.w[j] != b.w[j]) return false;
+    }
+    return true;
+  }
+  friend bool operator<(const ObsKey& a, const ObsKey& b) {
+    for (int j = 0; j < W; ++j) {
+      if (a.w[j] != b.w[j]) return a.w[j] < b.w[j];
+    }
+    return false;
+  }
 
   template <typename H>
   friend H AbslHashValue(H h, const ObsKey& k) {

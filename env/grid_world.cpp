@@ -1,5 +1,6 @@
 #include "env/grid_world.h"
 
+#include <algorithm>
 #include <string>
 
 namespace fieldcov::env {
@@ -35,6 +36,14 @@ GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
     for (int dc = -m_delta; dc <= m_delta; ++dc) {
       if (dr != 0 || dc != 0) m_window.push_back(dr * m_stride + dc);
     }
+  }
+  // Word j holds cells [24 j, 24 j + 24), the first most significant (as discretizer::pack).
+  const int n = static_cast<int>(m_window.size());
+  m_weight.resize(m_window.size());
+  for (int first = 0; first < n; first += discretizer::kCellsPerWord) {
+    const int last = std::min(n, first + discretizer::kCellsPerWord);
+    std::uint64_t w = 1;
+    for (int i = last - 1; i >= first; --i, w *= discretizer::kCellTypes) m_weight[i] = w;
   }
   for (int a = 0; a < kMaxActions; ++a) m_move[a] = kActionDRow[a] * m_stride + kActionDCol[a];
 

@@ -75,12 +75,14 @@ class GridWorld {
     discretizer::ObsKey<W> key;
     const discretizer::CellType* centre = state.codes.data() + state.pos[robot];
     const int n = static_cast<int>(m_window.size());
+    const std::int32_t* offsets = m_window.data();
+    const std::uint64_t* weight = m_weight.data();
+    // A sum of independent products (cell type x its power of 6) instead of a Horner chain:
+    // the chain's dependent multiplies were the latency bottleneck of a whole training step.
     for (int word = 0, i = 0; i < n; ++word) {
       std::uint64_t v = 0;
       const int end = std::min(n, i + discretizer::kCellsPerWord);
-      for (; i < end; ++i) {
-        v = v * discretizer::kCellTypes + static_cast<std::uint64_t>(centre[m_window[i]]);
-      }
+      for (; i < end; ++i) v += static_cast<std::uint64_t>(centre[offsets[i]]) * weight[i];
       key.w[word] = v;
     }
     return key;
@@ -112,6 +114,7 @@ class GridWorld {
   double m_new_cell = 10.0;
   double m_revisit = 1.0;
   std::vector<std::int32_t> m_window;  ///< padded offsets of the key cells, centre skipped
+  std::vector<std::uint64_t> m_weight;  ///< power of 6 of each key cell within its word
   std::array<std::int32_t, kMaxActions> m_move{};  ///< padded offset of each action
   GridState m_initial;                              ///< the state reset() copies
 };

@@ -60,6 +60,7 @@ EpisodeStats run_episode(const World& world, QTable<W>& table, typename World::S
   std::vector<std::uint32_t> cur(n), next(n);
   std::vector<env::Action> act(n);
   std::vector<double> reward(n);
+  std::vector<typename QTable<W>::Key> keys(n);
   auto lookup = [&](int i) {
     const auto key = world.template observe<W>(state, i);
     return p.learn ? table.find_or_insert(key) : table.find(key);
@@ -78,7 +79,15 @@ EpisodeStats run_episode(const World& world, QTable<W>& table, typename World::S
       for (int i = 0; i < n; ++i) act[i] = static_cast<env::Action>(greedy_action(values.row(cur[i]), actions));
     }
     done = world.step(state, act, reward);
-    for (int i = 0; i < n; ++i) next[i] = lookup(i);
+    // All robots' keys first, then their lookups: the table misses of the robots overlap.
+    for (int i = 0; i < n; ++i) {
+      keys[i] = world.template observe<W>(state, i);
+      table.prefetch(keys[i]);
+    }
+    for (int i = 0; i < n; ++i) {
+      next[i] = p.learn ? table.find_or_insert(keys[i]) : values.find(keys[i]);
+      values.prefetch_row(next[i]);
+    }
     for (int i = 0; i < n; ++i) {
       stats.reward += reward[i];
       if (p.learn) {

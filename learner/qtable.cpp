@@ -71,7 +71,7 @@ AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInf
       key.w[j] = get<std::uint64_t>(bytes, at);
       const int in_word = std::max(0, std::min(discretizer::kCellsPerWord,
                                                cells - j * discretizer::kCellsPerWord));
-      if (in_word < discretizer::kCellsPerWord && key.w[j] >= word_limit(in_word)) {
+      if (key.w[j] >= word_limit(in_word)) {
         throw corrupt(name, "entry[" + std::to_string(e) + "].key",
                       "a packed window of " + std::to_string(cells) + " cells",
                       "an out-of-range key word");

@@ -1,9 +1,10 @@
 #pragma once
 // One Q-table shared by all robots, keyed by the packed observation. Keys map to a dense row
-// index in an Abseil flat hash map; the rows live in one contiguous array, so row indices stay
-// valid while the table grows.
+// index in an Abseil flat hash map; the rows live in fixed-size blocks that never move, so row
+// indices and pointers stay valid while the table grows and growth copies no values.
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -31,6 +32,15 @@ class QTable {
     FIELDCOV_ASSERT(discretizer::key_words(delta) == W);
     m_zero.assign(static_cast<std::size_t>(actions), 0.0);
   }
+  QTable(const QTable& o)
+      : m_delta(o.m_delta), m_actions(o.m_actions), m_index(o.m_index), m_zero(o.m_zero) {
+    for (const auto& b : o.m_blocks) {
+      m_blocks.push_back(std::make_unique<double[]>(kBlockRows * static_cast<std::size_t>(m_actions)));
+      std::copy(b.get(), b.get() + kBlockRows * static_cast<std::size_t>(m_actions), m_blocks.back().get());
+    }
+  }
+  QTable(QTable&&) noexcept = default;
+  QTable& operator=(QTable&&) noexcept = default;
 
   int delta() const { return m_delta; }
   int actions() const { return m_actions; }
@@ -40,21 +50,31 @@ class QTable {
   /// Row of `key`, inserted with zeros when unseen (the paper's defaultdict).
   std::uint32_t find_or_insert(const Key& key) {
     const auto [it, inserted] = m_index.try_emplace(key, static_cast<std::uint32_t>(m_index.size()));
-    if (inserted) m_values.resize(m_values.size() + static_cast<std::size_t>(m_actions), 0.0);
+    if (inserted && (it->second & (kBlockRows - 1)) == 0) {
+      // make_unique<double[]> value-initialises: new rows read as zero.
+      m_blocks.push_back(std::make_unique<double[]>(kBlockRows * static_cast<std::size_t>(m_actions)));
+    }
     return it->second;
   }
+  /// Starts loading the memory a lookup of `key` will touch (overlaps the misses of the robots).
+  void prefetch(const Key& key) const { m_index.prefetch(key); }
+  /// Starts loading a row's values.
+  void prefetch_row(std::uint32_t r) const {
+    if (r != kNone) __builtin_prefetch(at(r));
+  }
+  /// Makes room for `states` keys without rehashing.
+  void reserve(std::size_t states) { m_index.reserve(states); }
+
   /// Row of `key`, or kNone.
   std::uint32_t find(const Key& key) const {
     const auto it = m_index.find(key);
     return it == m_index.end() ? kNone : it->second;
   }
   /// The action values of a row (kNone gives zeros).
-  const double* row(std::uint32_t r) const {
-    return r == kNone ? m_zero.data() : m_values.data() + static_cast<std::size_t>(r) * m_actions;
-  }
+  const double* row(std::uint32_t r) const { return r == kNone ? m_zero.data() : at(r); }
   double* row(std::uint32_t r) {
     FIELDCOV_ASSERT(r != kNone);
-    return m_values.data() + static_cast<std::size_t>(r) * m_actions;
+    return at(r);
   }
 
   /// All keys, sorted (for saving and for anything whose result must not depend on hash order).
@@ -70,15 +90,20 @@ class QTable {
   double bytes_per_state() const {
     if (m_index.empty()) return 0.0;
     const double slot = sizeof(Key) + sizeof(std::uint32_t) + 1.0;
-    return slot * static_cast<double>(m_index.capacity()) / static_cast<double>(m_index.size()) +
-           sizeof(double) * m_actions;
+    const double rows = static_cast<double>(m_blocks.size() * kBlockRows);
+    return (slot * static_cast<double>(m_index.capacity()) + rows * sizeof(double) * m_actions) /
+           static_cast<double>(m_index.size());
   }
 
  private:
+  static constexpr std::size_t kBlockRows = 4096;  ///< rows per block (a power of two)
+  double* at(std::uint32_t r) const {
+    return m_blocks[r / kBlockRows].get() + (r & (kBlockRows - 1)) * static_cast<std::size_t>(m_actions);
+  }
   int m_delta;
   int m_actions;
   absl::flat_hash_map<Key, std::uint32_t> m_index;
-  std::vector<double> m_values;
+  std::vector<std::unique_ptr<double[]>> m_blocks;
   std::vector<double> m_zero;
 };
 

@@ -9,6 +9,7 @@ function(fieldcov_test module)
   endif()
   add_executable(test_${module} ${sources})
   target_link_libraries(test_${module} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${module} PRIVATE
     FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FIELDCOV_BINARY="$<TARGET_FILE:fieldcov>")

@@ -1,0 +1,172 @@
+#include "learner/qtable.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <zlib.h>
+
+#include "core/io.h"
+
+namespace fieldcov::learner {
+namespace {
+
+QTable<1> small_table() {
+  QTable<1> t(2, 4);
+  for (std::uint64_t k : {42ull, 7ull, 1000ull}) {
+    double* row = t.row(t.find_or_insert({{k}}));
+    for (int a = 0; a < 4; ++a) row[a] = static_cast<double>(k) * 0.5 - a;
+  }
+  return t;
+}
+
+// Rewrites the CRC trailer so a deliberately edited header reaches its own check.
+void fix_crc(std::string& bytes) {
+  const uLong c = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()),
+                        static_cast<uInt>(bytes.size() - 4));
+  const std::uint32_t v = static_cast<std::uint32_t>(c);
+  std::memcpy(bytes.data() + bytes.size() - 4, &v, 4);
+}
+
+void set_u32(std::string& bytes, std::size_t at, std::uint32_t v) {
+  std::memcpy(bytes.data() + at, &v, 4);
+}
+
+std::string load_error(const std::string& bytes) {
+  try {
+    load_qtable_bytes(bytes, "policy.bin");
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(QTable, UnseenStatesAreZeroRows) {
+  QTable<1> t(2, 4);
+  const auto r = t.find_or_insert({{5}});
+  for (int a = 0; a < 4; ++a) EXPECT_EQ(t.row(r)[a], 0.0);
+  EXPECT_EQ(t.find_or_insert({{5}}), r);
+  EXPECT_EQ(t.states(), 1u);
+  EXPECT_EQ(t.find({{6}}), QTable<1>::kNone);
+  const QTable<1>& c = t;
+  EXPECT_EQ(c.row(QTable<1>::kNone)[3], 0.0);
+}
+
+TEST(QTable, RowsStayValidAcrossBlocks) {
+  QTable<1> t(2, 4);
+  for (std::uint64_t k = 0; k < 10000; ++k) t.row(t.find_or_insert({{k}}))[k % 4] = static_cast<double>(k);
+  for (std::uint64_t k = 0; k < 10000; k += 997) EXPECT_EQ(t.row(t.find({{k}}))[k % 4], static_cast<double>(k));
+  QTable<1> copy = t;
+  EXPECT_EQ(copy.row(copy.find({{9999}}))[3], 9999.0);
+}
+
+TEST(QTableFile, RoundTripDelta2) {
+  const AnyQTable t = small_table();
+  const std::string bytes = serialize_qtable(t);
+  QTableInfo info;
+  const AnyQTable back = load_qtable_bytes(bytes, "mem", &info);
+  EXPECT_EQ(info.delta, 2);
+  EXPECT_EQ(info.window_side, 5);
+  EXPECT_EQ(info.cell_types, 6);
+  EXPECT_EQ(info.actions, 4);
+  EXPECT_EQ(info.key_words, 1);
+  EXPECT_EQ(info.entries, 3u);
+  const auto& q = std::get<QTable<1>>(back);
+  EXPECT_EQ(q.row(q.find({{1000}}))[2], 498.0);
+  EXPECT_EQ(serialize_qtable(back), bytes);  // sorted keys: a canonical file
+}
+
+TEST(QTableFile, RoundTripDelta3EightActionsThroughAFile) {
+  QTable<2> t(3, 8);
+  t.row(t.find_or_insert({{3, 9}}))[7] = -1.25;
+  t.row(t.find_or_insert({{1, 2}}))[0] = 0.5;
+  const std::string path = ::testing::TempDir() + "/fieldcov_qtable_rt.bin";
+  save_qtable(AnyQTable(std::move(t)), path);
+  const AnyQTable back = load_qtable(path);
+  const auto& q = std::get<QTable<2>>(back);
+  EXPECT_EQ(q.actions(), 8);
+  EXPECT_EQ(q.row(q.find({{3, 9}}))[7], -1.25);
+  EXPECT_EQ(q.row(q.find({{1, 2}}))[0], 0.5);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
+TEST(QTableFile, MissingFile) {
+  try {
+    load_qtable("/nonexistent/qtable.bin");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/qtable.bin"), std::string::npos);
+  }
+}
+
+TEST(QTableFile, TruncatedFile) {
+  const std::string bytes = serialize_qtable(small_table());
+  EXPECT_NE(load_error(bytes.substr(0, 20)).find("truncated"), std::string::npos);
+  EXPECT_NE(load_error(bytes.substr(0, bytes.size() - 9)).find("qtable.header.entries"), std::string::npos);
+}
+
+TEST(QTableFile, FlippedByteFailsTheChecksum) {
+  std::string bytes = serialize_qtable(small_table());
+  bytes[60] ^= 0x10;
+  const std::string err = load_error(bytes);
+  EXPECT_NE(err.find("policy.bin"), std::string::npos);
+  EXPECT_NE(err.find("qtable.checksum"), std::string::npos);
+}
+
+TEST(QTableFile, NotAQTable) {
+  std::string bytes(100, 'x');
+  EXPECT_NE(load_error(bytes).find("qtable.header.magic"), std::string::npos);
+}
+
+TEST(QTableFile, UnsupportedVersion) {
+  std::string bytes = serialize_qtable(small_table());
+  set_u32(bytes, 8, 99);
+  fix_crc(bytes);
+  EXPECT_NE(load_error(bytes).find("qtable.header.version"), std::string::npos);
+}
+
+TEST(QTableFile, MismatchedHeaderFields) {
+  const std::string good = serialize_qtable(small_table());
+  struct Case {
+    std::size_t offset;
+    std::uint32_t value;
+    const char* key;
+  } cases[] = {{12, 9, "qtable.header.delta"},     {16, 7, "qtable.header.window_side"},
+               {20, 5, "qtable.header.cell_types"}, {24, 5, "qtable.header.actions"},
+               {28, 2, "qtable.header.key_words"},  {32, 3, "qtable.header.state"}};
+  for (const Case& c : cases) {
+    std::string bytes = good;
+    set_u32(bytes, c.offset, c.value);
+    fix_crc(bytes);
+    EXPECT_NE(load_error(bytes).find(c.key), std::string::npos) << c.key;
+  }
+}
+
+TEST(QTableFile, UnsortedOrDuplicateKeys) {
+  std::string bytes = serialize_qtable(small_table());
+  // Entries start after the 44-byte header, 40 bytes each; swap the first two keys.
+  std::string k0 = bytes.substr(44, 8), k1 = bytes.substr(84, 8);
+  bytes.replace(44, 8, k1);
+  bytes.replace(84, 8, k0);
+  fix_crc(bytes);
+  EXPECT_NE(load_error(bytes).find("increasing order"), std::string::npos);
+}
+
+TEST(QTableFile, OutOfRangeKeyAndNonFiniteValue) {
+  std::string bytes = serialize_qtable(small_table());
+  std::string big = bytes;
+  const std::uint64_t huge = ~0ull;  // above 6^24: not a packed delta-2 window
+  std::memcpy(big.data() + 44 + 80, &huge, 8);
+  fix_crc(big);
+  EXPECT_NE(load_error(big).find("out-of-range"), std::string::npos);
+  std::string nan = bytes;
+  const double v = std::nan("");
+  std::memcpy(nan.data() + 44 + 8, &v, 8);
+  fix_crc(nan);
+  EXPECT_NE(load_error(nan).find("NaN"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fieldcov::learner
