@@ -80,17 +80,16 @@ void write_json(const std::string& path, const ordered_json& j) {
 
 core::Scenario load_with_flags(const RunOptions& o) {
   std::vector<core::Override> overrides;
-  if (o.robots) overrides.push_back({"robots.count", std::to_string(*o.robots)});
-  if (o.delta) overrides.push_back({"sensing.radius", std::to_string(*o.delta)});
+  if (o.robots) overrides.push_back({"robots.count", std::to_string(*o.robots), "--robots " + std::to_string(*o.robots)});
+  if (o.delta) overrides.push_back({"sensing.radius", std::to_string(*o.delta), "--delta " + std::to_string(*o.delta)});
+  if (o.episodes) overrides.push_back({"learner.episodes", std::to_string(*o.episodes), "--episodes " + std::to_string(*o.episodes)});
   for (const std::string& s : o.sets) overrides.push_back(core::parse_override(s));
   return core::load_scenario(o.scenario, overrides);
 }
 
 int cmd_train(const RunOptions& o) {
   require_grid_world(o);
-  RunOptions with_episodes = o;
-  if (o.episodes) with_episodes.sets.insert(with_episodes.sets.begin(), "learner.episodes=" + std::to_string(*o.episodes));
-  const core::Scenario scenario = load_with_flags(with_episodes);
+  const core::Scenario scenario = load_with_flags(o);
   const env::GridWorld world(scenario);
   const std::string dir = o.out.empty() ? default_run_dir(o, world) : o.out;
 
@@ -172,6 +171,7 @@ int cmd_train(const RunOptions& o) {
 int cmd_eval(const RunOptions& o, const EvalOptions& e) {
   require_grid_world(o);
   RunOptions flags = o;
+  flags.episodes.reset();  // eval's --episodes counts evaluation episodes, not learner.episodes
   std::optional<learner::AnyQTable> table;
   const bool builtin = e.policy == "random" || e.policy == "frontier" || e.policy == "planner";
   if (e.policy == "frontier" || e.policy == "planner") {

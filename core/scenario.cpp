@@ -472,7 +472,7 @@ std::string toml_quote(std::string_view s) {
 }
 
 void apply_override(Context& ctx, toml::table& root, const Override& o) {
-  const std::string name = "--set " + o.key + "=" + o.value;
+  const std::string name = o.origin.empty() ? "--set " + o.key + "=" + o.value : o.origin;
   ctx.override_names.insert(name);
   const SourceLocation here{name, 0, 0};
 

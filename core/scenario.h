@@ -107,6 +107,7 @@ struct Scenario {
 struct Override {
   std::string key;    ///< dotted path, e.g. "learner.alpha"
   std::string value;  ///< TOML value text ("0.1", "true", "[1,2]"); bare words are taken as strings
+  std::string origin;  ///< how the user wrote it, for messages ("--robots 9"); "" = "--set KEY=VALUE"
 };
 
 /// Parses "KEY=VALUE" as given on the command line; throws InputError when there is no '='.
