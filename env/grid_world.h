@@ -69,20 +69,24 @@ class GridWorld {
   /// Target cells covered so far.
   int covered(const GridState& state) const { return m_target_cells - state.uncovered; }
 
-  /// The packed observation of robot `robot` in `state`.
-  template <int W>
+  /// The packed observation of robot `robot` in `state`. `Cells` > 0 fixes the number of key
+  /// cells at compile time (it must equal discretizer::key_cells(delta())), so the loop unrolls.
+  template <int W, int Cells = 0>
   discretizer::ObsKey<W> observe(const GridState& state, int robot) const {
     discretizer::ObsKey<W> key;
     const discretizer::CellType* centre = state.codes.data() + state.pos[robot];
-    const int n = static_cast<int>(m_window.size());
+    const int n = Cells > 0 ? Cells : static_cast<int>(m_window.size());
     const std::int32_t* offsets = m_window.data();
     const std::uint64_t* weight = m_weight.data();
     // A sum of independent products (cell type x its power of 6) instead of a Horner chain:
     // the chain's dependent multiplies were the latency bottleneck of a whole training step.
-    for (int word = 0, i = 0; i < n; ++word) {
+    for (int word = 0; word < W; ++word) {
       std::uint64_t v = 0;
-      const int end = std::min(n, i + discretizer::kCellsPerWord);
-      for (; i < end; ++i) v += static_cast<std::uint64_t>(centre[offsets[i]]) * weight[i];
+      const int first = word * discretizer::kCellsPerWord;
+      const int end = std::min(n, first + discretizer::kCellsPerWord);
+      for (int i = first; i < end; ++i) {
+        v += static_cast<std::uint64_t>(centre[offsets[i]]) * weight[i];
+      }
       key.w[word] = v;
     }
     return key;

@@ -10,6 +10,7 @@
 #include <utility>
 #include <cstdint>
 #include <functional>
+#include <type_traits>
 #include <vector>
 
 #include "core/rng.h"
@@ -50,7 +51,8 @@ inline int greedy_action(const double* q, int actions) {
 }
 
 /// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`.
-template <int W, class World>
+/// `Cells` > 0 fixes the observation size at compile time (see GridWorld::observe).
+template <int W, int Cells, class World>
 EpisodeStats run_episode(const World& world, QTable<W>& table, typename World::State& state,
                          core::Rng& rng, const EpisodeParams& p) {
   const int n = world.robots();
@@ -62,7 +64,7 @@ EpisodeStats run_episode(const World& world, QTable<W>& table, typename World::S
   std::vector<double> reward(n);
   std::vector<typename QTable<W>::Key> keys(n);
   auto lookup = [&](int i) {
-    const auto key = world.template observe<W>(state, i);
+    const auto key = world.template observe<W, Cells>(state, i);
     return p.learn ? table.find_or_insert(key) : table.find(key);
   };
   for (int i = 0; i < n; ++i) cur[i] = lookup(i);
@@ -81,7 +83,7 @@ EpisodeStats run_episode(const World& world, QTable<W>& table, typename World::S
     done = world.step(state, act, reward);
     // All robots' keys first, then their lookups: the table misses of the robots overlap.
     for (int i = 0; i < n; ++i) {
-      keys[i] = world.template observe<W>(state, i);
+      keys[i] = world.template observe<W, Cells>(state, i);
       table.prefetch(keys[i]);
     }
     for (int i = 0; i < n; ++i) {
@@ -122,11 +124,25 @@ struct TrainResult {
   EpisodeStats greedy;           ///< one greedy (epsilon = 0, no updates) episode after training
 };
 
+/// Calls f(std::integral_constant<int, Delta>) for a runtime radius 1..kMaxDelta, so loops can
+/// be compiled for each observation size.
+template <typename F>
+decltype(auto) with_delta(int delta, F&& f) {
+  switch (delta) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    default: FIELDCOV_ASSERT(delta == 6); return f(std::integral_constant<int, 6>{});
+  }
+}
+
 /// Called after each training episode (progress bars, streaming output).
 using EpisodeCallback = std::function<void(const EpisodeStats&)>;
 
 /// Trains `table` on `world` for options.learner.episodes episodes.
-template <int W, class World>
+template <int W, int Cells, class World>
 TrainResult train(const World& world, QTable<W>& table, const TrainOptions& options,
                   const EpisodeCallback& on_episode = {}) {
   TrainResult result;
@@ -143,7 +159,7 @@ TrainResult train(const World& world, QTable<W>& table, const TrainOptions& opti
   for (int e = 1; e <= options.learner.episodes; ++e) {
     epsilon *= options.learner.decay;  // decayed before the episode: episode 1 uses 0.792
     p.epsilon = epsilon;
-    EpisodeStats s = run_episode<W>(world, table, state, rng, p);
+    EpisodeStats s = run_episode<W, Cells>(world, table, state, rng, p);
     s.episode = e;
     result.moves += s.steps * world.robots();
     result.episodes.push_back(s);
@@ -154,7 +170,7 @@ TrainResult train(const World& world, QTable<W>& table, const TrainOptions& opti
   EpisodeParams greedy = p;
   greedy.epsilon = 0.0;
   greedy.learn = false;
-  result.greedy = run_episode<W>(world, table, state, rng, greedy);
+  result.greedy = run_episode<W, Cells>(world, table, state, rng, greedy);
   result.greedy.episode = options.learner.episodes + 1;
   return result;
 }

@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "discretizer/observation.h"
+#include "learner/huge_pages.h"
 
 namespace fieldcov::learner {
 
@@ -34,9 +35,9 @@ class QTable {
   }
   QTable(const QTable& o)
       : m_delta(o.m_delta), m_actions(o.m_actions), m_index(o.m_index), m_zero(o.m_zero) {
-    for (const auto& b : o.m_blocks) {
-      m_blocks.push_back(std::make_unique<double[]>(kBlockRows * static_cast<std::size_t>(m_actions)));
-      std::copy(b.get(), b.get() + kBlockRows * static_cast<std::size_t>(m_actions), m_blocks.back().get());
+    for (const Block& b : o.m_blocks) {
+      add_block();
+      std::copy(b.get(), b.get() + block_values(), m_blocks.back().get());
     }
   }
   QTable(QTable&&) noexcept = default;
@@ -50,10 +51,7 @@ class QTable {
   /// Row of `key`, inserted with zeros when unseen (the paper's defaultdict).
   std::uint32_t find_or_insert(const Key& key) {
     const auto [it, inserted] = m_index.try_emplace(key, static_cast<std::uint32_t>(m_index.size()));
-    if (inserted && (it->second & (kBlockRows - 1)) == 0) {
-      // make_unique<double[]> value-initialises: new rows read as zero.
-      m_blocks.push_back(std::make_unique<double[]>(kBlockRows * static_cast<std::size_t>(m_actions)));
-    }
+    if (inserted && (it->second & (kBlockRows - 1)) == 0) add_block();
     return it->second;
   }
   /// Starts loading the memory a lookup of `key` will touch (overlaps the misses of the robots).
@@ -96,14 +94,28 @@ class QTable {
   }
 
  private:
-  static constexpr std::size_t kBlockRows = 4096;  ///< rows per block (a power of two)
+  static constexpr std::size_t kBlockRows = 32768;  ///< rows per block (a power of two)
+  struct BlockFree {
+    std::size_t bytes;
+    void operator()(double* p) const { huge_free(p, bytes); }
+  };
+  using Block = std::unique_ptr<double[], BlockFree>;
+  std::size_t block_values() const { return kBlockRows * static_cast<std::size_t>(m_actions); }
+  void add_block() {
+    const std::size_t bytes = block_values() * sizeof(double);
+    auto* p = static_cast<double*>(huge_alloc(bytes));
+    std::fill(p, p + block_values(), 0.0);  // unseen states read as zero
+    m_blocks.emplace_back(p, BlockFree{bytes});
+  }
   double* at(std::uint32_t r) const {
     return m_blocks[r / kBlockRows].get() + (r & (kBlockRows - 1)) * static_cast<std::size_t>(m_actions);
   }
   int m_delta;
   int m_actions;
-  absl::flat_hash_map<Key, std::uint32_t> m_index;
-  std::vector<std::unique_ptr<double[]>> m_blocks;
+  absl::flat_hash_map<Key, std::uint32_t, absl::Hash<Key>, std::equal_to<Key>,
+                      HugePageAllocator<std::pair<const Key, std::uint32_t>>>
+      m_index;
+  std::vector<Block> m_blocks;
   std::vector<double> m_zero;
 };
 

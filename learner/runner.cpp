@@ -2,50 +2,57 @@
 
 namespace fieldcov::learner {
 
+namespace {
+
+// Runs f(table of the right width, constant key cells) for the world's radius.
+template <typename F>
+decltype(auto) dispatch(const env::GridWorld& world, AnyQTable& table, F&& f) {
+  FIELDCOV_ASSERT(table_delta(table) == world.delta());
+  return with_delta(world.delta(), [&](auto delta) {
+    constexpr int kDelta = decltype(delta)::value;
+    constexpr int W = discretizer::key_words(kDelta);
+    return f(std::get<QTable<W>>(table), std::integral_constant<int, discretizer::key_cells(kDelta)>{});
+  });
+}
+
+}  // namespace
+
 TrainResult train_grid(const env::GridWorld& world, const TrainOptions& options, AnyQTable& table,
                        const EpisodeCallback& on_episode) {
-  FIELDCOV_ASSERT(table_delta(table) == world.delta());
   FIELDCOV_ASSERT(table_actions(table) == world.actions());
-  return std::visit(
-      [&](auto& q) {
-        constexpr int W = std::decay_t<decltype(q)>::kWords;
-        return train<W>(world, q, options, on_episode);
-      },
-      table);
+  return dispatch(world, table, [&](auto& q, auto cells) {
+    constexpr int W = std::decay_t<decltype(q)>::kWords;
+    return train<W, decltype(cells)::value>(world, q, options, on_episode);
+  });
 }
 
 EpisodeStats greedy_episode_grid(const env::GridWorld& world, AnyQTable& table,
                                  std::int64_t max_steps) {
-  FIELDCOV_ASSERT(table_delta(table) == world.delta());
-  return std::visit(
-      [&](auto& q) {
-        constexpr int W = std::decay_t<decltype(q)>::kWords;
-        core::Rng unused(0, "greedy");
-        env::GridState state;
-        EpisodeParams p;
-        p.epsilon = 0.0;
-        p.learn = false;
-        p.max_steps = max_steps;
-        return run_episode<W>(world, q, state, unused, p);
-      },
-      table);
+  return dispatch(world, table, [&](auto& q, auto cells) {
+    constexpr int W = std::decay_t<decltype(q)>::kWords;
+    core::Rng unused(0, "greedy");
+    env::GridState state;
+    EpisodeParams p;
+    p.epsilon = 0.0;
+    p.learn = false;
+    p.max_steps = max_steps;
+    return run_episode<W, decltype(cells)::value>(world, q, state, unused, p);
+  });
 }
 
 EpisodeStats random_episode_grid(const env::GridWorld& world, core::Rng& rng,
                                  std::int64_t max_steps) {
   // Epsilon 1 on an empty, never-updated table: every joint step is uniformly random.
-  AnyQTable dummy = make_qtable(world.delta(), world.actions());
-  return std::visit(
-      [&](auto& q) {
-        constexpr int W = std::decay_t<decltype(q)>::kWords;
-        env::GridState state;
-        EpisodeParams p;
-        p.epsilon = 1.0;
-        p.learn = false;
-        p.max_steps = max_steps;
-        return run_episode<W>(world, q, state, rng, p);
-      },
-      dummy);
+  AnyQTable empty = make_qtable(world.delta(), world.actions());
+  return dispatch(world, empty, [&](auto& q, auto cells) {
+    constexpr int W = std::decay_t<decltype(q)>::kWords;
+    env::GridState state;
+    EpisodeParams p;
+    p.epsilon = 1.0;
+    p.learn = false;
+    p.max_steps = max_steps;
+    return run_episode<W, decltype(cells)::value>(world, q, state, rng, p);
+  });
 }
 
 }  // namespace fieldcov::learner

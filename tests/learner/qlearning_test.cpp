@@ -54,7 +54,7 @@ TEST(QUpdate, ArithmeticOfTheFirstStepsByHand) {
   p.epsilon = 0.0;
   p.learn = true;
   p.max_steps = 4;
-  const EpisodeStats st = run_episode<1>(world, q, state, rng, p);
+  const EpisodeStats st = run_episode<1, 8>(world, q, state, rng, p);
   EXPECT_EQ(st.steps, 4);
   // Step 1: Left into the wall, r = -1 (start visit count 1), s' = s, max Q(s') = 0.
   // Step 2: argmax(-0.01, 0, 0, 0) = Up, wall, r = -2, max Q(s') = 0.
@@ -90,7 +90,7 @@ TEST(QUpdate, UsesGammaTimesTheBestNextValue) {
   EpisodeParams p;
   p.epsilon = 0.0;
   p.max_steps = 1;
-  run_episode<1>(world, q, state, rng, p);
+  run_episode<1, 8>(world, q, state, rng, p);
   EXPECT_DOUBLE_EQ(q.row(q.find(key_of("####R.###")))[2], 0.99 * 5.0 + 0.01 * (10.0 + 0.6 * 2.0));
 }
 
