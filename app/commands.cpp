@@ -149,11 +149,12 @@ int cmd_train(const RunOptions& o) {
   j["version"] = kVersion;
   write_json(dir + "/summary.json", j);
 
-  std::printf("%s  N=%d delta=%d seed=%llu  episodes %d: max %lld  min %lld  avg after ep. 500 %.1f"
+  std::printf("%s  N=%d delta=%d seed=%llu  episodes %d: max %lld  min %lld  %s %.1f"
               "  greedy %s  (bounds %lld counting, %lld parity)\n",
               scenario.name.c_str(), world.robots(), world.delta(),
               static_cast<unsigned long long>(o.seed), scenario.learner.episodes,
-              static_cast<long long>(smax), static_cast<long long>(smin), avg_after,
+              static_cast<long long>(smax), static_cast<long long>(smin),
+              long_run ? "avg after ep. 500" : "avg", avg_after,
               r.greedy.completed ? std::to_string(r.greedy.steps).c_str() : "did not finish",
               static_cast<long long>(world.bounds().counting),
               static_cast<long long>(world.bounds().parity));
@@ -245,8 +246,8 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
     for (double s : done_steps) var += (s - mean) * (s - mean);
     j["steps_mean"] = mean;
     j["steps_std"] = std::sqrt(var / done_steps.size());
-    j["steps_min"] = *std::min_element(done_steps.begin(), done_steps.end());
-    j["steps_max"] = *std::max_element(done_steps.begin(), done_steps.end());
+    j["steps_min"] = static_cast<std::int64_t>(*std::min_element(done_steps.begin(), done_steps.end()));
+    j["steps_max"] = static_cast<std::int64_t>(*std::max_element(done_steps.begin(), done_steps.end()));
     j["ratio_parity"] = parity > 0 ? mean / parity : 0.0;
   }
   j["completed_fraction"] = static_cast<double>(done_steps.size()) / episodes;
@@ -263,8 +264,8 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
               scenario.name.c_str(), world.robots(), world.delta(), done_steps.size(), episodes);
   if (!done_steps.empty()) {
     std::printf(", steps mean %.1f (min %.0f, max %.0f), %.2fx the parity bound %lld",
-                j["steps_mean"].get<double>(), j["steps_min"].get<double>(),
-                j["steps_max"].get<double>(), j["ratio_parity"].get<double>(),
+                j["steps_mean"].get<double>(), j["steps_min"].get<std::int64_t>() * 1.0,
+                j["steps_max"].get<std::int64_t>() * 1.0, j["ratio_parity"].get<double>(),
                 static_cast<long long>(world.bounds().parity));
   }
   std::printf(", mean coverage %.1f%%\n", 100.0 * coverage);
@@ -350,7 +351,7 @@ int cmd_bench(const std::string& scenario_path, bool quick) {
         seconds = r.train_seconds;
         moves = r.moves;
         states = learner::table_states(table);
-        bytes = std::visit([](const auto& q) { return q.bytes_per_state(); }, table);
+        bytes = learner::table_bytes_per_state(table);
       }
     }
     std::printf("| %d | %lld | %.3f | %.1f | %zu | %.0f |\n", delta, static_cast<long long>(moves),

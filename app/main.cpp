@@ -1,4 +1,6 @@
 // fieldcov: multi-robot field coverage studies from the command line.
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -13,6 +15,19 @@ namespace {
 
 using fieldcov::app::RunOptions;
 
+// CLI11 alone would wrap "-1" silently to 2^64 - 1 and saturate values that overflow.
+const CLI::Validator kSeedCheck(
+    [](std::string& text) {
+      std::uint64_t v = 0;
+      const char* end = text.data() + text.size();
+      const auto r = std::from_chars(text.data(), end, v);
+      if (text.empty() || r.ec != std::errc{} || r.ptr != end) {
+        return "expected an integer in [0, 2^64), got '" + text + "'";
+      }
+      return std::string();
+    },
+    "");
+
 void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_learning) {
   cmd->add_option("scenario", o.scenario, "scenario file (.toml)")->required();
   cmd->add_option("--world", o.world, "grid or physics")
@@ -22,7 +37,7 @@ void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_learning) {
   cmd->add_option("--set", o.sets, "override a scenario key: --set learner.alpha=0.1")
       ->type_name("KEY=VALUE");
   if (with_learning) {
-    cmd->add_option("--seed", o.seed, "exploration seed");
+    cmd->add_option("--seed", o.seed, "exploration seed")->check(kSeedCheck);
     cmd->add_flag("--quiet", o.quiet, "no progress bar");
   }
 }

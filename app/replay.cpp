@@ -45,6 +45,17 @@ long parse_positive(const Field& f, const std::string& name, int line, const cha
 
 ActionScript parse_action_csv(const std::string& text, const std::string& name, int robots,
                               int actions) {
+  // A valid file gives every step at least one row, so no step exceeds the row count: checking
+  // that first keeps a typo such as step 999999999 from allocating a script of that length.
+  long data_rows = -1;  // non-blank lines after the header
+  {
+    std::istringstream count(text);
+    std::string l;
+    while (std::getline(count, l)) {
+      if (!l.empty() && l.back() == '\r') l.pop_back();
+      if (l.find_first_not_of(" \t") != std::string::npos) ++data_rows;
+    }
+  }
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -80,7 +91,15 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
                              actions == 8 ? "one of left, up, right, down, up_left, up_right, "
                                             "down_left, down_right"
                                           : "one of left, up, right, down",
-                             "'" + f[2].text + "'");
+                             "'" + f[2].text + "'" +
+                                 (actions == 4 && env::parse_action(f[2].text, 8)
+                                      ? " (diagonals need robots.actions = 8)"
+                                      : ""));
+    }
+    if (step > data_rows) {
+      throw core::InputError({name, line_no, f[0].column}, "step",
+                             "at most " + std::to_string(data_rows) + " (the file's row count)",
+                             f[0].text);
     }
     if (step > static_cast<long>(script.size())) {
       script.resize(static_cast<std::size_t>(step),
@@ -97,11 +116,22 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
     seen = line_no;
     script[step - 1][robot - 1] = *action;
   }
-  if (!header) throw core::InputError({name, line_no, 0}, "header", "'step,robot,action'", "an empty file");
+  if (!header) throw core::InputError({name, 1, 1}, "header", "'step,robot,action'", "an empty file");
+  // The first line that gives step `s`, or (for a step with no rows at all) a later step.
+  const auto line_of_step = [&](std::size_t s) {
+    for (; s < line_of.size(); ++s) {
+      int first = 0;
+      for (int l : line_of[s]) {
+        if (l != 0 && (first == 0 || l < first)) first = l;
+      }
+      if (first != 0) return first;
+    }
+    return 0;
+  };
   for (std::size_t s = 0; s < line_of.size(); ++s) {
     for (int r = 0; r < robots; ++r) {
       if (line_of[s][r] == 0) {
-        throw core::InputError::message({name, 0, 0}, "step",
+        throw core::InputError::message({name, line_of_step(s), 1}, "step",
                                         "step " + std::to_string(s + 1) + " has no action for robot " +
                                             std::to_string(r + 1) + " (every robot needs one row per step)");
       }

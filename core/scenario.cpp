@@ -847,7 +847,7 @@ Override parse_override(const std::string& text) {
     throw InputError(here, "", "KEY=VALUE (e.g. learner.alpha=0.1)", quote(text));
   }
   Override o{trim(std::string_view(text).substr(0, eq)),
-             trim(std::string_view(text).substr(eq + 1))};
+             trim(std::string_view(text).substr(eq + 1)), ""};
   if (o.key.empty()) {
     throw InputError(here, "", "a key before '=' (e.g. learner.alpha=0.1)", quote(text));
   }

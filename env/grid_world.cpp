@@ -50,7 +50,8 @@ GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
   // The initial state, copied by every reset.
   GridState& s = m_initial;
   const std::size_t cells = static_cast<std::size_t>(m_stride) * padded_rows;
-  s.codes.assign(cells, CellType::OutOfBounds);
+  // 8 slack bytes: a row of the observation window is read as one 8-byte load.
+  s.codes.assign(cells + 8, CellType::OutOfBounds);
   s.visits.assign(cells, 0);
   s.first_robot.assign(cells, 0);
   for (int r = 0; r < m_map.rows; ++r) {

@@ -7,6 +7,7 @@
 // The cell arrays are padded by delta cells of OutOfBounds on every side, so an observation
 // window never needs a bounds check.
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -19,7 +20,7 @@ namespace fieldcov::env {
 
 /// Everything that changes during a grid-world episode. Copyable (snapshots, replays).
 struct GridState {
-  std::vector<discretizer::CellType> codes;  ///< per padded cell; a robot's cell reads Robot
+  std::vector<discretizer::CellType> codes;  ///< per padded cell (+8 slack bytes); a robot's cell reads Robot
   std::vector<std::int32_t> visits;          ///< per padded cell; covered <=> visits > 0
   std::vector<std::uint8_t> first_robot;     ///< per padded cell: 1 + robot that covered it, or 0
   std::vector<std::int32_t> pos;             ///< per robot: padded cell index
@@ -70,26 +71,50 @@ class GridWorld {
   int covered(const GridState& state) const { return m_target_cells - state.uncovered; }
 
   /// The packed observation of robot `robot` in `state`. `Cells` > 0 fixes the number of key
-  /// cells at compile time (it must equal discretizer::key_cells(delta())), so the loop unrolls.
+  /// cells at compile time (it must equal discretizer::key_cells(delta())): windows of up to
+  /// 5 x 5 are then packed a row at a time (see pack_row), larger ones cell by cell.
   template <int W, int Cells = 0>
   discretizer::ObsKey<W> observe(const GridState& state, int robot) const {
-    discretizer::ObsKey<W> key;
-    const discretizer::CellType* centre = state.codes.data() + state.pos[robot];
-    const int n = Cells > 0 ? Cells : static_cast<int>(m_window.size());
-    const std::int32_t* offsets = m_window.data();
-    const std::uint64_t* weight = m_weight.data();
-    // A sum of independent products (cell type x its power of 6) instead of a Horner chain:
-    // the chain's dependent multiplies were the latency bottleneck of a whole training step.
-    for (int word = 0; word < W; ++word) {
+    if constexpr (Cells == 8 || Cells == 24) {
+      constexpr int kDelta = Cells == 8 ? 1 : 2;
+      constexpr int kSide = 2 * kDelta + 1;
+      const discretizer::CellType* top_left =
+          state.codes.data() + state.pos[robot] - kDelta * m_stride - kDelta;
       std::uint64_t v = 0;
-      const int first = word * discretizer::kCellsPerWord;
-      const int end = std::min(n, first + discretizer::kCellsPerWord);
-      for (int i = first; i < end; ++i) {
-        v += static_cast<std::uint64_t>(centre[offsets[i]]) * weight[i];
+      for (int r = 0; r < kSide; ++r) {
+        std::uint64_t bytes;
+        std::memcpy(&bytes, top_left + r * m_stride, sizeof(bytes));
+        if (r == kDelta) {
+          // The centre row without its centre cell: join the bytes left and right of it.
+          constexpr std::uint64_t kHalf = (std::uint64_t{1} << (8 * kDelta)) - 1;
+          bytes = (bytes & kHalf) | (((bytes >> (8 * (kDelta + 1))) & kHalf) << (8 * kDelta));
+          v = v * kPow6[kSide - 1] + pack_row(bytes, kSide - 1);
+        } else {
+          v = v * kPow6[kSide] + pack_row(bytes, kSide);
+        }
       }
-      key.w[word] = v;
+      discretizer::ObsKey<W> key;
+      key.w[0] = v;
+      return key;
+    } else {
+      discretizer::ObsKey<W> key;
+      const discretizer::CellType* centre = state.codes.data() + state.pos[robot];
+      const int n = Cells > 0 ? Cells : static_cast<int>(m_window.size());
+      const std::int32_t* offsets = m_window.data();
+      const std::uint64_t* weight = m_weight.data();
+      // A sum of independent products (cell type x its power of 6), not a Horner chain whose
+      // dependent multiplies would serialise.
+      for (int word = 0; word < W; ++word) {
+        std::uint64_t v = 0;
+        const int first = word * discretizer::kCellsPerWord;
+        const int end = std::min(n, first + discretizer::kCellsPerWord);
+        for (int i = first; i < end; ++i) {
+          v += static_cast<std::uint64_t>(centre[offsets[i]]) * weight[i];
+        }
+        key.w[word] = v;
+      }
+      return key;
     }
-    return key;
   }
 
   /// The robot's cell in map coordinates.
@@ -106,6 +131,18 @@ class GridWorld {
   int stride() const { return m_stride; }
 
  private:
+  static constexpr std::uint64_t kPow6[9] = {1, 6, 36, 216, 1296, 7776, 46656, 279936, 1679616};
+
+  /// The first `n` (<= 8) bytes of `bytes` (cell types, lowest address first) as a base-6
+  /// number, first cell most significant: three multiply-shift-mask rounds combine digit pairs,
+  /// then pairs of pairs, then halves (SWAR), instead of n multiply-adds.
+  static std::uint64_t pack_row(std::uint64_t bytes, int n) {
+    std::uint64_t x = n == 8 ? bytes : bytes << (8 * (8 - n));  // n digits, zeros in front
+    x = ((x * (1 + (6ull << 8))) >> 8) & 0x00ff00ff00ff00ffull;
+    x = ((x * (1 + (36ull << 16))) >> 16) & 0x0000ffff0000ffffull;
+    return (x * (1 + (1296ull << 32))) >> 32;
+  }
+
   discretizer::GridMap m_map;
   std::vector<core::Cell> m_starts;
   std::vector<std::uint8_t> m_target;

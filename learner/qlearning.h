@@ -52,22 +52,29 @@ inline int greedy_action(const double* q, int actions) {
 
 /// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`.
 /// `Cells` > 0 fixes the observation size at compile time (see GridWorld::observe).
-template <int W, int Cells, class World>
-EpisodeStats run_episode(const World& world, QTable<W>& table, typename World::State& state,
+template <int Cells, int W, int A, class World>
+EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World::State& state,
                          core::Rng& rng, const EpisodeParams& p) {
+  using Table = QTable<W, A>;
+  using Row = typename Table::Row;
+  using Key = typename Table::Key;
   const int n = world.robots();
-  const int actions = world.actions();
-  const QTable<W>& values = table;  // reads; kNone rows read as zeros
+  FIELDCOV_ASSERT(world.actions() == A);
   world.reset(state);
-  std::vector<std::uint32_t> cur(n), next(n);
+  // Per robot: the key and row of its current and next state. Rows live in the table's slots;
+  // in evaluation (no learning) unseen states point at the table's shared zero row, never written.
+  std::vector<Key> cur_key(n), next_key(n);
+  std::vector<Row*> cur(n), next(n);
   std::vector<env::Action> act(n);
   std::vector<double> reward(n);
-  std::vector<typename QTable<W>::Key> keys(n);
-  auto lookup = [&](int i) {
-    const auto key = world.template observe<W, Cells>(state, i);
-    return p.learn ? table.find_or_insert(key) : table.find(key);
+  auto row_of = [&](const Key& k) -> Row* {
+    return p.learn ? table.find_or_insert(k) : const_cast<Row*>(std::as_const(table).find(k));
   };
-  for (int i = 0; i < n; ++i) cur[i] = lookup(i);
+  for (int i = 0; i < n; ++i) cur_key[i] = world.template observe<W, Cells>(state, i);
+  for (int i = 0; i < n; ++i) cur[i] = row_of(cur_key[i]);
+  if (p.learn) {  // inserting a later robot's row may have moved an earlier one
+    for (int i = 0; i < n; ++i) cur[i] = table.find_or_insert(cur_key[i]);
+  }
 
   EpisodeStats stats;
   stats.epsilon = p.epsilon;
@@ -76,31 +83,38 @@ EpisodeStats run_episode(const World& world, QTable<W>& table, typename World::S
   while (!done && state.steps < p.max_steps) {
     // One coin for the whole team.
     if (p.epsilon > 0.0 && rng.uniform() < p.epsilon) {
-      for (int i = 0; i < n; ++i) act[i] = static_cast<env::Action>(rng.below(actions));
+      for (int i = 0; i < n; ++i) act[i] = static_cast<env::Action>(rng.below(A));
     } else {
-      for (int i = 0; i < n; ++i) act[i] = static_cast<env::Action>(greedy_action(values.row(cur[i]), actions));
+      for (int i = 0; i < n; ++i) act[i] = static_cast<env::Action>(greedy_action(cur[i]->data(), A));
     }
     done = world.step(state, act, reward);
     // All robots' keys first, then their lookups: the table misses of the robots overlap.
     for (int i = 0; i < n; ++i) {
-      keys[i] = world.template observe<W, Cells>(state, i);
-      table.prefetch(keys[i]);
+      next_key[i] = world.template observe<W, Cells>(state, i);
+      table.prefetch(next_key[i]);
     }
-    for (int i = 0; i < n; ++i) {
-      next[i] = p.learn ? table.find_or_insert(keys[i]) : values.find(keys[i]);
-      values.prefetch_row(next[i]);
+    const std::size_t capacity = table.capacity();
+    for (int i = 0; i < n; ++i) next[i] = row_of(next_key[i]);
+    if (table.capacity() != capacity) {
+      // The table grew and moved its rows: find them again (rare: once per doubling).
+      for (int i = 0; i < n; ++i) {
+        cur[i] = table.find_or_insert(cur_key[i]);
+        next[i] = table.find_or_insert(next_key[i]);
+      }
     }
     for (int i = 0; i < n; ++i) {
       stats.reward += reward[i];
       if (p.learn) {
-        const double* nq = values.row(next[i]);
+        // Robots update in order; a row updated by an earlier robot is read as updated.
+        const Row& nq = *next[i];
         double next_max = nq[0];
-        for (int a = 1; a < actions; ++a) next_max = nq[a] > next_max ? nq[a] : next_max;
-        double& q = table.row(cur[i])[static_cast<int>(act[i])];
+        for (int a = 1; a < A; ++a) next_max = nq[a] > next_max ? nq[a] : next_max;
+        double& q = (*cur[i])[static_cast<int>(act[i])];
         q = keep * q + p.alpha * (reward[i] + p.gamma * next_max);
       }
     }
     cur.swap(next);
+    cur_key.swap(next_key);
   }
   stats.steps = state.steps;
   stats.covered = world.covered(state);
@@ -142,8 +156,8 @@ decltype(auto) with_delta(int delta, F&& f) {
 using EpisodeCallback = std::function<void(const EpisodeStats&)>;
 
 /// Trains `table` on `world` for options.learner.episodes episodes.
-template <int W, int Cells, class World>
-TrainResult train(const World& world, QTable<W>& table, const TrainOptions& options,
+template <int Cells, int W, int A, class World>
+TrainResult train(const World& world, QTable<W, A>& table, const TrainOptions& options,
                   const EpisodeCallback& on_episode = {}) {
   TrainResult result;
   core::Rng rng(options.seed, "exploration");
@@ -159,7 +173,7 @@ TrainResult train(const World& world, QTable<W>& table, const TrainOptions& opti
   for (int e = 1; e <= options.learner.episodes; ++e) {
     epsilon *= options.learner.decay;  // decayed before the episode: episode 1 uses 0.792
     p.epsilon = epsilon;
-    EpisodeStats s = run_episode<W, Cells>(world, table, state, rng, p);
+    EpisodeStats s = run_episode<Cells>(world, table, state, rng, p);
     s.episode = e;
     result.moves += s.steps * world.robots();
     result.episodes.push_back(s);
@@ -170,7 +184,7 @@ TrainResult train(const World& world, QTable<W>& table, const TrainOptions& opti
   EpisodeParams greedy = p;
   greedy.epsilon = 0.0;
   greedy.learn = false;
-  result.greedy = run_episode<W, Cells>(world, table, state, rng, greedy);
+  result.greedy = run_episode<Cells>(world, table, state, rng, greedy);
   result.greedy.episode = options.learner.episodes + 1;
   return result;
 }

@@ -59,14 +59,15 @@ std::uint64_t word_limit(int n) {
   return v;
 }
 
-template <int W>
+template <int W, int A>
 AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInfo& info,
                        const std::string& name) {
-  QTable<W> table(info.delta, info.actions);
+  QTable<W, A> table(info.delta);
+  table.reserve(static_cast<std::size_t>(info.entries));
   const int cells = discretizer::key_cells(info.delta);
-  typename QTable<W>::Key prev{};
+  typename QTable<W, A>::Key prev{};
   for (std::uint64_t e = 0; e < info.entries; ++e) {
-    typename QTable<W>::Key key;
+    typename QTable<W, A>::Key key;
     for (int j = 0; j < W; ++j) {
       key.w[j] = get<std::uint64_t>(bytes, at);
       const int in_word = std::max(0, std::min(discretizer::kCellsPerWord,
@@ -82,9 +83,8 @@ AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInf
                     "a duplicate or unsorted key");
     }
     prev = key;
-    const std::uint32_t r = table.find_or_insert(key);
-    double* row = table.row(r);
-    for (int a = 0; a < info.actions; ++a) {
+    auto& row = *table.find_or_insert(key);
+    for (int a = 0; a < A; ++a) {
       row[a] = get<double>(bytes, at);
       if (!std::isfinite(row[a])) {
         throw corrupt(name, "entry[" + std::to_string(e) + "].value", "a finite number", "NaN or infinity");
@@ -94,15 +94,32 @@ AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInf
   return table;
 }
 
+template <int A>
+AnyQTable read_entries_words(const std::string& bytes, std::size_t at, const QTableInfo& info,
+                             const std::string& name) {
+  switch (info.key_words) {
+    case 1: return read_entries<1, A>(bytes, at, info, name);
+    case 2: return read_entries<2, A>(bytes, at, info, name);
+    case 4: return read_entries<4, A>(bytes, at, info, name);
+    default: return read_entries<8, A>(bytes, at, info, name);
+  }
+}
+
+template <int A>
+AnyQTable make_for_words(int delta) {
+  switch (discretizer::key_words(delta)) {
+    case 1: return QTable<1, A>(delta);
+    case 2: return QTable<2, A>(delta);
+    case 4: return QTable<4, A>(delta);
+    default: return QTable<8, A>(delta);
+  }
+}
+
 }  // namespace
 
 AnyQTable make_qtable(int delta, int actions) {
-  switch (discretizer::key_words(delta)) {
-    case 1: return QTable<1>(delta, actions);
-    case 2: return QTable<2>(delta, actions);
-    case 4: return QTable<4>(delta, actions);
-    default: return QTable<8>(delta, actions);
-  }
+  FIELDCOV_ASSERT(actions == 4 || actions == 8);
+  return actions == 4 ? make_for_words<4>(delta) : make_for_words<8>(delta);
 }
 
 int table_delta(const AnyQTable& t) {
@@ -113,6 +130,9 @@ int table_actions(const AnyQTable& t) {
 }
 std::size_t table_states(const AnyQTable& t) {
   return std::visit([](const auto& q) { return q.states(); }, t);
+}
+double table_bytes_per_state(const AnyQTable& t) {
+  return std::visit([](const auto& q) { return q.bytes_per_state(); }, t);
 }
 
 std::string serialize_qtable(const AnyQTable& any) {
@@ -133,8 +153,7 @@ std::string serialize_qtable(const AnyQTable& any) {
         put<std::uint64_t>(out, keys.size());
         for (const auto& k : keys) {
           for (int j = 0; j < W; ++j) put<std::uint64_t>(out, k.w[j]);
-          const double* row = q.row(q.find(k));
-          for (int a = 0; a < q.actions(); ++a) put<double>(out, row[a]);
+          for (double v : *q.find(k)) put<double>(out, v);
         }
         put<std::uint32_t>(out, crc(out.data(), out.size()));
         return out;
@@ -204,12 +223,8 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name, Q
     throw corrupt(name, "checksum", "CRC-32 " + std::to_string(actual), std::to_string(stored) + " (corrupt file)");
   }
   if (out_info) *out_info = info;
-  switch (info.key_words) {
-    case 1: return read_entries<1>(bytes, at, info, name);
-    case 2: return read_entries<2>(bytes, at, info, name);
-    case 4: return read_entries<4>(bytes, at, info, name);
-    default: return read_entries<8>(bytes, at, info, name);
-  }
+  return info.actions == 4 ? read_entries_words<4>(bytes, at, info, name)
+                           : read_entries_words<8>(bytes, at, info, name);
 }
 
 AnyQTable load_qtable(const std::string& path, QTableInfo* info) {

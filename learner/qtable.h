@@ -1,11 +1,11 @@
 #pragma once
-// One Q-table shared by all robots, keyed by the packed observation. Keys map to a dense row
-// index in an Abseil flat hash map; the rows live in fixed-size blocks that never move, so row
-// indices and pointers stay valid while the table grows and growth copies no values.
+// One Q-table shared by all robots, keyed by the packed observation: an Abseil flat hash map
+// from key to the row of action values, stored inline in the slot, so a lookup touches one
+// slot instead of a slot and a separate row. Rows move only when the table grows (rehash);
+// the learning loop re-finds its rows then (see capacity()).
 #include <algorithm>
+#include <array>
 #include <cstdint>
-#include <memory>
-#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -18,64 +18,46 @@
 
 namespace fieldcov::learner {
 
-/// A Q-table for keys of W 64-bit words.
-template <int W>
+/// A Q-table for keys of W 64-bit words and A actions (4 or 8).
+template <int W, int A>
 class QTable {
  public:
   using Key = discretizer::ObsKey<W>;
+  /// The action values of one state, in action order.
+  using Row = std::array<double, A>;
   /// Key width in 64-bit words.
   static constexpr int kWords = W;
-  /// Row index meaning "state never seen": its values read as zero.
-  static constexpr std::uint32_t kNone = 0xffffffffu;
+  /// Number of actions.
+  static constexpr int kActions = A;
 
-  /// An empty table for observation radius `delta` (cells) and `actions` moves.
-  QTable(int delta, int actions) : m_delta(delta), m_actions(actions) {
+  /// An empty table for observation radius `delta` (cells).
+  explicit QTable(int delta) : m_delta(delta) {
     FIELDCOV_ASSERT(discretizer::key_words(delta) == W);
-    m_zero.assign(static_cast<std::size_t>(actions), 0.0);
   }
-  QTable(const QTable& o)
-      : m_delta(o.m_delta), m_actions(o.m_actions), m_index(o.m_index), m_zero(o.m_zero) {
-    for (const Block& b : o.m_blocks) {
-      add_block();
-      std::copy(b.get(), b.get() + block_values(), m_blocks.back().get());
-    }
-  }
-  QTable(QTable&&) noexcept = default;
-  QTable& operator=(QTable&&) noexcept = default;
 
   int delta() const { return m_delta; }
-  int actions() const { return m_actions; }
+  static constexpr int actions() { return A; }
   /// Number of states (rows).
   std::size_t states() const { return m_index.size(); }
+  /// Slots allocated; it changes exactly when a growth moved the rows.
+  std::size_t capacity() const { return m_index.capacity(); }
 
-  /// Row of `key`, inserted with zeros when unseen (the paper's defaultdict).
-  std::uint32_t find_or_insert(const Key& key) {
-    const auto [it, inserted] = m_index.try_emplace(key, static_cast<std::uint32_t>(m_index.size()));
-    if (inserted && (it->second & (kBlockRows - 1)) == 0) add_block();
-    return it->second;
+  /// Row of `key`, inserted with zeros when unseen (the paper's defaultdict). The pointer stays
+  /// valid until an insertion changes capacity().
+  Row* find_or_insert(const Key& key) { return &m_index.try_emplace(key).first->second; }
+  /// Row of `key`, or the shared all-zero row when unseen.
+  const Row* find(const Key& key) const {
+    const auto it = m_index.find(key);
+    return it == m_index.end() ? &kZero : &it->second;
   }
-  /// Starts loading the memory a lookup of `key` will touch (overlaps the misses of the robots).
+  /// True when `key` has a row.
+  bool contains(const Key& key) const { return m_index.contains(key); }
+  /// Starts loading the memory a lookup of `key` will touch (overlaps the robots' misses).
   void prefetch(const Key& key) const { m_index.prefetch(key); }
-  /// Starts loading a row's values.
-  void prefetch_row(std::uint32_t r) const {
-    if (r != kNone) __builtin_prefetch(at(r));
-  }
-  /// Makes room for `states` keys without rehashing.
+  /// Makes room for `states` keys without growing.
   void reserve(std::size_t states) { m_index.reserve(states); }
 
-  /// Row of `key`, or kNone.
-  std::uint32_t find(const Key& key) const {
-    const auto it = m_index.find(key);
-    return it == m_index.end() ? kNone : it->second;
-  }
-  /// The action values of a row (kNone gives zeros).
-  const double* row(std::uint32_t r) const { return r == kNone ? m_zero.data() : at(r); }
-  double* row(std::uint32_t r) {
-    FIELDCOV_ASSERT(r != kNone);
-    return at(r);
-  }
-
-  /// All keys, sorted (for saving and for anything whose result must not depend on hash order).
+  /// All keys, sorted (for saving and anything whose result must not depend on hash order).
   std::vector<Key> sorted_keys() const {
     std::vector<Key> keys;
     keys.reserve(m_index.size());
@@ -84,45 +66,26 @@ class QTable {
     return keys;
   }
 
-  /// Bytes held per state: hash slot (key, index, control byte) at the current load plus the row.
+  /// Bytes held per state: slots (key, row, control byte) at the current load factor.
   double bytes_per_state() const {
     if (m_index.empty()) return 0.0;
-    const double slot = sizeof(Key) + sizeof(std::uint32_t) + 1.0;
-    const double rows = static_cast<double>(m_blocks.size() * kBlockRows);
-    return (slot * static_cast<double>(m_index.capacity()) + rows * sizeof(double) * m_actions) /
-           static_cast<double>(m_index.size());
+    const double slot = sizeof(std::pair<const Key, Row>) + 1.0;
+    return slot * static_cast<double>(m_index.capacity()) / static_cast<double>(m_index.size());
   }
 
  private:
-  static constexpr std::size_t kBlockRows = 32768;  ///< rows per block (a power of two)
-  struct BlockFree {
-    std::size_t bytes;
-    void operator()(double* p) const { huge_free(p, bytes); }
-  };
-  using Block = std::unique_ptr<double[], BlockFree>;
-  std::size_t block_values() const { return kBlockRows * static_cast<std::size_t>(m_actions); }
-  void add_block() {
-    const std::size_t bytes = block_values() * sizeof(double);
-    auto* p = static_cast<double*>(huge_alloc(bytes));
-    std::fill(p, p + block_values(), 0.0);  // unseen states read as zero
-    m_blocks.emplace_back(p, BlockFree{bytes});
-  }
-  double* at(std::uint32_t r) const {
-    return m_blocks[r / kBlockRows].get() + (r & (kBlockRows - 1)) * static_cast<std::size_t>(m_actions);
-  }
+  static constexpr Row kZero{};
   int m_delta;
-  int m_actions;
-  absl::flat_hash_map<Key, std::uint32_t, absl::Hash<Key>, std::equal_to<Key>,
-                      HugePageAllocator<std::pair<const Key, std::uint32_t>>>
+  absl::flat_hash_map<Key, Row, absl::Hash<Key>, std::equal_to<Key>,
+                      HugePageAllocator<std::pair<const Key, Row>>>
       m_index;
-  std::vector<Block> m_blocks;
-  std::vector<double> m_zero;
 };
 
-/// A Q-table of whichever key width its radius needs.
-using AnyQTable = std::variant<QTable<1>, QTable<2>, QTable<4>, QTable<8>>;
+/// A Q-table of whichever key width its radius needs and either action count.
+using AnyQTable = std::variant<QTable<1, 4>, QTable<2, 4>, QTable<4, 4>, QTable<8, 4>,
+                               QTable<1, 8>, QTable<2, 8>, QTable<4, 8>, QTable<8, 8>>;
 
-/// An empty table of the right key width for `delta`.
+/// An empty table of the right key width for `delta` (cells) and `actions` (4 or 8).
 AnyQTable make_qtable(int delta, int actions);
 
 /// What a qtable.bin header says.
@@ -146,9 +109,11 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
 /// The bytes save_qtable writes.
 std::string serialize_qtable(const AnyQTable& table);
 
-/// Radius and action count of any table.
+/// Radius, action count and state count of any table.
 int table_delta(const AnyQTable& t);
 int table_actions(const AnyQTable& t);
 std::size_t table_states(const AnyQTable& t);
+/// Bytes per state of any table.
+double table_bytes_per_state(const AnyQTable& t);
 
 }  // namespace fieldcov::learner

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rng.h"
 #include "support/paper_field.h"
 
 namespace fieldcov::env {
@@ -199,6 +200,33 @@ TEST(GridWorld, ResetRestoresTheInitialState) {
 
 TEST(GridWorld, RejectsRadiusOutOfRange) {
   EXPECT_THROW(GridWorld(testing::paper_scenario(), {.robots = 0, .delta = 7}), core::InputError);
+}
+
+}  // namespace
+}  // namespace fieldcov::env
+
+namespace fieldcov::env {
+namespace {
+
+// The row-at-a-time packing (delta 1 and 2) must give exactly the cell-by-cell keys.
+template <int Cells>
+void compare_packings(int delta) {
+  Sim r(testing::paper_scenario(), {.robots = 5, .delta = delta});
+  core::Rng rng(3, "test");
+  std::vector<Action> acts(5);
+  for (int step = 0; step < 2000 && !r.state.done; ++step) {
+    for (int i = 0; i < 5; ++i) {
+      ASSERT_EQ((r.world.observe<1, Cells>(r.state, i)), (r.world.observe<1, 0>(r.state, i)))
+          << "step " << step << " robot " << i;
+    }
+    for (auto& a : acts) a = static_cast<Action>(rng.below(4));
+    r.step(acts);
+  }
+}
+
+TEST(Observation, RowPackingEqualsCellPacking) {
+  compare_packings<8>(1);
+  compare_packings<24>(2);
 }
 
 }  // namespace

@@ -15,8 +15,8 @@ using discretizer::CellType;
 using K1 = discretizer::ObsKey<1>;
 
 // Pinned by the reference run below.
-constexpr std::int64_t kGoldenFirstEpisodeSteps = 1566;
-constexpr std::uint64_t kGoldenHash = 330661987089632487ull;
+constexpr std::int64_t kGoldenFirstEpisodeSteps = 1327;
+constexpr std::uint64_t kGoldenHash = 12901890704257789474ull;
 
 // delta-1 key of a window given as 9 characters (row-major, centre included).
 K1 key_of(const std::string& w) {
@@ -47,14 +47,14 @@ TEST(QUpdate, ArithmeticOfTheFirstStepsByHand) {
   // everywhere is Left (ties), which hits the wall.
   const core::Scenario s = testing::map_scenario("#####\n#1..#\n#####\n", "[sensing]\nradius = 1\n");
   const env::GridWorld world(s);
-  QTable<1> q(1, 4);
+  QTable<1, 4> q(1);
   env::GridState state;
   core::Rng rng(1, "exploration");
   EpisodeParams p;
   p.epsilon = 0.0;
   p.learn = true;
   p.max_steps = 4;
-  const EpisodeStats st = run_episode<1, 8>(world, q, state, rng, p);
+  const EpisodeStats st = run_episode<8>(world, q, state, rng, p);
   EXPECT_EQ(st.steps, 4);
   // Step 1: Left into the wall, r = -1 (start visit count 1), s' = s, max Q(s') = 0.
   // Step 2: argmax(-0.01, 0, 0, 0) = Up, wall, r = -2, max Q(s') = 0.
@@ -63,15 +63,14 @@ TEST(QUpdate, ArithmeticOfTheFirstStepsByHand) {
   const K1 s0 = key_of("####R.###");
   const K1 s1 = key_of("###,R.###");
   const K1 s2 = key_of("####R,###");
-  ASSERT_NE(q.find(s0), QTable<1>::kNone);
-  const double* r0 = q.row(q.find(s0));
+  ASSERT_TRUE(q.contains(s0));
+  const auto& r0 = *q.find(s0);
   EXPECT_DOUBLE_EQ(r0[0], 0.01 * -1.0);
   EXPECT_DOUBLE_EQ(r0[1], 0.01 * -2.0);
   EXPECT_DOUBLE_EQ(r0[2], 0.01 * 10.0);
   EXPECT_EQ(r0[3], 0.0);
-  const double* r1 = q.row(q.find(s1));
-  EXPECT_DOUBLE_EQ(r1[0], 0.01 * -3.0);
-  ASSERT_NE(q.find(s2), QTable<1>::kNone);
+  EXPECT_DOUBLE_EQ((*q.find(s1))[0], 0.01 * -3.0);
+  ASSERT_TRUE(q.contains(s2));
   EXPECT_EQ(st.reward, -1 - 2 + 10 - 3);
   EXPECT_EQ(q.states(), 3u);
 }
@@ -79,10 +78,9 @@ TEST(QUpdate, ArithmeticOfTheFirstStepsByHand) {
 TEST(QUpdate, UsesGammaTimesTheBestNextValue) {
   const core::Scenario s = testing::map_scenario("#####\n#1..#\n#####\n", "[sensing]\nradius = 1\n");
   const env::GridWorld world(s);
-  QTable<1> q(1, 4);
-  double* a = q.row(q.find_or_insert(key_of("####R.###")));
-  a[2] = 5.0;  // greedy: Right
-  double* b = q.row(q.find_or_insert(key_of("###,R.###")));
+  QTable<1, 4> q(1);
+  (*q.find_or_insert(key_of("####R.###")))[2] = 5.0;  // greedy: Right
+  auto& b = *q.find_or_insert(key_of("###,R.###"));
   b[0] = 2.0;
   b[1] = 1.0;
   env::GridState state;
@@ -90,8 +88,8 @@ TEST(QUpdate, UsesGammaTimesTheBestNextValue) {
   EpisodeParams p;
   p.epsilon = 0.0;
   p.max_steps = 1;
-  run_episode<1, 8>(world, q, state, rng, p);
-  EXPECT_DOUBLE_EQ(q.row(q.find(key_of("####R.###")))[2], 0.99 * 5.0 + 0.01 * (10.0 + 0.6 * 2.0));
+  run_episode<8>(world, q, state, rng, p);
+  EXPECT_DOUBLE_EQ((*q.find(key_of("####R.###")))[2], 0.99 * 5.0 + 0.01 * (10.0 + 0.6 * 2.0));
 }
 
 TEST(QUpdate, EvaluationLeavesTheTableUntouched) {

@@ -13,10 +13,10 @@
 namespace fieldcov::learner {
 namespace {
 
-QTable<1> small_table() {
-  QTable<1> t(2, 4);
+QTable<1, 4> small_table() {
+  QTable<1, 4> t(2);
   for (std::uint64_t k : {42ull, 7ull, 1000ull}) {
-    double* row = t.row(t.find_or_insert({{k}}));
+    auto& row = *t.find_or_insert({{k}});
     for (int a = 0; a < 4; ++a) row[a] = static_cast<double>(k) * 0.5 - a;
   }
   return t;
@@ -44,22 +44,26 @@ std::string load_error(const std::string& bytes) {
 }
 
 TEST(QTable, UnseenStatesAreZeroRows) {
-  QTable<1> t(2, 4);
-  const auto r = t.find_or_insert({{5}});
-  for (int a = 0; a < 4; ++a) EXPECT_EQ(t.row(r)[a], 0.0);
+  QTable<1, 4> t(2);
+  auto* r = t.find_or_insert({{5}});
+  for (int a = 0; a < 4; ++a) EXPECT_EQ((*r)[a], 0.0);
   EXPECT_EQ(t.find_or_insert({{5}}), r);
   EXPECT_EQ(t.states(), 1u);
-  EXPECT_EQ(t.find({{6}}), QTable<1>::kNone);
-  const QTable<1>& c = t;
-  EXPECT_EQ(c.row(QTable<1>::kNone)[3], 0.0);
+  EXPECT_FALSE(t.contains({{6}}));
+  EXPECT_EQ((*t.find({{6}}))[3], 0.0);  // the shared zero row
+  EXPECT_EQ(t.states(), 1u);
 }
 
-TEST(QTable, RowsStayValidAcrossBlocks) {
-  QTable<1> t(2, 4);
-  for (std::uint64_t k = 0; k < 10000; ++k) t.row(t.find_or_insert({{k}}))[k % 4] = static_cast<double>(k);
-  for (std::uint64_t k = 0; k < 10000; k += 997) EXPECT_EQ(t.row(t.find({{k}}))[k % 4], static_cast<double>(k));
-  QTable<1> copy = t;
-  EXPECT_EQ(copy.row(copy.find({{9999}}))[3], 9999.0);
+TEST(QTable, ValuesSurviveGrowthAndCopies) {
+  QTable<1, 4> t(2);
+  const std::size_t capacity = t.capacity();
+  for (std::uint64_t k = 0; k < 100000; ++k) (*t.find_or_insert({{k}}))[k % 4] = static_cast<double>(k);
+  EXPECT_GT(t.capacity(), capacity);
+  for (std::uint64_t k = 0; k < 100000; k += 997) EXPECT_EQ((*t.find({{k}}))[k % 4], static_cast<double>(k));
+  QTable<1, 4> copy = t;
+  EXPECT_EQ((*copy.find({{99999}}))[3], 99999.0);
+  // Large tables live on huge-page allocations; the bytes per state stay near slot size.
+  EXPECT_LT(t.bytes_per_state(), 2.5 * (8 + 32 + 1));
 }
 
 TEST(QTableFile, RoundTripDelta2) {
@@ -73,22 +77,22 @@ TEST(QTableFile, RoundTripDelta2) {
   EXPECT_EQ(info.actions, 4);
   EXPECT_EQ(info.key_words, 1);
   EXPECT_EQ(info.entries, 3u);
-  const auto& q = std::get<QTable<1>>(back);
-  EXPECT_EQ(q.row(q.find({{1000}}))[2], 498.0);
+  const auto& q = std::get<QTable<1, 4>>(back);
+  EXPECT_EQ((*q.find({{1000}}))[2], 498.0);
   EXPECT_EQ(serialize_qtable(back), bytes);  // sorted keys: a canonical file
 }
 
 TEST(QTableFile, RoundTripDelta3EightActionsThroughAFile) {
-  QTable<2> t(3, 8);
-  t.row(t.find_or_insert({{3, 9}}))[7] = -1.25;
-  t.row(t.find_or_insert({{1, 2}}))[0] = 0.5;
+  QTable<2, 8> t(3);
+  (*t.find_or_insert({{3, 9}}))[7] = -1.25;
+  (*t.find_or_insert({{1, 2}}))[0] = 0.5;
   const std::string path = ::testing::TempDir() + "/fieldcov_qtable_rt.bin";
   save_qtable(AnyQTable(std::move(t)), path);
   const AnyQTable back = load_qtable(path);
-  const auto& q = std::get<QTable<2>>(back);
+  const auto& q = std::get<QTable<2, 8>>(back);
   EXPECT_EQ(q.actions(), 8);
-  EXPECT_EQ(q.row(q.find({{3, 9}}))[7], -1.25);
-  EXPECT_EQ(q.row(q.find({{1, 2}}))[0], 0.5);
+  EXPECT_EQ((*q.find({{3, 9}}))[7], -1.25);
+  EXPECT_EQ((*q.find({{1, 2}}))[0], 0.5);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
 }
 

@@ -1,0 +1,439 @@
+// The built `fieldcov` binary against the contract of shared/docs/interface.md: run directory
+// files, determinism, default paths, exit statuses and one-line errors.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/version.h"
+
+namespace fieldcov::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kBinary = FIELDCOV_BINARY;
+const std::string kPaper = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/paper-12x12.toml";
+
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// A fresh folder per test, so that ctest -j can run the tests side by side.
+fs::path test_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir =
+      fs::path(::testing::TempDir()) /
+      ("fieldcov-cli-" + std::string(info->test_suite_name()) + "-" + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `fieldcov ARGS` (ARGS already quoted where needed) in `cwd`, capturing stdout and stderr.
+Result run(const fs::path& dir, const std::string& args, const fs::path& cwd = {}) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  std::string cmd = quote(kBinary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+  if (!cwd.empty()) cmd = "cd " + quote(cwd) + " && " + cmd;
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+// Trains on the paper field into `out`; returns the run.
+Result train(const fs::path& dir, const fs::path& out, const std::string& extra = "") {
+  return run(dir, "train " + quote(kPaper) + " --out " + quote(out) + " --quiet " + extra);
+}
+
+// Expects exit status 2 and exactly one line on stderr that contains every one of `needles`.
+void expect_bad_input(const Result& r, std::initializer_list<std::string> needles) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("fieldcov: ", 0), 0u) << r.err;
+  for (const std::string& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
+}
+
+json read_json(const fs::path& p) { return json::parse(slurp(p)); }
+
+constexpr const char* kEpisodesHeader =
+    "episode,steps,reward,epsilon,covered,free,q_states,sim_time_s,collisions,energy_j";
+
+// --- train ---
+
+TEST(CliTrain, WritesTheRunDirectory) {
+  const fs::path dir = test_dir(), out = dir / "run";
+  const Result r = run(
+      dir, "train " + quote(kPaper) + " --episodes 30 --seed 5 --out " + quote(out) + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // --quiet: no progress bar (and stderr is not a terminal anyway)
+  ASSERT_TRUE(fs::exists(out / "qtable.bin"));
+  EXPECT_GT(fs::file_size(out / "qtable.bin"), 48u);
+
+  const std::vector<std::string> rows = lines(slurp(out / "episodes.csv"));
+  ASSERT_EQ(rows.size(), 31u);
+  EXPECT_EQ(rows[0], kEpisodesHeader);
+  std::vector<std::int64_t> steps;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    std::vector<std::string> f;
+    std::istringstream in(rows[k]);
+    for (std::string c; std::getline(in, c, ',');) f.push_back(c);
+    while (f.size() < 10) f.emplace_back();  // getline drops the empty physics columns at the end
+    ASSERT_EQ(f.size(), 10u) << rows[k];
+    EXPECT_EQ(f[0], std::to_string(k));
+    steps.push_back(std::stoll(f[1]));
+    EXPECT_EQ(f[4], "85") << "a training episode runs to full coverage";
+    EXPECT_EQ(f[5], "85");
+    EXPECT_EQ(f[7] + f[8] + f[9], "") << "physics-only columns are empty in the grid world";
+  }
+  EXPECT_NE(rows[1].find(",0.792,"), std::string::npos) << "epsilon decays before episode 1";
+
+  const json j = read_json(out / "summary.json");
+  for (const char* key :
+       {"scenario", "world", "robots", "delta", "episodes", "seed", "free_cells", "bound_counting",
+        "bound_parity", "steps_max", "steps_min", "steps_avg_after_500", "final_greedy_steps",
+        "moves", "train_seconds", "moves_per_second", "q_states", "version"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["scenario"], "paper-12x12");
+  EXPECT_EQ(j["world"], "grid");
+  EXPECT_EQ(j["robots"], 3);
+  EXPECT_EQ(j["delta"], 2);
+  EXPECT_EQ(j["episodes"], 30);
+  EXPECT_EQ(j["seed"], 5);
+  EXPECT_EQ(j["free_cells"], 85);
+  EXPECT_EQ(j["bound_counting"], 28);
+  EXPECT_EQ(j["bound_parity"], 29);
+  EXPECT_EQ(j["version"], kVersion);
+
+  const std::int64_t smax = j["steps_max"], smin = j["steps_min"];
+  const double avg = j["steps_avg_after_500"];
+  EXPECT_EQ(smax, *std::max_element(steps.begin(), steps.end()));
+  EXPECT_EQ(smin, *std::min_element(steps.begin(), steps.end()));
+  EXPECT_LE(static_cast<double>(smin), avg);
+  EXPECT_LE(avg, static_cast<double>(smax));
+  // Fewer than 500 episodes: the mean over all of them.
+  const std::int64_t total = std::accumulate(steps.begin(), steps.end(), std::int64_t{0});
+  EXPECT_DOUBLE_EQ(avg, static_cast<double>(total) / 30.0);
+  EXPECT_GE(smin, 29) << "no episode beats the parity bound";
+  EXPECT_EQ(j["moves"], 3 * total) << "one move per robot per joint step";
+
+  const double seconds = j["train_seconds"];
+  EXPECT_GT(seconds, 0.0);
+  EXPECT_NEAR(j["moves_per_second"].get<double>(), static_cast<double>(3 * total) / seconds,
+              1e-6 * j["moves_per_second"].get<double>());
+  EXPECT_GT(j["q_states"].get<std::int64_t>(), 0);
+  if (j["final_greedy_steps"].is_null()) {
+    ASSERT_TRUE(j.contains("final_greedy_coverage"));
+    EXPECT_GE(j["final_greedy_coverage"].get<double>(), 0.0);
+    EXPECT_LT(j["final_greedy_coverage"].get<double>(), 1.0);
+  } else {
+    EXPECT_GE(j["final_greedy_steps"].get<std::int64_t>(), 29);
+  }
+}
+
+json without_timing(json j) {
+  j.erase("train_seconds");
+  j.erase("moves_per_second");
+  return j;
+}
+
+TEST(CliTrain, SameSeedSameFiles) {
+  const fs::path dir = test_dir();
+  ASSERT_EQ(train(dir, dir / "a", "--episodes 20 --seed 5").status, 0);
+  ASSERT_EQ(train(dir, dir / "b", "--episodes 20 --seed 5").status, 0);
+  ASSERT_EQ(train(dir, dir / "c", "--episodes 20 --seed 6").status, 0);
+  EXPECT_EQ(slurp(dir / "a/episodes.csv"), slurp(dir / "b/episodes.csv"));
+  EXPECT_TRUE(slurp(dir / "a/qtable.bin") == slurp(dir / "b/qtable.bin"));
+  EXPECT_EQ(without_timing(read_json(dir / "a/summary.json")),
+            without_timing(read_json(dir / "b/summary.json")));
+  EXPECT_NE(slurp(dir / "a/episodes.csv"), slurp(dir / "c/episodes.csv"));
+}
+
+TEST(CliTrain, DefaultRunDirectory) {
+  const fs::path dir = test_dir();
+  const Result r =
+      run(dir, "train " + quote(kPaper) + " --episodes 2 --seed 9 --quiet", /*cwd=*/dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path run_dir = dir / "runs/paper-12x12-grid-N3-d2-s9";
+  EXPECT_TRUE(fs::is_directory(run_dir));
+  for (const char* f : {"episodes.csv", "summary.json", "qtable.bin"}) {
+    EXPECT_TRUE(fs::exists(run_dir / f)) << f;
+  }
+  EXPECT_NE(r.out.find("runs/paper-12x12-grid-N3-d2-s9"), std::string::npos) << r.out;
+  // The folder name follows the flags.
+  ASSERT_EQ(
+      run(dir, "train " + quote(kPaper) + " --episodes 1 --robots 2 --delta 3 --quiet", dir).status,
+      0);
+  EXPECT_TRUE(fs::is_directory(dir / "runs/paper-12x12-grid-N2-d3-s1"));
+}
+
+// --- eval ---
+
+TEST(CliEval, QTablePolicyWritesItsSummary) {
+  const fs::path dir = test_dir();
+  ASSERT_EQ(train(dir, dir / "run", "--episodes 30 --seed 5").status, 0);
+  const Result r = run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "run/qtable.bin") +
+                                " --episodes 3 --max-steps 3000 --out " + quote(dir / "eval"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> rows = lines(slurp(dir / "eval/episodes.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0], kEpisodesHeader);
+
+  const json j = read_json(dir / "eval/summary.json");
+  for (const char* key : {"policy", "world", "robots", "delta", "episodes", "steps_mean",
+                          "steps_std", "steps_min", "steps_max", "completed_fraction",
+                          "coverage_mean", "bound_counting", "bound_parity", "ratio_parity"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["policy"], "qtable");
+  EXPECT_EQ(j["world"], "grid");
+  EXPECT_EQ(j["robots"], 3);
+  EXPECT_EQ(j["delta"], 2);
+  EXPECT_EQ(j["episodes"], 3);
+  EXPECT_EQ(j["bound_counting"], 28);
+  EXPECT_EQ(j["bound_parity"], 29);
+  const double done = j["completed_fraction"];
+  EXPECT_GE(done, 0.0);
+  EXPECT_LE(done, 1.0);
+  EXPECT_GT(j["coverage_mean"].get<double>(), 0.0);
+  EXPECT_LE(j["coverage_mean"].get<double>(), 1.0);
+  if (done == 0.0) {
+    // No greedy episode finished within the cap: no step figures, but the coverage is reported.
+    EXPECT_TRUE(j["steps_mean"].is_null());
+    EXPECT_TRUE(j["ratio_parity"].is_null());
+    EXPECT_LT(j["coverage_mean"].get<double>(), 1.0);
+  } else {
+    EXPECT_LE(j["steps_min"].get<double>(), j["steps_mean"].get<double>());
+    EXPECT_LE(j["steps_mean"].get<double>(), j["steps_max"].get<double>());
+  }
+}
+
+TEST(CliEval, RandomPolicyCompletes) {
+  const fs::path dir = test_dir();
+  const Result r =
+      run(dir, "eval " + quote(kPaper) + " --policy random --episodes 5 --out " + quote(dir / "e"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = read_json(dir / "e/summary.json");
+  EXPECT_EQ(j["policy"], "random");
+  EXPECT_EQ(j["episodes"], 5);
+  EXPECT_EQ(j["completed_fraction"], 1.0);
+  EXPECT_EQ(j["coverage_mean"], 1.0);
+  const double mean = j["steps_mean"];
+  EXPECT_LE(j["steps_min"].get<double>(), mean);
+  EXPECT_LE(mean, j["steps_max"].get<double>());
+  EXPECT_GE(j["steps_min"].get<double>(), 29.0);
+  EXPECT_GE(j["steps_std"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["ratio_parity"].get<double>(), mean / 29.0);
+  EXPECT_EQ(lines(slurp(dir / "e/episodes.csv")).size(), 6u);
+}
+
+// --- bad input: exit status 2, one line naming the problem ---
+
+TEST(CliErrors, ScenarioSyntaxError) {
+  const fs::path dir = test_dir();
+  spit(dir / "syntax.toml", "name = \"broken\"\n[field\nmap = \"#\"\n");
+  const Result r = run(dir, "validate " + quote(dir / "syntax.toml"));
+  expect_bad_input(r, {"syntax.toml:2:"});
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(syntax\.toml:2:[0-9]+: )"))) << r.err;
+}
+
+TEST(CliErrors, UnknownScenarioKey) {
+  const fs::path dir = test_dir();
+  spit(dir / "typo.toml",
+       "name = \"typo\"\n"
+       "[field]\n"
+       "map = \"\"\"\n"
+       "#####\n"
+       "#1..#\n"
+       "#####\n"
+       "\"\"\"\n"
+       "[learner]\n"
+       "alpah = 0.1\n");
+  expect_bad_input(run(dir, "train " + quote(dir / "typo.toml") + " --out " + quote(dir / "r")),
+                   {"typo.toml:9:1: learner.alpah", "did you mean 'learner.alpha'"});
+  EXPECT_FALSE(fs::exists(dir / "r")) << "nothing is written on bad input";
+}
+
+TEST(CliErrors, TooManyRobotsForTheStarts) {
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --robots 9"),
+                   {"--robots 9", "robots.count"});
+}
+
+TEST(CliErrors, UnknownSetKey) {
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --set learner.alpah=0.1"),
+                   {"learner.alpah", "did you mean 'learner.alpha'"});
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --set learner.alpha"),
+                   {"--set", "KEY=VALUE"});
+}
+
+TEST(CliErrors, MissingScenarioFile) {
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "validate " + quote(dir / "nowhere.toml")), {"nowhere.toml"});
+}
+
+TEST(CliErrors, UnknownFlag) {
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --bogus"), {"--bogus"});
+}
+
+TEST(CliErrors, UnknownWorld) {
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --world bogus"), {"--world", "bogus"});
+}
+
+TEST(CliErrors, PhysicsWorldNotAvailableYet) {
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --world physics"),
+                   {"--world", "physics", "not available"});
+}
+
+TEST(CliErrors, NegativeSeed) {
+  // Would otherwise wrap to 2^64 - 1 without a word.
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --seed -1"), {"--seed", "'-1'"});
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --seed 18446744073709551616"), {"--seed"});
+}
+
+// A small real policy to damage.
+fs::path trained_policy(const fs::path& dir, const std::string& extra = "") {
+  const Result r = train(dir, dir / "run", "--episodes 3 " + extra);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return dir / "run/qtable.bin";
+}
+
+TEST(CliErrors, CorruptPolicyFile) {
+  const fs::path dir = test_dir();
+  std::string bytes = slurp(trained_policy(dir));
+  ASSERT_GT(bytes.size(), 100u);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
+  spit(dir / "corrupt.bin", bytes);
+  expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "corrupt.bin")),
+                   {"corrupt.bin", "checksum"});
+}
+
+TEST(CliErrors, TruncatedPolicyFile) {
+  const fs::path dir = test_dir();
+  const std::string bytes = slurp(trained_policy(dir));
+  for (std::size_t keep : {std::size_t{0}, std::size_t{20}, bytes.size() / 2, bytes.size() - 1}) {
+    spit(dir / "short.bin", bytes.substr(0, keep));
+    expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "short.bin")),
+                     {"short.bin", "truncated"});
+  }
+}
+
+TEST(CliErrors, PolicyRadiusMismatch) {
+  const fs::path dir = test_dir();
+  const fs::path policy = trained_policy(dir, "--delta 3");
+  expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy " + quote(policy) + " --delta 2"),
+                   {"qtable.bin", "delta", "got 3"});
+  // Without --delta the policy's own radius is used.
+  const Result ok = run(dir, "eval " + quote(kPaper) + " --policy " + quote(policy) +
+                                 " --episodes 1 --max-steps 100 --out " + quote(dir / "e"));
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(read_json(dir / "e/summary.json")["delta"], 3);
+}
+
+TEST(CliErrors, MissingPolicyFile) {
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "none.bin")),
+                   {"none.bin"});
+}
+
+TEST(CliErrors, ReplayUnknownAction) {
+  const fs::path dir = test_dir();
+  spit(dir / "acts.csv", "step,robot,action\n1,1,left\n1,2,jump\n1,3,up\n");
+  expect_bad_input(run(dir, "replay " + quote(kPaper) + " --actions " + quote(dir / "acts.csv") +
+                                " --out " + quote(dir / "trace.csv")),
+                   {"acts.csv:3:5: action", "'jump'"});
+  EXPECT_FALSE(fs::exists(dir / "trace.csv"));
+}
+
+// --- validate, help, replay ---
+
+TEST(CliValidate, PaperField) {
+  const fs::path dir = test_dir();
+  const Result r = run(dir, "validate " + quote(kPaper));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(free cells +85\b)"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(bounds +28 .*counting.*\b29\b.*parity)")))
+      << r.out;
+}
+
+TEST(CliHelp, EverySubcommand) {
+  const fs::path dir = test_dir();
+  for (const char* cmd : {"", "train", "eval", "validate", "replay", "bench"}) {
+    const Result r = run(dir, std::string(cmd) + " --help");
+    EXPECT_EQ(r.status, 0) << cmd << ": " << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  }
+  const Result v = run(dir, "--version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_NE(v.out.find(kVersion), std::string::npos) << v.out;
+  expect_bad_input(run(dir, ""), {"subcommand"});
+}
+
+TEST(CliReplay, WritesTheTrace) {
+  const fs::path dir = test_dir();
+  spit(dir / "acts.csv",
+       "step,robot,action\n1,1,left\n1,2,up\n1,3,right\n2,1,left\n2,2,up\n2,3,right\n");
+  const Result r = run(dir, "replay " + quote(kPaper) + " --actions " + quote(dir / "acts.csv") +
+                                " --out " + quote(dir / "trace.csv"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> rows = lines(slurp(dir / "trace.csv"));
+  ASSERT_EQ(rows.size(), 1u + 3u + 6u);
+  EXPECT_EQ(rows[0], "step,robot,action,col,row,reward,done");
+  // Start cells of robots 1..3 on the paper field: (5,6), (8,8), (3,5).
+  EXPECT_EQ(rows[1], "0,1,,5,6,,0");
+  EXPECT_EQ(rows[2], "0,2,,8,8,,0");
+  EXPECT_EQ(rows[3], "0,3,,3,5,,0");
+  // All three moves of step 1 are into free, uncovered cells.
+  EXPECT_EQ(rows[4], "1,1,left,4,6,10,0");
+  EXPECT_EQ(rows[5], "1,2,up,8,7,10,0");
+  EXPECT_EQ(rows[6], "1,3,right,4,5,10,0");
+}
+
+}  // namespace
+}  // namespace fieldcov::app
