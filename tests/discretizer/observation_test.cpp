@@ -23,10 +23,10 @@ TEST(ObservationKey, LargestDelta2WindowFitsOneWord) {
   // All 24 cells Unknown (digit 5) is the largest key: 6^24 - 1, below 2^64.
   std::vector<CellType> cells(24, CellType::Unknown);
   const ObsKey<1> k = pack<1>(cells);
-  unsigned __int128 expect = 1;
-  for (int i = 0; i < 24; ++i) expect *= 6;
-  EXPECT_EQ(static_cast<unsigned __int128>(k.w[0]), expect - 1);
-  EXPECT_LT(expect, static_cast<unsigned __int128>(std::numeric_limits<std::uint64_t>::max()) + 1);
+  std::uint64_t pow24 = 1;
+  for (int i = 0; i < 24; ++i) pow24 *= 6;  // 6^24 fits in 64 bits ...
+  EXPECT_EQ(k.w[0], pow24 - 1);
+  EXPECT_GT(pow24, std::numeric_limits<std::uint64_t>::max() / 6);  // ... 6^25 would not
 }
 
 template <int W>
@@ -37,10 +37,11 @@ void round_trip(int delta, std::mt19937_64& rng) {
     const ObsKey<W> key = pack<W>(cells);
     const std::vector<CellType> window = decode(key, delta);
     ASSERT_EQ(static_cast<int>(window.size()), window_side(delta) * window_side(delta));
-    EXPECT_EQ(window[window.size() / 2], CellType::Robot);
-    std::vector<CellType> without_centre = window;
-    without_centre.erase(without_centre.begin() + static_cast<long>(window.size() / 2));
-    EXPECT_EQ(without_centre, cells);
+    const std::size_t centre = window.size() / 2;
+    EXPECT_EQ(window[centre], CellType::Robot);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      ASSERT_EQ(window[i < centre ? i : i + 1], cells[i]) << "cell " << i;
+    }
   }
 }
 
