@@ -46,9 +46,12 @@ add_subdirectory(discretizer)
 add_subdirectory(env)
 add_subdirectory(learner)
 add_subdirectory(app)
-
 if(FIELDCOV_BUILD_TESTS)
   enable_testing()
+endif()
+add_subdirectory(examples)
+
+if(FIELDCOV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(FIELDCOV_BUILD_BENCH)

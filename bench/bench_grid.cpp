@@ -2,6 +2,10 @@
 // The same measurement is printed by `fieldcov bench`.
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <string>
+#include <unordered_map>
+
 #include "core/scenario.h"
 #include "env/grid_world.h"
 #include "learner/runner.h"
@@ -55,6 +59,69 @@ void BM_TrainWarmTable(benchmark::State& st) {
   st.counters["states"] = static_cast<double>(fieldcov::learner::table_states(table));
 }
 BENCHMARK(BM_TrainWarmTable)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Baseline: the same rules and schedule as a straightforward port of the authors' Python would
+// write them: the observation flattened into a comma-joined string key (as in the paper), a
+// std::unordered_map of rows, one lookup per read. Same GridWorld underneath.
+void BM_BaselineStringKeys(benchmark::State& st) {
+  using fieldcov::env::Action;
+  const int delta = static_cast<int>(st.range(0));
+  fieldcov::core::Scenario s =
+      fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
+  s.robots.count = 3;
+  s.sensing.radius = delta;
+  const fieldcov::env::GridWorld world(s);
+  const int n = world.robots();
+  const int stride = world.stride();
+  auto observe = [&](const fieldcov::env::GridState& state, int i) {
+    std::string key;
+    for (int dr = -delta; dr <= delta; ++dr) {
+      for (int dc = -delta; dc <= delta; ++dc) {
+        key += std::to_string(static_cast<int>(state.codes[state.pos[i] + dr * stride + dc]));
+        key += ',';
+      }
+    }
+    return key;
+  };
+  std::int64_t moves = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : st) {
+    std::unordered_map<std::string, std::array<double, 4>> q;
+    fieldcov::core::Rng rng(seed++, "exploration");
+    fieldcov::env::GridState state;
+    double epsilon = s.learner.epsilon;
+    std::vector<std::string> cur(n), next(n);
+    std::vector<Action> act(n);
+    std::vector<double> reward(n);
+    for (int e = 0; e < s.learner.episodes; ++e) {
+      epsilon *= s.learner.decay;
+      world.reset(state);
+      for (int i = 0; i < n; ++i) cur[i] = observe(state, i);
+      bool done = false;
+      while (!done) {
+        const bool explore = rng.uniform() < epsilon;
+        for (int i = 0; i < n; ++i) {
+          const auto& row = q[cur[i]];
+          act[i] = explore ? static_cast<Action>(rng.below(4))
+                           : static_cast<Action>(fieldcov::learner::greedy_action(row.data(), 4));
+        }
+        done = world.step(state, act, reward);
+        for (int i = 0; i < n; ++i) next[i] = observe(state, i);
+        for (int i = 0; i < n; ++i) {
+          const auto& nq = q[next[i]];
+          const double next_max = *std::max_element(nq.begin(), nq.end());
+          double& v = q[cur[i]][static_cast<int>(act[i])];
+          v = (1 - s.learner.alpha) * v + s.learner.alpha * (reward[i] + s.learner.gamma * next_max);
+        }
+        cur.swap(next);
+      }
+      moves += state.steps * n;
+    }
+    benchmark::DoNotOptimize(q.size());
+  }
+  st.counters["moves_per_s"] = benchmark::Counter(static_cast<double>(moves), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BaselineStringKeys)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 
