@@ -65,9 +65,9 @@ std::string episodes_csv(const std::vector<learner::EpisodeStats>& eps) {
   std::string out =
       "episode,steps,reward,epsilon,covered,free,q_states,sim_time_s,collisions,energy_j\n";
   for (const auto& e : eps) {
-    out += std::to_string(e.episode) + "," + std::to_string(e.steps) + "," +
-           fmt_double(e.reward) + "," + fmt_double(e.epsilon) + "," + std::to_string(e.covered) +
-           "," + std::to_string(e.target) + "," + std::to_string(e.q_states) + ",,,\n";
+    out += std::to_string(e.episode) + "," + std::to_string(e.steps) + "," + fmt_double(e.reward) +
+           "," + fmt_double(e.epsilon) + "," + std::to_string(e.covered) + "," +
+           std::to_string(e.target) + "," + std::to_string(e.q_states) + ",,,\n";
   }
   return out;
 }
@@ -80,9 +80,15 @@ void write_json(const std::string& path, const ordered_json& j) {
 
 core::Scenario load_with_flags(const RunOptions& o) {
   std::vector<core::Override> overrides;
-  if (o.robots) overrides.push_back({"robots.count", std::to_string(*o.robots), "--robots " + std::to_string(*o.robots)});
-  if (o.delta) overrides.push_back({"sensing.radius", std::to_string(*o.delta), "--delta " + std::to_string(*o.delta)});
-  if (o.episodes) overrides.push_back({"learner.episodes", std::to_string(*o.episodes), "--episodes " + std::to_string(*o.episodes)});
+  if (o.robots)
+    overrides.push_back(
+        {"robots.count", std::to_string(*o.robots), "--robots " + std::to_string(*o.robots)});
+  if (o.delta)
+    overrides.push_back(
+        {"sensing.radius", std::to_string(*o.delta), "--delta " + std::to_string(*o.delta)});
+  if (o.episodes)
+    overrides.push_back({"learner.episodes", std::to_string(*o.episodes),
+                         "--episodes " + std::to_string(*o.episodes)});
   for (const std::string& s : o.sets) overrides.push_back(core::parse_override(s));
   return core::load_scenario(o.scenario, overrides);
 }
@@ -98,10 +104,12 @@ int cmd_train(const RunOptions& o) {
   options.seed = o.seed;
   learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
   Progress progress(scenario.learner.episodes, !o.quiet && Progress::stderr_is_terminal(), "train");
-  const learner::TrainResult r = learner::train_grid(world, options, table, [&](const learner::EpisodeStats& e) {
-    progress.update(e.episode, "eps " + fmt_fixed(e.epsilon, 3) + "  steps " +
-                                   std::to_string(e.steps) + "  states " + std::to_string(e.q_states));
-  });
+  const learner::TrainResult r =
+      learner::train_grid(world, options, table, [&](const learner::EpisodeStats& e) {
+        progress.update(e.episode, "eps " + fmt_fixed(e.epsilon, 3) + "  steps " +
+                                       std::to_string(e.steps) + "  states " +
+                                       std::to_string(e.q_states));
+      });
   progress.finish();
 
   // Table I figures.
@@ -137,27 +145,31 @@ int cmd_train(const RunOptions& o) {
   j["steps_max"] = smax;
   j["steps_min"] = smin;
   j["steps_avg_after_500"] = avg_after;
-  j["final_greedy_steps"] = r.greedy.completed ? ordered_json(r.greedy.steps) : ordered_json(nullptr);
+  j["final_greedy_steps"] =
+      r.greedy.completed ? ordered_json(r.greedy.steps) : ordered_json(nullptr);
   j["final_greedy_coverage"] = static_cast<double>(r.greedy.covered) / r.greedy.target;
   j["moves"] = r.moves;
   j["train_seconds"] = r.train_seconds;
-  j["moves_per_second"] = r.train_seconds > 0 ? static_cast<double>(r.moves) / r.train_seconds : 0.0;
+  j["moves_per_second"] =
+      r.train_seconds > 0 ? static_cast<double>(r.moves) / r.train_seconds : 0.0;
   j["q_states"] = learner::table_states(table);
-  j["learner"] = {{"alpha", scenario.learner.alpha},   {"gamma", scenario.learner.gamma},
-                  {"epsilon", scenario.learner.epsilon}, {"decay", scenario.learner.decay},
+  j["learner"] = {{"alpha", scenario.learner.alpha},
+                  {"gamma", scenario.learner.gamma},
+                  {"epsilon", scenario.learner.epsilon},
+                  {"decay", scenario.learner.decay},
                   {"max_steps", scenario.learner.max_steps}};
   j["version"] = kVersion;
   write_json(dir + "/summary.json", j);
 
-  std::printf("%s  N=%d delta=%d seed=%llu  episodes %d: max %lld  min %lld  %s %.1f"
-              "  greedy %s  (bounds %lld counting, %lld parity)\n",
-              scenario.name.c_str(), world.robots(), world.delta(),
-              static_cast<unsigned long long>(o.seed), scenario.learner.episodes,
-              static_cast<long long>(smax), static_cast<long long>(smin),
-              long_run ? "avg after ep. 500" : "avg", avg_after,
-              r.greedy.completed ? std::to_string(r.greedy.steps).c_str() : "did not finish",
-              static_cast<long long>(world.bounds().counting),
-              static_cast<long long>(world.bounds().parity));
+  std::printf(
+      "%s  N=%d delta=%d seed=%llu  episodes %d: max %lld  min %lld  %s %.1f"
+      "  greedy %s  (bounds %lld counting, %lld parity)\n",
+      scenario.name.c_str(), world.robots(), world.delta(), static_cast<unsigned long long>(o.seed),
+      scenario.learner.episodes, static_cast<long long>(smax), static_cast<long long>(smin),
+      long_run ? "avg after ep. 500" : "avg", avg_after,
+      r.greedy.completed ? std::to_string(r.greedy.steps).c_str() : "did not finish",
+      static_cast<long long>(world.bounds().counting),
+      static_cast<long long>(world.bounds().parity));
   if (const PaperRow* p = paper_row(scenario, world.robots(), world.delta())) {
     std::printf("%*s  paper (Table %s):    max %.0f  min %.0f  avg after ep. 500 %.1f\n",
                 static_cast<int>(scenario.name.size()), "", p->delta == 2 ? "I" : "II", p->max,
@@ -196,16 +208,18 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
                              std::to_string(info.delta));
     }
     if (info.actions != world.actions()) {
-      throw core::InputError({e.policy, 0, 0}, "qtable.header.actions",
-                             std::to_string(world.actions()) + " actions (robots.actions of " +
-                                 o.scenario + ")",
-                             std::to_string(info.actions));
+      throw core::InputError(
+          {e.policy, 0, 0}, "qtable.header.actions",
+          std::to_string(world.actions()) + " actions (robots.actions of " + o.scenario + ")",
+          std::to_string(info.actions));
     }
   }
   const int episodes = o.episodes.value_or(10);
   const std::int64_t cap = e.max_steps.value_or(scenario.learner.max_steps);
-  if (episodes < 1) throw core::InputError({"--episodes", 0, 0}, "episodes", ">= 1", std::to_string(episodes));
-  if (cap < 1) throw core::InputError({"--max-steps", 0, 0}, "max_steps", ">= 1", std::to_string(cap));
+  if (episodes < 1)
+    throw core::InputError({"--episodes", 0, 0}, "episodes", ">= 1", std::to_string(episodes));
+  if (cap < 1)
+    throw core::InputError({"--max-steps", 0, 0}, "max_steps", ">= 1", std::to_string(cap));
 
   core::Rng rng(o.seed, "evaluation");
   std::vector<learner::EpisodeStats> eps;
@@ -239,15 +253,19 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
   j["free_cells"] = world.target_cells();
   const double parity = static_cast<double>(world.bounds().parity);
   if (done_steps.empty()) {
-    for (const char* k : {"steps_mean", "steps_std", "steps_min", "steps_max", "ratio_parity"}) j[k] = nullptr;
+    for (const char* k : {"steps_mean", "steps_std", "steps_min", "steps_max", "ratio_parity"})
+      j[k] = nullptr;
   } else {
-    const double mean = std::accumulate(done_steps.begin(), done_steps.end(), 0.0) / done_steps.size();
+    const double mean =
+        std::accumulate(done_steps.begin(), done_steps.end(), 0.0) / done_steps.size();
     double var = 0.0;
     for (double s : done_steps) var += (s - mean) * (s - mean);
     j["steps_mean"] = mean;
     j["steps_std"] = std::sqrt(var / done_steps.size());
-    j["steps_min"] = static_cast<std::int64_t>(*std::min_element(done_steps.begin(), done_steps.end()));
-    j["steps_max"] = static_cast<std::int64_t>(*std::max_element(done_steps.begin(), done_steps.end()));
+    j["steps_min"] =
+        static_cast<std::int64_t>(*std::min_element(done_steps.begin(), done_steps.end()));
+    j["steps_max"] =
+        static_cast<std::int64_t>(*std::max_element(done_steps.begin(), done_steps.end()));
     j["ratio_parity"] = parity > 0 ? mean / parity : 0.0;
   }
   j["completed_fraction"] = static_cast<double>(done_steps.size()) / episodes;
@@ -260,8 +278,9 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
     core::write_file_atomic(o.out + "/episodes.csv", episodes_csv(eps));
     write_json(o.out + "/summary.json", j);
   }
-  std::printf("%s on %s  N=%d delta=%d: %zu/%d episodes completed", j["policy"].get<std::string>().c_str(),
-              scenario.name.c_str(), world.robots(), world.delta(), done_steps.size(), episodes);
+  std::printf("%s on %s  N=%d delta=%d: %zu/%d episodes completed",
+              j["policy"].get<std::string>().c_str(), scenario.name.c_str(), world.robots(),
+              world.delta(), done_steps.size(), episodes);
   if (!done_steps.empty()) {
     std::printf(", steps mean %.1f (min %.0f, max %.0f), %.2fx the parity bound %lld",
                 j["steps_mean"].get<double>(), j["steps_min"].get<std::int64_t>() * 1.0,
@@ -282,14 +301,15 @@ int cmd_validate(const RunOptions& o) {
   if (!s.description.empty()) std::printf("description  %s\n", s.description.c_str());
   std::printf("grid         %d x %d cells of %g m\n", map.cols, map.rows, s.field.cell_size);
   const int unreachable = world.free_cells() - world.target_cells();
-  std::printf("free cells   %d (%d reachable from the starts, %d unreachable)\n", world.free_cells(),
-              world.target_cells(), unreachable);
+  std::printf("free cells   %d (%d reachable from the starts, %d unreachable)\n",
+              world.free_cells(), world.target_cells(), unreachable);
   if (unreachable > 0) {
     std::printf("unreachable ");
     int shown = 0;
     for (int r = 0; r < map.rows; ++r) {
       for (int c = 0; c < map.cols; ++c) {
-        if (map.at(c, r) == discretizer::CellClass::Free && !world.target_mask()[map.index({c, r})] && shown++ < 20) {
+        if (map.at(c, r) == discretizer::CellClass::Free &&
+            !world.target_mask()[map.index({c, r})] && shown++ < 20) {
           std::printf(" [%d,%d]", c, r);
         }
       }
@@ -314,8 +334,8 @@ int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::s
   require_grid_world(o);
   const core::Scenario s = load_with_flags(o);
   const env::GridWorld world(s);
-  const ActionScript script =
-      parse_action_csv(core::read_file(actions_csv, "actions"), actions_csv, world.robots(), world.actions());
+  const ActionScript script = parse_action_csv(core::read_file(actions_csv, "actions"), actions_csv,
+                                               world.robots(), world.actions());
   core::write_file_atomic(trace_out, replay_trace(world, script));
   std::printf("replayed %zu steps of %d robots; trace in %s\n", script.size(), world.robots(),
               trace_out.c_str());

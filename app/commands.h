@@ -12,15 +12,15 @@ namespace fieldcov::app {
 
 /// Options shared by the commands that run a scenario.
 struct RunOptions {
-  std::string scenario;                  ///< path of a .toml scenario
-  std::string world = "grid";            ///< "grid" or "physics"
-  std::optional<int> robots;             ///< --robots: robots.count
-  std::optional<int> delta;              ///< --delta: sensing.radius (cells)
-  std::optional<int> episodes;           ///< --episodes: learner.episodes (train) / episode count (eval)
-  std::uint64_t seed = 1;                ///< --seed: exploration seed
-  std::vector<std::string> sets;         ///< --set KEY=VALUE
-  std::string out;                       ///< --out DIR ("" = default run directory)
-  bool quiet = false;                    ///< --quiet: no progress bar
+  std::string scenario;           ///< path of a .toml scenario
+  std::string world = "grid";     ///< "grid" or "physics"
+  std::optional<int> robots;      ///< --robots: robots.count
+  std::optional<int> delta;       ///< --delta: sensing.radius (cells)
+  std::optional<int> episodes;    ///< --episodes: learner.episodes (train) / episode count (eval)
+  std::uint64_t seed = 1;         ///< --seed: exploration seed
+  std::vector<std::string> sets;  ///< --set KEY=VALUE
+  std::string out;                ///< --out DIR ("" = default run directory)
+  bool quiet = false;             ///< --quiet: no progress bar
 };
 
 /// Loads the scenario of `o` with its flags applied as overrides.
@@ -31,7 +31,7 @@ int cmd_train(const RunOptions& o);
 
 /// Extra options of `fieldcov eval`.
 struct EvalOptions {
-  std::string policy;                 ///< qtable.bin path, or "random" / "frontier" / "planner"
+  std::string policy;                     ///< qtable.bin path, or "random" / "frontier" / "planner"
   std::optional<std::int64_t> max_steps;  ///< step cap per episode (default learner.max_steps)
 };
 /// `fieldcov eval`.

@@ -30,8 +30,7 @@ const CLI::Validator kSeedCheck(
 
 void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_learning) {
   cmd->add_option("scenario", o.scenario, "scenario file (.toml)")->required();
-  cmd->add_option("--world", o.world, "grid or physics")
-      ->check(CLI::IsMember({"grid", "physics"}));
+  cmd->add_option("--world", o.world, "grid or physics")->check(CLI::IsMember({"grid", "physics"}));
   cmd->add_option("--robots", o.robots, "number of robots (robots.count)");
   cmd->add_option("--delta", o.delta, "observation radius delta in cells (sensing.radius)");
   cmd->add_option("--set", o.sets, "override a scenario key: --set learner.alpha=0.1")
@@ -53,7 +52,8 @@ int main(int argc, char** argv) {
   auto* train = app.add_subcommand("train", "train a Q-table on a scenario");
   add_scenario_options(train, train_o, true);
   train->add_option("--episodes", train_o.episodes, "training episodes (learner.episodes)");
-  train->add_option("--out", train_o.out, "run directory (default runs/<scenario>-<world>-N<n>-d<delta>-s<seed>)");
+  train->add_option("--out", train_o.out,
+                    "run directory (default runs/<scenario>-<world>-N<n>-d<delta>-s<seed>)");
 
   RunOptions eval_o;
   fieldcov::app::EvalOptions eval_e;
@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
   add_scenario_options(eval, eval_o, true);
   eval->add_option("--policy", eval_e.policy, "qtable.bin, or random")->required();
   eval->add_option("--episodes", eval_o.episodes, "evaluation episodes (default 10)");
-  eval->add_option("--max-steps", eval_e.max_steps, "step cap per episode (default learner.max_steps)");
+  eval->add_option("--max-steps", eval_e.max_steps,
+                   "step cap per episode (default learner.max_steps)");
   eval->add_option("--out", eval_o.out, "write episodes.csv and summary.json here");
 
   RunOptions validate_o;

@@ -35,8 +35,7 @@ long parse_positive(const Field& f, const std::string& name, int line, const cha
   long v = 0;
   if (f.text.empty() || f.text.size() > 9 ||
       f.text.find_first_not_of("0123456789") != std::string::npos || (v = std::stol(f.text)) < 1) {
-    throw core::InputError({name, line, f.column}, key, "a positive integer",
-                           "'" + f.text + "'");
+    throw core::InputError({name, line, f.column}, key, "a positive integer", "'" + f.text + "'");
   }
   return v;
 }
@@ -82,8 +81,8 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
     const long step = parse_positive(f[0], name, line_no, "step");
     const long robot = parse_positive(f[1], name, line_no, "robot");
     if (robot > robots) {
-      throw core::InputError({name, line_no, f[1].column}, "robot",
-                             "1.." + std::to_string(robots), f[1].text);
+      throw core::InputError({name, line_no, f[1].column}, "robot", "1.." + std::to_string(robots),
+                             f[1].text);
     }
     const auto action = env::parse_action(f[2].text, actions);
     if (!action) {
@@ -104,7 +103,8 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
     if (step > static_cast<long>(script.size())) {
       script.resize(static_cast<std::size_t>(step),
                     std::vector<env::Action>(static_cast<std::size_t>(robots), env::Action::Left));
-      line_of.resize(static_cast<std::size_t>(step), std::vector<int>(static_cast<std::size_t>(robots), 0));
+      line_of.resize(static_cast<std::size_t>(step),
+                     std::vector<int>(static_cast<std::size_t>(robots), 0));
     }
     int& seen = line_of[step - 1][robot - 1];
     if (seen != 0) {
@@ -116,7 +116,8 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
     seen = line_no;
     script[step - 1][robot - 1] = *action;
   }
-  if (!header) throw core::InputError({name, 1, 1}, "header", "'step,robot,action'", "an empty file");
+  if (!header)
+    throw core::InputError({name, 1, 1}, "header", "'step,robot,action'", "an empty file");
   // The first line that gives step `s`, or (for a step with no rows at all) a later step.
   const auto line_of_step = [&](std::size_t s) {
     for (; s < line_of.size(); ++s) {
@@ -132,8 +133,9 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
     for (int r = 0; r < robots; ++r) {
       if (line_of[s][r] == 0) {
         throw core::InputError::message({name, line_of_step(s), 1}, "step",
-                                        "step " + std::to_string(s + 1) + " has no action for robot " +
-                                            std::to_string(r + 1) + " (every robot needs one row per step)");
+                                        "step " + std::to_string(s + 1) +
+                                            " has no action for robot " + std::to_string(r + 1) +
+                                            " (every robot needs one row per step)");
       }
     }
   }
@@ -157,8 +159,7 @@ std::string replay_trace(const env::GridWorld& world, const ActionScript& script
       const core::Cell c = world.cell_of(state, i);
       out += std::to_string(s + 1) + "," + std::to_string(i + 1) + "," +
              std::string(env::action_name(script[s][i])) + "," + std::to_string(c.col) + "," +
-             std::to_string(c.row) + "," + fmt_double(rewards[i]) + "," + (done ? "1" : "0") +
-             "\n";
+             std::to_string(c.row) + "," + fmt_double(rewards[i]) + "," + (done ? "1" : "0") + "\n";
     }
   }
   return out;

@@ -31,7 +31,8 @@ void BM_TrainPaperField(benchmark::State& st) {
     moves += r.moves;
     benchmark::DoNotOptimize(r.episodes.data());
   }
-  st.counters["moves_per_s"] = benchmark::Counter(static_cast<double>(moves), benchmark::Counter::kIsRate);
+  st.counters["moves_per_s"] =
+      benchmark::Counter(static_cast<double>(moves), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_TrainPaperField)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -55,7 +56,8 @@ void BM_TrainWarmTable(benchmark::State& st) {
     const auto r = fieldcov::learner::train_grid(world, options, table);
     moves += r.moves;
   }
-  st.counters["moves_per_s"] = benchmark::Counter(static_cast<double>(moves), benchmark::Counter::kIsRate);
+  st.counters["moves_per_s"] =
+      benchmark::Counter(static_cast<double>(moves), benchmark::Counter::kIsRate);
   st.counters["states"] = static_cast<double>(fieldcov::learner::table_states(table));
 }
 BENCHMARK(BM_TrainWarmTable)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
@@ -111,7 +113,8 @@ void BM_BaselineStringKeys(benchmark::State& st) {
           const auto& nq = q[next[i]];
           const double next_max = *std::max_element(nq.begin(), nq.end());
           double& v = q[cur[i]][static_cast<int>(act[i])];
-          v = (1 - s.learner.alpha) * v + s.learner.alpha * (reward[i] + s.learner.gamma * next_max);
+          v = (1 - s.learner.alpha) * v +
+              s.learner.alpha * (reward[i] + s.learner.gamma * next_max);
         }
         cur.swap(next);
       }
@@ -119,7 +122,8 @@ void BM_BaselineStringKeys(benchmark::State& st) {
     }
     benchmark::DoNotOptimize(q.size());
   }
-  st.counters["moves_per_s"] = benchmark::Counter(static_cast<double>(moves), benchmark::Counter::kIsRate);
+  st.counters["moves_per_s"] =
+      benchmark::Counter(static_cast<double>(moves), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BaselineStringKeys)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 

@@ -24,8 +24,8 @@ std::string compose(const SourceLocation& where, const std::string& key, const s
 
 InputError::InputError(SourceLocation where, std::string key, std::string expected,
                        std::string found)
-    : std::runtime_error(compose(where, key,
-                                 "expected " + expected + (found.empty() ? "" : ", got " + found))),
+    : std::runtime_error(
+          compose(where, key, "expected " + expected + (found.empty() ? "" : ", got " + found))),
       m_where(std::move(where)),
       m_key(std::move(key)) {}
 

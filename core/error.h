@@ -1,5 +1,6 @@
 #pragma once
-// Bad input (scenario files, flags, policy files) raises InputError; broken invariants use FIELDCOV_ASSERT.
+// Bad input (scenario files, flags, policy files) raises InputError; broken invariants use
+// FIELDCOV_ASSERT.
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>

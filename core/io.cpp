@@ -16,7 +16,9 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
   if (target.has_parent_path()) {
     std::error_code ec;
     fs::create_directories(target.parent_path(), ec);
-    if (ec) throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " + ec.message());
+    if (ec)
+      throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " +
+                               ec.message());
   }
   const fs::path tmp = target.string() + ".tmp";
   {
@@ -28,7 +30,8 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
   }
   std::error_code ec;
   fs::rename(tmp, target, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path + ": " + ec.message());
 }
 
 std::string read_file(const std::string& path, const std::string& what) {

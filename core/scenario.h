@@ -31,16 +31,17 @@ enum class MapCell : std::uint8_t { Free, Blocked, Outside };
 struct FieldSpec {
   double cell_size = 1.0;  ///< metres per grid cell
 
-  // ASCII map form: '#' obstacle or wall, '.' free, '@' outside the field, digit k = start of robot k.
-  int cols = 0;                ///< map width in cells (0 when the field is metric)
-  int rows = 0;                ///< map height in cells
-  std::vector<MapCell> cells;  ///< row-major, rows * cols
+  // ASCII map form: '#' obstacle or wall, '.' free, '@' outside the field, digit k = start of robot
+  // k.
+  int cols = 0;                                 ///< map width in cells (0 when the field is metric)
+  int rows = 0;                                 ///< map height in cells
+  std::vector<MapCell> cells;                   ///< row-major, rows * cols
   std::vector<std::optional<Cell>> map_starts;  ///< index k-1 holds the start of robot k, if drawn
 
   // Metric form (metres, y up): parsed and validated; the physics world uses it.
-  Polygon boundary;               ///< any simple polygon, stored counter-clockwise
-  std::vector<Polygon> holes;     ///< stored counter-clockwise
-  std::vector<Polygon> obstacles; ///< stored counter-clockwise, concave allowed
+  Polygon boundary;                ///< any simple polygon, stored counter-clockwise
+  std::vector<Polygon> holes;      ///< stored counter-clockwise
+  std::vector<Polygon> obstacles;  ///< stored counter-clockwise, concave allowed
 
   bool has_map() const { return cols > 0; }
   MapCell at(int col, int row) const { return cells[static_cast<std::size_t>(row) * cols + col]; }
@@ -48,11 +49,11 @@ struct FieldSpec {
 
 /// Robot team.
 struct RobotsSpec {
-  int count = 1;            ///< robots in the team; defaults to the number of start digits in the map
-  int actions = 4;          ///< 4 (left, up, right, down) or 8 (plus diagonals)
-  double radius = 0.3;      ///< metres (physics world)
-  double max_speed = 1.0;   ///< m/s
-  double max_accel = 2.0;   ///< m/s^2
+  int count = 1;        ///< robots in the team; defaults to the number of start digits in the map
+  int actions = 4;      ///< 4 (left, up, right, down) or 8 (plus diagonals)
+  double radius = 0.3;  ///< metres (physics world)
+  double max_speed = 1.0;  ///< m/s
+  double max_accel = 2.0;  ///< m/s^2
 };
 
 enum class SensingShape : std::uint8_t { Square, Disc };
@@ -77,7 +78,7 @@ struct LearnerSpec {
   double alpha = 0.01;
   double gamma = 0.6;
   double epsilon = 0.8;
-  double decay = 0.99;            ///< epsilon is multiplied by this before each episode
+  double decay = 0.99;  ///< epsilon is multiplied by this before each episode
   int episodes = 1000;
   std::int64_t max_steps = 100000;  ///< safety cap on joint steps per episode
 };
@@ -107,7 +108,8 @@ struct Scenario {
 struct Override {
   std::string key;    ///< dotted path, e.g. "learner.alpha"
   std::string value;  ///< TOML value text ("0.1", "true", "[1,2]"); bare words are taken as strings
-  std::string origin;  ///< how the user wrote it, for messages ("--robots 9"); "" = "--set KEY=VALUE"
+  std::string
+      origin;  ///< how the user wrote it, for messages ("--robots 9"); "" = "--set KEY=VALUE"
 };
 
 /// Parses "KEY=VALUE" as given on the command line; throws InputError when there is no '='.

@@ -24,9 +24,15 @@ GridMap rasterize(const core::Scenario& scenario) {
   map.cells.resize(field.cells.size());
   for (std::size_t i = 0; i < field.cells.size(); ++i) {
     switch (field.cells[i]) {
-      case core::MapCell::Free: map.cells[i] = CellClass::Free; break;
-      case core::MapCell::Blocked: map.cells[i] = CellClass::Obstacle; break;
-      case core::MapCell::Outside: map.cells[i] = CellClass::OutOfBounds; break;
+      case core::MapCell::Free:
+        map.cells[i] = CellClass::Free;
+        break;
+      case core::MapCell::Blocked:
+        map.cells[i] = CellClass::Obstacle;
+        break;
+      case core::MapCell::Outside:
+        map.cells[i] = CellClass::OutOfBounds;
+        break;
     }
   }
   return map;
@@ -37,17 +43,18 @@ std::vector<core::Cell> start_cells(const core::Scenario& scenario, int count) {
   std::vector<core::Cell> starts;
   for (int k = 0; k < count; ++k) {
     if (k >= static_cast<int>(drawn.size()) || !drawn[k]) {
-      throw core::InputError({scenario.source, 0, 0}, "robots.count",
-                             "at most " + std::to_string(drawn.size()) +
-                                 " (start digits in field.map)",
-                             std::to_string(count));
+      throw core::InputError(
+          {scenario.source, 0, 0}, "robots.count",
+          "at most " + std::to_string(drawn.size()) + " (start digits in field.map)",
+          std::to_string(count));
     }
     starts.push_back(*drawn[k]);
   }
   return starts;
 }
 
-std::vector<std::uint8_t> reachable_mask(const GridMap& map, const std::vector<core::Cell>& starts) {
+std::vector<std::uint8_t> reachable_mask(const GridMap& map,
+                                         const std::vector<core::Cell>& starts) {
   std::vector<std::uint8_t> mask(map.cells.size(), 0);
   std::deque<core::Cell> queue;
   for (const core::Cell& s : starts) {

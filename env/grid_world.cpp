@@ -58,9 +58,15 @@ GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
     for (int c = 0; c < m_map.cols; ++c) {
       const std::int32_t p = to_padded({c, r});
       switch (m_map.at(c, r)) {
-        case CellClass::Free: s.codes[p] = CellType::Uncovered; break;
-        case CellClass::Obstacle: s.codes[p] = CellType::Obstacle; break;
-        case CellClass::OutOfBounds: s.codes[p] = CellType::OutOfBounds; break;
+        case CellClass::Free:
+          s.codes[p] = CellType::Uncovered;
+          break;
+        case CellClass::Obstacle:
+          s.codes[p] = CellType::Obstacle;
+          break;
+        case CellClass::OutOfBounds:
+          s.codes[p] = CellType::OutOfBounds;
+          break;
       }
     }
   }

@@ -20,12 +20,13 @@ namespace fieldcov::env {
 
 /// Everything that changes during a grid-world episode. Copyable (snapshots, replays).
 struct GridState {
-  std::vector<discretizer::CellType> codes;  ///< per padded cell (+8 slack bytes); a robot's cell reads Robot
-  std::vector<std::int32_t> visits;          ///< per padded cell; covered <=> visits > 0
-  std::vector<std::uint8_t> first_robot;     ///< per padded cell: 1 + robot that covered it, or 0
-  std::vector<std::int32_t> pos;             ///< per robot: padded cell index
-  std::int64_t steps = 0;                    ///< joint steps taken
-  std::int32_t uncovered = 0;                ///< reachable free cells not yet covered
+  std::vector<discretizer::CellType>
+      codes;  ///< per padded cell (+8 slack bytes); a robot's cell reads Robot
+  std::vector<std::int32_t> visits;       ///< per padded cell; covered <=> visits > 0
+  std::vector<std::uint8_t> first_robot;  ///< per padded cell: 1 + robot that covered it, or 0
+  std::vector<std::int32_t> pos;          ///< per robot: padded cell index
+  std::int64_t steps = 0;                 ///< joint steps taken
+  std::int32_t uncovered = 0;             ///< reachable free cells not yet covered
   bool done = false;
 
   bool operator==(const GridState&) const = default;
@@ -80,19 +81,24 @@ class GridWorld {
       constexpr int kSide = 2 * kDelta + 1;
       const discretizer::CellType* top_left =
           state.codes.data() + state.pos[robot] - kDelta * m_stride - kDelta;
-      std::uint64_t v = 0;
-      for (int r = 0; r < kSide; ++r) {
+      auto load = [&](int r) {
         std::uint64_t bytes;
         std::memcpy(&bytes, top_left + r * m_stride, sizeof(bytes));
-        if (r == kDelta) {
-          // The centre row without its centre cell: join the bytes left and right of it.
-          constexpr std::uint64_t kHalf = (std::uint64_t{1} << (8 * kDelta)) - 1;
-          bytes = (bytes & kHalf) | (((bytes >> (8 * (kDelta + 1))) & kHalf) << (8 * kDelta));
-          v = v * kPow6[kSide - 1] + pack_row(bytes, kSide - 1);
-        } else {
-          v = v * kPow6[kSide] + pack_row(bytes, kSide);
-        }
+        return bytes;
+      };
+      std::uint64_t v = 0;
+#pragma GCC unroll 4
+      for (int r = 0; r < kDelta; ++r) v = v * kPow6[kSide] + pack_row<kSide>(load(r));
+      {
+        // The centre row without its centre cell: join the bytes left and right of it.
+        constexpr std::uint64_t kHalf = (std::uint64_t{1} << (8 * kDelta)) - 1;
+        const std::uint64_t bytes = load(kDelta);
+        const std::uint64_t joined =
+            (bytes & kHalf) | (((bytes >> (8 * (kDelta + 1))) & kHalf) << (8 * kDelta));
+        v = v * kPow6[kSide - 1] + pack_row<kSide - 1>(joined);
       }
+#pragma GCC unroll 4
+      for (int r = kDelta + 1; r < kSide; ++r) v = v * kPow6[kSide] + pack_row<kSide>(load(r));
       discretizer::ObsKey<W> key;
       key.w[0] = v;
       return key;
@@ -133,11 +139,13 @@ class GridWorld {
  private:
   static constexpr std::uint64_t kPow6[9] = {1, 6, 36, 216, 1296, 7776, 46656, 279936, 1679616};
 
-  /// The first `n` (<= 8) bytes of `bytes` (cell types, lowest address first) as a base-6
+  /// The first N (< 8) bytes of `bytes` (cell types, lowest address first) as a base-6
   /// number, first cell most significant: three multiply-shift-mask rounds combine digit pairs,
   /// then pairs of pairs, then halves (SWAR), instead of n multiply-adds.
-  static std::uint64_t pack_row(std::uint64_t bytes, int n) {
-    std::uint64_t x = n == 8 ? bytes : bytes << (8 * (8 - n));  // n digits, zeros in front
+  template <int N>
+  static std::uint64_t pack_row(std::uint64_t bytes) {
+    static_assert(N >= 1 && N <= 7);
+    std::uint64_t x = bytes << (8 * (8 - N));  // N digits, zeros in front
     x = ((x * (1 + (6ull << 8))) >> 8) & 0x00ff00ff00ff00ffull;
     x = ((x * (1 + (36ull << 16))) >> 16) & 0x0000ffff0000ffffull;
     return (x * (1 + (1296ull << 32))) >> 32;
@@ -154,10 +162,10 @@ class GridWorld {
   int m_target_cells = 0;
   double m_new_cell = 10.0;
   double m_revisit = 1.0;
-  std::vector<std::int32_t> m_window;  ///< padded offsets of the key cells, centre skipped
+  std::vector<std::int32_t> m_window;   ///< padded offsets of the key cells, centre skipped
   std::vector<std::uint64_t> m_weight;  ///< power of 6 of each key cell within its word
   std::array<std::int32_t, kMaxActions> m_move{};  ///< padded offset of each action
-  GridState m_initial;                              ///< the state reset() copies
+  GridState m_initial;                             ///< the state reset() copies
 };
 
 }  // namespace fieldcov::env

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   try {
     // 1. A Scenario is fixed once loaded: field, robots, sensing, reward, learner settings.
     //    Overrides work as on the command line (--set KEY=VALUE).
-    const core::Scenario scenario = core::load_scenario(path, {{"robots.count", "3"}});
+    const core::Scenario scenario = core::load_scenario(path, {{"robots.count", "3", ""}});
 
     // 2. The grid world is the fixed part (raster, starts, bounds); GridState is all that changes.
     const env::GridWorld world(scenario);
@@ -38,9 +38,10 @@ int main(int argc, char** argv) {
                 world.cell_of(state, 0).row, rewards[0]);
     // What robot 1 sees: its packed key decoded back into the window.
     const auto key = world.observe<1>(state, 0);  // delta 2 fits one 64-bit word
-    std::printf("robot 1's window ('.' uncovered, ',' covered, '#' obstacle, 'R' robot):\n%s",
-                discretizer::window_to_string(discretizer::decode(key, world.delta()), world.delta())
-                    .c_str());
+    std::printf(
+        "robot 1's window ('.' uncovered, ',' covered, '#' obstacle, 'R' robot):\n%s",
+        discretizer::window_to_string(discretizer::decode(key, world.delta()), world.delta())
+            .c_str());
 
     // 4. Train: one Q-table shared by all robots, the paper's epsilon schedule.
     learner::TrainOptions options;

@@ -26,8 +26,8 @@ inline void* huge_alloc(std::size_t bytes) {
   if (bytes < kHugeThreshold) return ::operator new(bytes);
   const std::size_t size = huge_round(bytes);
   // Over-map by one page, then trim to a 2 MiB-aligned range so the kernel can use huge pages.
-  void* raw = mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
-                   -1, 0);
+  void* raw =
+      mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) throw std::bad_alloc();
   const auto base = reinterpret_cast<std::uintptr_t>(raw);
   const std::uintptr_t aligned = (base + kHugePage - 1) & ~(kHugePage - 1);
@@ -57,7 +57,9 @@ struct HugePageAllocator {
   T* allocate(std::size_t n) { return static_cast<T*>(huge_alloc(n * sizeof(T))); }
   void deallocate(T* p, std::size_t n) { huge_free(p, n * sizeof(T)); }
   template <typename U>
-  bool operator==(const HugePageAllocator<U>&) const { return true; }
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
 };
 
 }  // namespace fieldcov::learner

@@ -7,10 +7,10 @@
 // The loops are templates over the world (GridWorld now; any type with the same reset / step /
 // observe interface) and the key width W, so the hot path has no virtual calls.
 #include <chrono>
-#include <utility>
 #include <cstdint>
 #include <functional>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/rng.h"
@@ -22,8 +22,8 @@ namespace fieldcov::learner {
 
 /// How one episode is run.
 struct EpisodeParams {
-  double epsilon = 0.0;         ///< exploration probability of this episode
-  bool learn = true;            ///< apply Q updates (false: pure evaluation, table untouched)
+  double epsilon = 0.0;             ///< exploration probability of this episode
+  bool learn = true;                ///< apply Q updates (false: pure evaluation, table untouched)
   std::int64_t max_steps = 100000;  ///< safety cap on joint steps
   double alpha = 0.01;
   double gamma = 0.6;
@@ -31,14 +31,14 @@ struct EpisodeParams {
 
 /// What one episode did.
 struct EpisodeStats {
-  int episode = 0;            ///< 1-based
-  std::int64_t steps = 0;     ///< joint steps
-  double reward = 0.0;        ///< summed over robots and steps
+  int episode = 0;         ///< 1-based
+  std::int64_t steps = 0;  ///< joint steps
+  double reward = 0.0;     ///< summed over robots and steps
   double epsilon = 0.0;
-  int covered = 0;            ///< target cells covered at the end
-  int target = 0;             ///< target (reachable free) cells
-  std::size_t q_states = 0;   ///< table states after the episode
-  bool completed = false;     ///< every target cell covered within the cap
+  int covered = 0;           ///< target cells covered at the end
+  int target = 0;            ///< target (reachable free) cells
+  std::size_t q_states = 0;  ///< table states after the episode
+  bool completed = false;    ///< every target cell covered within the cap
 };
 
 /// Index of the greedy action: the first maximal value in action order.
@@ -85,7 +85,8 @@ EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World
     if (p.epsilon > 0.0 && rng.uniform() < p.epsilon) {
       for (int i = 0; i < n; ++i) act[i] = static_cast<env::Action>(rng.below(A));
     } else {
-      for (int i = 0; i < n; ++i) act[i] = static_cast<env::Action>(greedy_action(cur[i]->data(), A));
+      for (int i = 0; i < n; ++i)
+        act[i] = static_cast<env::Action>(greedy_action(cur[i]->data(), A));
     }
     done = world.step(state, act, reward);
     // All robots' keys first, then their lookups: the table misses of the robots overlap.
@@ -133,9 +134,9 @@ struct TrainOptions {
 /// The outcome of a training run.
 struct TrainResult {
   std::vector<EpisodeStats> episodes;
-  std::int64_t moves = 0;        ///< robot-moves (robots x joint steps) in training
-  double train_seconds = 0.0;    ///< wall time of the training loop alone
-  EpisodeStats greedy;           ///< one greedy (epsilon = 0, no updates) episode after training
+  std::int64_t moves = 0;      ///< robot-moves (robots x joint steps) in training
+  double train_seconds = 0.0;  ///< wall time of the training loop alone
+  EpisodeStats greedy;         ///< one greedy (epsilon = 0, no updates) episode after training
 };
 
 /// Calls f(std::integral_constant<int, Delta>) for a runtime radius 1..kMaxDelta, so loops can
@@ -143,12 +144,19 @@ struct TrainResult {
 template <typename F>
 decltype(auto) with_delta(int delta, F&& f) {
   switch (delta) {
-    case 1: return f(std::integral_constant<int, 1>{});
-    case 2: return f(std::integral_constant<int, 2>{});
-    case 3: return f(std::integral_constant<int, 3>{});
-    case 4: return f(std::integral_constant<int, 4>{});
-    case 5: return f(std::integral_constant<int, 5>{});
-    default: FIELDCOV_ASSERT(delta == 6); return f(std::integral_constant<int, 6>{});
+    case 1:
+      return f(std::integral_constant<int, 1>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    case 4:
+      return f(std::integral_constant<int, 4>{});
+    case 5:
+      return f(std::integral_constant<int, 5>{});
+    default:
+      FIELDCOV_ASSERT(delta == 6);
+      return f(std::integral_constant<int, 6>{});
   }
 }
 

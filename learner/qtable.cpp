@@ -47,8 +47,8 @@ std::uint32_t crc(const char* data, std::size_t n) {
   return static_cast<std::uint32_t>(c);
 }
 
-core::InputError corrupt(const std::string& name, const std::string& key, const std::string& expected,
-                         const std::string& found) {
+core::InputError corrupt(const std::string& name, const std::string& key,
+                         const std::string& expected, const std::string& found) {
   return core::InputError({name, 0, 0}, "qtable." + key, expected, found);
 }
 
@@ -70,8 +70,8 @@ AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInf
     typename QTable<W, A>::Key key;
     for (int j = 0; j < W; ++j) {
       key.w[j] = get<std::uint64_t>(bytes, at);
-      const int in_word = std::max(0, std::min(discretizer::kCellsPerWord,
-                                               cells - j * discretizer::kCellsPerWord));
+      const int in_word =
+          std::max(0, std::min(discretizer::kCellsPerWord, cells - j * discretizer::kCellsPerWord));
       if (key.w[j] >= word_limit(in_word)) {
         throw corrupt(name, "entry[" + std::to_string(e) + "].key",
                       "a packed window of " + std::to_string(cells) + " cells",
@@ -79,15 +79,16 @@ AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInf
       }
     }
     if (e > 0 && !(prev < key)) {
-      throw corrupt(name, "entry[" + std::to_string(e) + "].key", "keys in strictly increasing order",
-                    "a duplicate or unsorted key");
+      throw corrupt(name, "entry[" + std::to_string(e) + "].key",
+                    "keys in strictly increasing order", "a duplicate or unsorted key");
     }
     prev = key;
     auto& row = *table.find_or_insert(key);
     for (int a = 0; a < A; ++a) {
       row[a] = get<double>(bytes, at);
       if (!std::isfinite(row[a])) {
-        throw corrupt(name, "entry[" + std::to_string(e) + "].value", "a finite number", "NaN or infinity");
+        throw corrupt(name, "entry[" + std::to_string(e) + "].value", "a finite number",
+                      "NaN or infinity");
       }
     }
   }
@@ -98,20 +99,28 @@ template <int A>
 AnyQTable read_entries_words(const std::string& bytes, std::size_t at, const QTableInfo& info,
                              const std::string& name) {
   switch (info.key_words) {
-    case 1: return read_entries<1, A>(bytes, at, info, name);
-    case 2: return read_entries<2, A>(bytes, at, info, name);
-    case 4: return read_entries<4, A>(bytes, at, info, name);
-    default: return read_entries<8, A>(bytes, at, info, name);
+    case 1:
+      return read_entries<1, A>(bytes, at, info, name);
+    case 2:
+      return read_entries<2, A>(bytes, at, info, name);
+    case 4:
+      return read_entries<4, A>(bytes, at, info, name);
+    default:
+      return read_entries<8, A>(bytes, at, info, name);
   }
 }
 
 template <int A>
 AnyQTable make_for_words(int delta) {
   switch (discretizer::key_words(delta)) {
-    case 1: return QTable<1, A>(delta);
-    case 2: return QTable<2, A>(delta);
-    case 4: return QTable<4, A>(delta);
-    default: return QTable<8, A>(delta);
+    case 1:
+      return QTable<1, A>(delta);
+    case 2:
+      return QTable<2, A>(delta);
+    case 4:
+      return QTable<4, A>(delta);
+    default:
+      return QTable<8, A>(delta);
   }
 }
 
@@ -165,7 +174,8 @@ void save_qtable(const AnyQTable& table, const std::string& path) {
   core::write_file_atomic(path, serialize_qtable(table));
 }
 
-AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name, QTableInfo* out_info) {
+AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
+                            QTableInfo* out_info) {
   if (bytes.size() < kHeaderBytes + 4) {
     throw corrupt(name, "header", "at least " + std::to_string(kHeaderBytes + 4) + " bytes",
                   std::to_string(bytes.size()) + " bytes (truncated file?)");
@@ -220,7 +230,8 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name, Q
   const std::uint32_t stored = get<std::uint32_t>(bytes, crc_at);
   const std::uint32_t actual = crc(bytes.data(), bytes.size() - 4);
   if (stored != actual) {
-    throw corrupt(name, "checksum", "CRC-32 " + std::to_string(actual), std::to_string(stored) + " (corrupt file)");
+    throw corrupt(name, "checksum", "CRC-32 " + std::to_string(actual),
+                  std::to_string(stored) + " (corrupt file)");
   }
   if (out_info) *out_info = info;
   return info.actions == 4 ? read_entries_words<4>(bytes, at, info, name)

@@ -82,8 +82,8 @@ class QTable {
 };
 
 /// A Q-table of whichever key width its radius needs and either action count.
-using AnyQTable = std::variant<QTable<1, 4>, QTable<2, 4>, QTable<4, 4>, QTable<8, 4>,
-                               QTable<1, 8>, QTable<2, 8>, QTable<4, 8>, QTable<8, 8>>;
+using AnyQTable = std::variant<QTable<1, 4>, QTable<2, 4>, QTable<4, 4>, QTable<8, 4>, QTable<1, 8>,
+                               QTable<2, 8>, QTable<4, 8>, QTable<8, 8>>;
 
 /// An empty table of the right key width for `delta` (cells) and `actions` (4 or 8).
 AnyQTable make_qtable(int delta, int actions);

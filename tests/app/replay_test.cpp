@@ -195,7 +195,8 @@ TEST(ActionCsv, UnknownAction) {
 TEST(ActionCsv, DiagonalNeedsEightActions) {
   const std::string text = std::string(kHeader) + "1,1,up_left\n1,2,down_right\n";
   EXPECT_EQ(parse_error(text, 2, 4),
-            "acts.csv:2:5: action: expected one of left, up, right, down, got 'up_left' (diagonals need robots.actions = 8)");
+            "acts.csv:2:5: action: expected one of left, up, right, down, got 'up_left' (diagonals "
+            "need robots.actions = 8)");
   EXPECT_EQ(parse_error(text, 2, 8), "");
   EXPECT_EQ(parse_action_csv(text, "acts.csv", 2, 8),
             (ActionScript{{Action::UpLeft, Action::DownRight}}));

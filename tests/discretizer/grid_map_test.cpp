@@ -20,7 +20,8 @@ TEST(GridMap, PaperFieldIsTheAuthorsLayout) {
     for (int c = 1; c < 11; ++c) interior_obstacles += map.at(c, r) == CellClass::Obstacle;
   }
   EXPECT_EQ(interior_obstacles, 15);
-  for (const auto& o : obstacles) EXPECT_EQ(map.at(o[0], o[1]), CellClass::Obstacle) << o[0] << "," << o[1];
+  for (const auto& o : obstacles)
+    EXPECT_EQ(map.at(o[0], o[1]), CellClass::Obstacle) << o[0] << "," << o[1];
   for (int i = 0; i < 12; ++i) {
     EXPECT_EQ(map.at(i, 0), CellClass::Obstacle);
     EXPECT_EQ(map.at(i, 11), CellClass::Obstacle);

@@ -183,7 +183,7 @@ TEST(Observation, Delta3KeysAreTwoWordsAndDecodeToTheWindow) {
   // (2,7) and (3,7) obstacles: window row 4, columns 0 and 1.
   EXPECT_EQ(window[4 * 7 + 0], CellType::Obstacle);
   EXPECT_EQ(window[4 * 7 + 1], CellType::Obstacle);
-  EXPECT_EQ(window[0], CellType::Obstacle);  // (2,3)
+  EXPECT_EQ(window[0], CellType::Obstacle);           // (2,3)
   EXPECT_EQ(window[6 * 7 + 6], CellType::Obstacle);   // (8,9)
   EXPECT_EQ(window[1 * 7 + 6], CellType::Obstacle);   // (8,4)
   EXPECT_EQ(window[6 * 7 + 5], CellType::Uncovered);  // (7,9)

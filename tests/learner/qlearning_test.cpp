@@ -45,7 +45,8 @@ TEST(GreedyAction, TiesGoToTheFirstActionInLeftUpRightDownOrder) {
 TEST(QUpdate, ArithmeticOfTheFirstStepsByHand) {
   // Corridor of three cells, one robot, delta 1, epsilon 0: the greedy choice with Q = 0
   // everywhere is Left (ties), which hits the wall.
-  const core::Scenario s = testing::map_scenario("#####\n#1..#\n#####\n", "[sensing]\nradius = 1\n");
+  const core::Scenario s =
+      testing::map_scenario("#####\n#1..#\n#####\n", "[sensing]\nradius = 1\n");
   const env::GridWorld world(s);
   QTable<1, 4> q(1);
   env::GridState state;
@@ -76,7 +77,8 @@ TEST(QUpdate, ArithmeticOfTheFirstStepsByHand) {
 }
 
 TEST(QUpdate, UsesGammaTimesTheBestNextValue) {
-  const core::Scenario s = testing::map_scenario("#####\n#1..#\n#####\n", "[sensing]\nradius = 1\n");
+  const core::Scenario s =
+      testing::map_scenario("#####\n#1..#\n#####\n", "[sensing]\nradius = 1\n");
   const env::GridWorld world(s);
   QTable<1, 4> q(1);
   (*q.find_or_insert(key_of("####R.###")))[2] = 5.0;  // greedy: Right
@@ -155,11 +157,12 @@ TEST(Determinism, GoldenReferenceRun) {
   AnyQTable t = make_qtable(2, 4);
   const TrainResult r = train_grid(world, o, t);
   std::string all = serialize_qtable(t);
-  for (const auto& e : r.episodes) all += std::to_string(e.steps) + "," + std::to_string(e.reward) + ";";
-  const std::uint64_t h = std::accumulate(all.begin(), all.end(), 0xcbf29ce484222325ull,
-                                          [](std::uint64_t acc, char ch) {
-                                            return (acc ^ static_cast<unsigned char>(ch)) * 0x100000001b3ull;
-                                          });
+  for (const auto& e : r.episodes)
+    all += std::to_string(e.steps) + "," + std::to_string(e.reward) + ";";
+  const std::uint64_t h = std::accumulate(
+      all.begin(), all.end(), 0xcbf29ce484222325ull, [](std::uint64_t acc, char ch) {
+        return (acc ^ static_cast<unsigned char>(ch)) * 0x100000001b3ull;
+      });
   EXPECT_EQ(r.episodes[0].steps, kGoldenFirstEpisodeSteps);
   EXPECT_EQ(h, kGoldenHash);
 }

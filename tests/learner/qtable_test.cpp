@@ -57,9 +57,11 @@ TEST(QTable, UnseenStatesAreZeroRows) {
 TEST(QTable, ValuesSurviveGrowthAndCopies) {
   QTable<1, 4> t(2);
   const std::size_t capacity = t.capacity();
-  for (std::uint64_t k = 0; k < 100000; ++k) (*t.find_or_insert({{k}}))[k % 4] = static_cast<double>(k);
+  for (std::uint64_t k = 0; k < 100000; ++k)
+    (*t.find_or_insert({{k}}))[k % 4] = static_cast<double>(k);
   EXPECT_GT(t.capacity(), capacity);
-  for (std::uint64_t k = 0; k < 100000; k += 997) EXPECT_EQ((*t.find({{k}}))[k % 4], static_cast<double>(k));
+  for (std::uint64_t k = 0; k < 100000; k += 997)
+    EXPECT_EQ((*t.find({{k}}))[k % 4], static_cast<double>(k));
   QTable<1, 4> copy = t;
   EXPECT_EQ((*copy.find({{99999}}))[3], 99999.0);
   // Large tables live on huge-page allocations; the bytes per state stay near slot size.
@@ -108,7 +110,8 @@ TEST(QTableFile, MissingFile) {
 TEST(QTableFile, TruncatedFile) {
   const std::string bytes = serialize_qtable(small_table());
   EXPECT_NE(load_error(bytes.substr(0, 20)).find("truncated"), std::string::npos);
-  EXPECT_NE(load_error(bytes.substr(0, bytes.size() - 9)).find("qtable.header.entries"), std::string::npos);
+  EXPECT_NE(load_error(bytes.substr(0, bytes.size() - 9)).find("qtable.header.entries"),
+            std::string::npos);
 }
 
 TEST(QTableFile, FlippedByteFailsTheChecksum) {
@@ -137,7 +140,7 @@ TEST(QTableFile, MismatchedHeaderFields) {
     std::size_t offset;
     std::uint32_t value;
     const char* key;
-  } cases[] = {{12, 9, "qtable.header.delta"},     {16, 7, "qtable.header.window_side"},
+  } cases[] = {{12, 9, "qtable.header.delta"},      {16, 7, "qtable.header.window_side"},
                {20, 5, "qtable.header.cell_types"}, {24, 5, "qtable.header.actions"},
                {28, 2, "qtable.header.key_words"},  {32, 3, "qtable.header.state"}};
   for (const Case& c : cases) {
