@@ -12,13 +12,19 @@
 
 namespace {
 
-void BM_TrainPaperField(benchmark::State& st) {
-  const int delta = static_cast<int>(st.range(0));
+// The paper field with N = 3, the given radius and the paper's 1000 episodes.
+fieldcov::core::Scenario paper_run(int delta) {
   fieldcov::core::Scenario s =
       fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
   s.robots.count = 3;
   s.sensing.radius = delta;
   s.learner.episodes = 1000;
+  return s;
+}
+
+void BM_TrainPaperField(benchmark::State& st) {
+  const int delta = static_cast<int>(st.range(0));
+  const fieldcov::core::Scenario s = paper_run(delta);
   const fieldcov::env::GridWorld world(s);
   std::int64_t moves = 0;
   std::uint64_t seed = 1;
@@ -36,15 +42,11 @@ void BM_TrainPaperField(benchmark::State& st) {
 }
 BENCHMARK(BM_TrainPaperField)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// The same run on a table that already holds a 1000-episode run's states: the loop without
-// table growth (rehashing, first touches of new memory).
+// Training continued, run after run, on one table: little growth per run, but a large table
+// (millions of states by the end), so this shows the cost of cache misses in a big table.
 void BM_TrainWarmTable(benchmark::State& st) {
   const int delta = static_cast<int>(st.range(0));
-  fieldcov::core::Scenario s =
-      fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
-  s.robots.count = 3;
-  s.sensing.radius = delta;
-  s.learner.episodes = 1000;
+  const fieldcov::core::Scenario s = paper_run(delta);
   const fieldcov::env::GridWorld world(s);
   fieldcov::learner::TrainOptions options;
   options.learner = s.learner;
@@ -68,10 +70,7 @@ BENCHMARK(BM_TrainWarmTable)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Min
 void BM_BaselineStringKeys(benchmark::State& st) {
   using fieldcov::env::Action;
   const int delta = static_cast<int>(st.range(0));
-  fieldcov::core::Scenario s =
-      fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
-  s.robots.count = 3;
-  s.sensing.radius = delta;
+  const fieldcov::core::Scenario s = paper_run(delta);
   const fieldcov::env::GridWorld world(s);
   const int n = world.robots();
   const int stride = world.stride();

@@ -28,31 +28,32 @@ TrainResult train_grid(const env::GridWorld& world, const TrainOptions& options,
   });
 }
 
-EpisodeStats greedy_episode_grid(const env::GridWorld& world, AnyQTable& table,
-                                 std::int64_t max_steps) {
+namespace {
+// One episode without learning at a fixed epsilon.
+EpisodeStats evaluate(const env::GridWorld& world, AnyQTable& table, core::Rng& rng,
+                      double epsilon, std::int64_t max_steps) {
   return dispatch(world, table, [&](auto& q, auto cells) {
-    core::Rng unused(0, "greedy");
     env::GridState state;
     EpisodeParams p;
-    p.epsilon = 0.0;
-    p.learn = false;
-    p.max_steps = max_steps;
-    return run_episode<decltype(cells)::value>(world, q, state, unused, p);
-  });
-}
-
-EpisodeStats random_episode_grid(const env::GridWorld& world, core::Rng& rng,
-                                 std::int64_t max_steps) {
-  // Epsilon 1 on an empty, never-updated table: every joint step is uniformly random.
-  AnyQTable empty = make_qtable(world.delta(), world.actions());
-  return dispatch(world, empty, [&](auto& q, auto cells) {
-    env::GridState state;
-    EpisodeParams p;
-    p.epsilon = 1.0;
+    p.epsilon = epsilon;
     p.learn = false;
     p.max_steps = max_steps;
     return run_episode<decltype(cells)::value>(world, q, state, rng, p);
   });
+}
+}  // namespace
+
+EpisodeStats greedy_episode_grid(const env::GridWorld& world, AnyQTable& table,
+                                 std::int64_t max_steps) {
+  core::Rng unused(0, "greedy");  // epsilon 0 draws nothing
+  return evaluate(world, table, unused, 0.0, max_steps);
+}
+
+EpisodeStats random_episode_grid(const env::GridWorld& world, core::Rng& rng,
+                                 std::int64_t max_steps) {
+  // Epsilon 1 on an empty table: every joint step is uniformly random.
+  AnyQTable empty = make_qtable(world.delta(), world.actions());
+  return evaluate(world, empty, rng, 1.0, max_steps);
 }
 
 }  // namespace fieldcov::learner
