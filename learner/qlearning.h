@@ -43,9 +43,13 @@ struct EpisodeStats {
 
 /// Index of the greedy action: the first maximal value in action order.
 inline int greedy_action(const double* q, int actions) {
+  // Written for conditional moves: the branchy form mispredicted on every other state.
   int best = 0;
+  double value = q[0];
   for (int a = 1; a < actions; ++a) {
-    if (q[a] > q[best]) best = a;
+    const bool better = q[a] > value;
+    best = better ? a : best;
+    value = better ? q[a] : value;
   }
   return best;
 }
