@@ -4,6 +4,8 @@
 #include <deque>
 #include <string>
 
+#include "discretizer/cspace.h"
+
 namespace fieldcov::discretizer {
 
 int GridMap::free_count() const {
@@ -12,12 +14,7 @@ int GridMap::free_count() const {
 
 GridMap rasterize(const core::Scenario& scenario) {
   const core::FieldSpec& field = scenario.field;
-  if (!field.has_map()) {
-    throw core::InputError::message(
-        {scenario.source, 0, 0}, "field.boundary",
-        "the grid world needs a map field (field.map); rastering metric polygons is not "
-        "supported yet");
-  }
+  if (!field.has_map()) return rasterize_metric(field, scenario.robots.radius);
   GridMap map;
   map.cols = field.cols;
   map.rows = field.rows;
@@ -39,6 +36,13 @@ GridMap rasterize(const core::Scenario& scenario) {
 }
 
 std::vector<core::Cell> start_cells(const core::Scenario& scenario, int count) {
+  if (!scenario.field.has_map()) {
+    // Kept from when rasterize() refused metric fields, so the grid world still says why.
+    throw core::InputError::message(
+        {scenario.source, 0, 0}, "field.boundary",
+        "the grid world needs a map field (field.map); start cells for metric polygons are not "
+        "supported yet");
+  }
   const auto& drawn = scenario.field.map_starts;
   std::vector<core::Cell> starts;
   for (int k = 0; k < count; ++k) {

@@ -28,12 +28,13 @@ struct GridMap {
   int free_count() const;
 };
 
-/// Rasterizes a scenario's field. Map fields map one character to one cell.
-/// Throws core::InputError for a field form the grid world cannot raster yet.
+/// Rasterizes a scenario's field. Map fields map one character to one cell; metric fields get
+/// the configuration-space raster of discretizer/cspace.h (a cell is Free when a robot disc
+/// centred on it fits).
 GridMap rasterize(const core::Scenario& scenario);
 
 /// Start cells of the first `count` robots (from the map's start digits). Throws core::InputError
-/// when the scenario does not give that many.
+/// when the scenario does not give that many, or is a metric field (no start cells yet).
 std::vector<core::Cell> start_cells(const core::Scenario& scenario, int count);
 
 /// Mask (1 = reachable) of the free cells 4-connected to any start cell. Diagonal moves never
