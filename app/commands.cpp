@@ -17,6 +17,7 @@
 #include "core/version.h"
 #include "env/grid_world.h"
 #include "learner/runner.h"
+#include "render/gl_context.h"
 
 namespace fieldcov::app {
 
@@ -178,6 +179,24 @@ int cmd_train(const RunOptions& o) {
   std::printf("%.2f M robot-moves/s, %zu Q-table states; results in %s/\n",
               r.train_seconds > 0 ? r.moves / r.train_seconds / 1e6 : 0.0,
               learner::table_states(table), dir.c_str());
+
+  TrainFigures figures;
+  figures.steps_max = smax;
+  figures.steps_min = smin;
+  figures.steps_avg = avg_after;
+  figures.long_run = long_run;
+  figures.seed = o.seed;
+  if (const PaperRow* p = paper_row(scenario, world.robots(), world.delta()))
+    figures.paper = std::array<double, 3>{p->max, p->min, p->avg};
+  try {
+    write_train_figures(dir, scenario, world, r, table, figures);
+  } catch (const render::RenderError& e) {
+    std::fprintf(stderr, "fieldcov: figures not drawn (summary.md and results are written): %s\n",
+                 e.what());
+    return 1;
+  }
+  std::printf("figures: %s/learning-curve.png (.svg), %s/coverage.png, %s/summary.md\n",
+              dir.c_str(), dir.c_str(), dir.c_str());
   return 0;
 }
 
@@ -221,12 +240,19 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
   if (cap < 1)
     throw core::InputError({"--max-steps", 0, 0}, "max_steps", ">= 1", std::to_string(cap));
 
+  const bool recording = !e.record.video.empty() || !e.record.frames.empty();
+  const PixelSize frame_size = recording ? check_record_options(e.record) : PixelSize{};
+
   core::Rng rng(o.seed, "evaluation");
   std::vector<learner::EpisodeStats> eps;
   Progress progress(episodes, !o.quiet && Progress::stderr_is_terminal(), "eval");
   for (int k = 1; k <= episodes; ++k) {
-    learner::EpisodeStats s = table ? learner::greedy_episode_grid(world, *table, cap)
-                                    : learner::random_episode_grid(world, rng, cap);
+    learner::EpisodeStats s =
+        recording && k == 1
+            ? record_episode(scenario, world, table ? &*table : nullptr, rng, cap,
+                             builtin ? e.policy : std::string("qtable"), e.record, frame_size)
+        : table ? learner::greedy_episode_grid(world, *table, cap)
+                : learner::random_episode_grid(world, rng, cap);
     s.episode = k;
     eps.push_back(s);
     progress.update(k, "steps " + std::to_string(s.steps));
@@ -289,7 +315,24 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
   }
   std::printf(", mean coverage %.1f%%\n", 100.0 * coverage);
   if (!o.out.empty()) std::printf("results in %s/\n", o.out.c_str());
+  if (!e.record.video.empty())
+    std::printf("video of episode 1 (%lld frames, %dx%d) in %s\n",
+                static_cast<long long>(eps.front().steps + 1), frame_size.width, frame_size.height,
+                e.record.video.c_str());
+  if (!e.record.frames.empty())
+    std::printf("frames of episode 1 (%lld PNGs) in %s/\n",
+                static_cast<long long>(eps.front().steps + 1), e.record.frames.c_str());
   return 0;
+}
+
+int cmd_render(const RunOptions& o, const std::string& out,
+               const std::optional<std::string>& size) {
+  require_grid_world(o);
+  if (size) parse_size(*size, "--size", false);
+  check_writable_file(out, "--out");
+  const core::Scenario s = load_with_flags(o);
+  const env::GridWorld world(s);
+  return cmd_render(s, world, out, size);
 }
 
 int cmd_validate(const RunOptions& o) {
@@ -377,6 +420,8 @@ int cmd_bench(const std::string& scenario_path, bool quick) {
     std::printf("| %d | %lld | %.3f | %.1f | %zu | %.0f |\n", delta, static_cast<long long>(moves),
                 seconds, best / 1e6, states, bytes);
   }
+  std::fflush(stdout);
+  bench_render(scenario, quick);
   return 0;
 }
 

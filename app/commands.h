@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/visuals.h"
 #include "core/scenario.h"
 
 namespace fieldcov::app {
@@ -33,9 +34,13 @@ int cmd_train(const RunOptions& o);
 struct EvalOptions {
   std::string policy;                     ///< qtable.bin path, or "random" / "frontier" / "planner"
   std::optional<std::int64_t> max_steps;  ///< step cap per episode (default learner.max_steps)
+  RecordOptions record;                   ///< --video / --frames of the first episode
 };
 /// `fieldcov eval`.
 int cmd_eval(const RunOptions& o, const EvalOptions& e);
+
+/// `fieldcov render`: draws the scenario as loaded into the PNG `out` (`size` "WxH" or default).
+int cmd_render(const RunOptions& o, const std::string& out, const std::optional<std::string>& size);
 
 /// `fieldcov validate`.
 int cmd_validate(const RunOptions& o);
@@ -43,7 +48,7 @@ int cmd_validate(const RunOptions& o);
 /// `fieldcov replay`: plays `actions_csv`, writes the trace to `trace_out`.
 int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::string& trace_out);
 
-/// `fieldcov bench`: training throughput on the paper field, printed as a table.
+/// `fieldcov bench`: training and rendering throughput on the paper field, printed as tables.
 int cmd_bench(const std::string& scenario, bool quick);
 
 }  // namespace fieldcov::app

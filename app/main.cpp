@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -64,6 +66,23 @@ int main(int argc, char** argv) {
   eval->add_option("--max-steps", eval_e.max_steps,
                    "step cap per episode (default learner.max_steps)");
   eval->add_option("--out", eval_o.out, "write episodes.csv and summary.json here");
+  eval->add_option("--video", eval_e.record.video, "MP4 video of the first episode (needs ffmpeg)")
+      ->type_name("F.mp4");
+  eval->add_option("--frames", eval_e.record.frames,
+                   "one PNG per joint step of the first episode, in this folder")
+      ->type_name("DIR");
+  eval->add_option("--fps", eval_e.record.fps, "video frames per second (default 10)");
+  eval->add_option("--size", eval_e.record.size, "frame size in pixels (default 640x640)")
+      ->type_name("WxH");
+
+  RunOptions render_o;
+  std::string render_out;
+  std::optional<std::string> render_size;
+  auto* render = app.add_subcommand("render", "draw the field as loaded (to check a scenario)");
+  add_scenario_options(render, render_o, false);
+  render->add_option("--out", render_out, "PNG file to write")->required()->type_name("FILE.png");
+  render->add_option("--size", render_size, "image size in pixels (default from the field)")
+      ->type_name("WxH");
 
   RunOptions validate_o;
   auto* validate = app.add_subcommand("validate", "load and check a scenario, print a summary");
@@ -98,6 +117,7 @@ int main(int argc, char** argv) {
   try {
     if (*train) return fieldcov::app::cmd_train(train_o);
     if (*eval) return fieldcov::app::cmd_eval(eval_o, eval_e);
+    if (*render) return fieldcov::app::cmd_render(render_o, render_out, render_size);
     if (*validate) return fieldcov::app::cmd_validate(validate_o);
     if (*replay) return fieldcov::app::cmd_replay(replay_o, actions_csv, trace_out);
     if (*bench) return fieldcov::app::cmd_bench(bench_scenario, quick);

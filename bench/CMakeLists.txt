@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_grid bench_grid.cpp)
 target_link_libraries(bench_grid PRIVATE fieldcov_learner benchmark::benchmark)
 target_compile_definitions(bench_grid PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE fieldcov_app_lib benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

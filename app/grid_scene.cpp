@@ -1,0 +1,74 @@
+#include "app/grid_scene.h"
+
+namespace fieldcov::app {
+
+core::Point cell_centre(const env::GridWorld& world, double cell_size, core::Cell c) {
+  return {(c.col + 0.5) * cell_size, (world.map().rows - c.row - 0.5) * cell_size};
+}
+
+render::Scene grid_scene(const env::GridWorld& world, const env::GridState& state, double cell_size,
+                         const GridSceneOptions& options) {
+  const discretizer::GridMap& map = world.map();
+  render::Scene s;
+  s.width = map.cols * cell_size;
+  s.height = map.rows * cell_size;
+  s.grid.cols = map.cols;
+  s.grid.rows = map.rows;
+  s.grid.cell_size = cell_size;
+  const std::size_t n = static_cast<std::size_t>(map.cols) * map.rows;
+  s.grid.cells.resize(n);
+  s.grid.first_robot.assign(n, 0);
+  for (int row = 0; row < map.rows; ++row) {
+    for (int col = 0; col < map.cols; ++col) {
+      const std::size_t i = static_cast<std::size_t>(map.index({col, row}));
+      switch (map.at(col, row)) {
+        case discretizer::CellClass::Free:
+          s.grid.cells[i] = render::SceneCell::Free;
+          break;
+        case discretizer::CellClass::Obstacle: {
+          s.grid.cells[i] = render::SceneCell::Obstacle;
+          // One rectangle per horizontal run of obstacle cells (fewer polygons, same area).
+          if (col > 0 && map.at(col - 1, row) == discretizer::CellClass::Obstacle) break;
+          int end = col + 1;
+          while (end < map.cols && map.at(end, row) == discretizer::CellClass::Obstacle) ++end;
+          const double x0 = col * cell_size, x1 = end * cell_size;
+          const double y1 = (map.rows - row) * cell_size, y0 = y1 - cell_size;
+          s.obstacles.push_back({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+          break;
+        }
+        case discretizer::CellClass::OutOfBounds:
+          s.grid.cells[i] = render::SceneCell::OutOfBounds;
+          break;
+      }
+      if (options.coverage && !state.first_robot.empty()) {
+        s.grid.first_robot[i] =
+            state.first_robot[static_cast<std::size_t>(world.to_padded({col, row}))];
+      }
+    }
+  }
+  for (int r = 0; r < static_cast<int>(state.pos.size()); ++r) {
+    const core::Point p = cell_centre(world, cell_size, world.cell_of(state, r));
+    s.robots.push_back({p.x(), p.y(), options.robot_radius * cell_size, r + 1});
+  }
+  if (options.sensing) s.sensing.half_extent = (world.delta() + 0.5) * cell_size;
+  s.sensing.fill = options.sensing_fill;
+  s.overlay = options.overlay;
+  if (options.legend) {
+    s.legend_title = "Covered first by robot";
+    s.legend_robots = world.robots();
+  }
+  return s;
+}
+
+void TrailRecorder::add(const env::GridWorld& world, const env::GridState& state,
+                        double cell_size) {
+  m_trails.resize(state.pos.size());
+  for (std::size_t r = 0; r < state.pos.size(); ++r) {
+    const core::Point p = cell_centre(world, cell_size, world.cell_of(state, static_cast<int>(r)));
+    auto& t = m_trails[r];
+    if (t.empty() || !t.back().isApprox(p)) t.push_back(p);
+    if (m_limit > 0 && t.size() > m_limit) t.erase(t.begin());
+  }
+}
+
+}  // namespace fieldcov::app

@@ -1,0 +1,49 @@
+#pragma once
+// The adapter from the grid world to render's Scene. It lives in app/ because it is the one
+// place that knows both sides: render/ reads only Scene (and core), env/ knows nothing of
+// drawing. A physics-world adapter would sit next to it and fill in continuous poses.
+#include <string>
+#include <vector>
+
+#include "core/scenario.h"
+#include "env/grid_world.h"
+#include "render/scene.h"
+
+namespace fieldcov::app {
+
+/// What to draw of a grid-world state.
+struct GridSceneOptions {
+  bool sensing = true;               ///< each robot's (2 delta + 1)^2 observation window
+  bool sensing_fill = true;          ///< tint the windows (off in videos: fill rate)
+  bool coverage = true;              ///< colour covered cells by the robot that covered them first
+  double robot_radius = 0.38;        ///< disc radius in cells
+  std::vector<std::string> overlay;  ///< text lines above the field
+  bool legend = false;               ///< robot-colour legend below the field
+};
+
+/// Centre of a map cell in metres (x right, y up; row 0 at the top).
+core::Point cell_centre(const env::GridWorld& world, double cell_size, core::Cell c);
+
+/// A Scene of `world` in `state`: raster, obstacles (a rectangle per run of cells), coverage by
+/// first robot, robot discs and windows.
+render::Scene grid_scene(const env::GridWorld& world, const env::GridState& state, double cell_size,
+                         const GridSceneOptions& options = {});
+
+/// Records each robot's path (cell centres, metres) over an episode, for trails.
+class TrailRecorder {
+ public:
+  /// Appends the robots' current cells; repeats of the last point are skipped.
+  void add(const env::GridWorld& world, const env::GridState& state, double cell_size);
+  /// Keeps at most `n` points per robot (the most recent).
+  void limit(std::size_t n) { m_limit = n; }
+  /// Per robot paths.
+  const std::vector<std::vector<core::Point>>& trails() const { return m_trails; }
+  /// Forgets all paths.
+  void clear() { m_trails.clear(); }
+
+ private:
+  std::vector<std::vector<core::Point>> m_trails;
+  std::size_t m_limit = 0;
+};
+
+}  // namespace fieldcov::app
