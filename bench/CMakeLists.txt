@@ -6,3 +6,7 @@ target_compile_definitions(bench_grid PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURC
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE fieldcov_app_lib benchmark::benchmark)
 target_compile_definitions(bench_render PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(bench_physics bench_physics.cpp)
+target_link_libraries(bench_physics PRIVATE fieldcov_learner benchmark::benchmark)
+target_compile_definitions(bench_physics PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -4,8 +4,8 @@
 // greedy ties go to the first action (left, up, right, down), and after the joint step the
 // robots update the one shared table in robot order.
 //
-// The loops are templates over the world (GridWorld now; any type with the same reset / step /
-// observe interface) and the key width W, so the hot path has no virtual calls.
+// The loops are templates over the world (GridWorld, PhysicsCoverageWorld: any type with the same
+// reset / step / observe interface) and the key width W, so the hot path has no virtual calls.
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -39,6 +39,13 @@ struct EpisodeStats {
   int target = 0;            ///< target (reachable free) cells
   std::size_t q_states = 0;  ///< table states after the episode
   bool completed = false;    ///< every target cell covered within the cap
+  // Physics metrics (filled by worlds with a metrics(state) hook; zero and `physics` false in
+  // the grid world).
+  bool physics = false;                ///< the fields below were filled
+  double sim_time_s = 0.0;             ///< simulated seconds
+  std::int64_t collisions = 0;         ///< robot-robot and robot-field contact begins
+  double energy_j = 0.0;               ///< actuator work, joules
+  std::int64_t failed_primitives = 0;  ///< primitives that did not arrive
 };
 
 /// Index of the greedy action: the first maximal value in action order.
@@ -126,6 +133,14 @@ EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World
   stats.target = world.target_cells();
   stats.q_states = table.states();
   stats.completed = done;
+  if constexpr (requires { world.metrics(state); }) {
+    const auto& m = world.metrics(state);
+    stats.physics = true;
+    stats.sim_time_s = m.sim_time_s;
+    stats.collisions = m.collisions;
+    stats.energy_j = m.energy_j;
+    stats.failed_primitives = m.failed_primitives;
+  }
   return stats;
 }
 

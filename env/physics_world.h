@@ -1,0 +1,194 @@
+#pragma once
+// The coverage task on the physics world: the same reset / joint step / observe interface as
+// GridWorld, with each action run as a motion primitive of a Box2D disc robot
+// (physics/world.h) and the outcome mapped back onto the grid.
+//
+// One joint step, written once in PhysicsCoverageWorld::step():
+//   1. act:      actions -> physics::Move per robot, one PhysicsWorld::joint_step (all at once);
+//   2. cover:    in robot order, score the cell the robot ends in, then count the swept cells;
+//   3. sense:    every robot's window is sensed (shape, occlusion) and, with shared memory, what
+//                it sees of the static field is remembered for all;
+//   4. metrics:  simulated time, contact begins, actuator energy, failed primitives.
+//
+// Coverage and visit counts (the swept rule). For robot i, in robot order:
+//   - reward: +new_cell when the cell its centre ends in has visit count 0 (uncovered before this
+//     step, also by robots earlier in order), else -revisit * that visit count;
+//   - then every cell its centre entered during the primitive other than the start cell gets
+//     visit count + 1 (it becomes covered), and so does the end cell when it is the start cell
+//     (a failed primitive: the robot is scored on, and stays in, its own cell, as in the grid
+//     world). A successful move thus adds 1 to the new cell exactly as in the grid world; a
+//     primitive that entered the neighbour and came back also covers the neighbour.
+// Start cells begin covered with visit count 1. The episode ends when no reachable free cell
+// (GridWorld's target cells) is uncovered.
+//
+// Sensing. The window is the (2 delta + 1)^2 cells around the cell of the robot's centre, in key
+// order (discretizer::pack: row-major from the top-left, centre skipped), so a Q-table trained
+// in one world runs in the other. A window cell is seen when
+//   - shape "square": always; "disc": its centre lies within delta * cell_size of the centre of
+//     the robot's cell (col^2 + row^2 <= delta^2 in cell offsets);
+//   - and, with occlusion, the segment from the robot's centre to the cell touches no static
+//     geometry: to the cell's centre for a free cell, to the point where the segment enters the
+//     cell's square for any other cell (so the face of a wall is seen, not what lies behind it).
+// A seen cell reads its true type: Robot when another robot's centre is in it, else Obstacle,
+// OutOfBounds (beyond the raster or an outside cell), Covered or Uncovered from the shared
+// coverage. An unseen cell reads Unknown, unless memory = "shared" and some robot has seen it
+// before (or in this step): then it reads its static type, with Covered / Uncovered for free
+// cells (coverage is always shared); robots are not remembered. With shape "square" and no
+// occlusion every cell is seen and the observation equals GridWorld's for the same cells.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/scenario.h"
+#include "discretizer/cspace.h"
+#include "discretizer/grid_map.h"
+#include "discretizer/observation.h"
+#include "env/actions.h"
+#include "physics/world.h"
+
+namespace fieldcov::env {
+
+/// Physics metrics of an episode so far.
+struct PhysicsMetrics {
+  double sim_time_s = 0.0;             ///< simulated seconds since reset
+  std::int64_t collisions = 0;         ///< robot-robot and robot-field contact begins
+  double energy_j = 0.0;               ///< actuator work sum |F.v| dt, joules
+  std::int64_t failed_primitives = 0;  ///< primitives that did not arrive (stalled, timed out)
+  bool operator==(const PhysicsMetrics&) const = default;
+};
+
+/// Everything that changes during a physics-world episode. Move-only: the Box2D world it owns
+/// cannot be copied (physics::PhysicsWorld::state() copies out poses and totals for snapshots).
+/// Cell arrays are padded by delta cells on every side, indexed as PhysicsCoverageWorld::to_padded.
+struct PhysicsCoverageState {
+  std::unique_ptr<physics::PhysicsWorld> physics;  ///< built by reset()
+  std::vector<std::int32_t> visits;                ///< per padded cell; covered <=> visits > 0
+  std::vector<std::uint8_t> first_robot;  ///< per padded cell: 1 + robot that covered it, or 0
+  std::vector<std::uint8_t> occupants;    ///< per padded cell: robot centres in it
+  std::vector<std::uint8_t> known;        ///< per padded cell: static type seen (shared memory)
+  std::vector<std::uint8_t> seen;         ///< per robot, per window cell (key order): seen now
+  std::vector<core::Cell> cells;          ///< per robot: cell of its centre
+  std::int64_t steps = 0;                 ///< joint steps taken
+  std::int32_t uncovered = 0;             ///< reachable free cells not yet covered
+  bool done = false;                      ///< every target cell covered
+  PhysicsMetrics metrics;                 ///< since reset
+  physics::StepReport last;               ///< what the last joint step did
+};
+
+/// Options of a physics coverage world beyond the scenario.
+struct PhysicsCoverageConfig {
+  int robots = 0;  ///< 0: take robots.count from the scenario
+  int delta = 0;   ///< 0: take sensing.radius from the scenario
+  /// Start cells (at least `robots`); empty: the map's start digits (discretizer::start_cells).
+  /// Needed for metric fields, which have no start digits.
+  std::vector<core::Cell> starts;
+  physics::WorldConfig physics;  ///< controller and primitive settings
+};
+
+/// The fixed part of a physics coverage world.
+class PhysicsCoverageWorld {
+ public:
+  using State = PhysicsCoverageState;
+
+  /// Builds the world; throws core::InputError when the scenario cannot be run here.
+  explicit PhysicsCoverageWorld(const core::Scenario& scenario, PhysicsCoverageConfig config = {});
+
+  /// Number of robots.
+  int robots() const { return m_robots; }
+  /// Observation radius delta, in cells.
+  int delta() const { return m_delta; }
+  /// Action count: 4 (cardinal) or 8 (with diagonals).
+  int actions() const { return m_actions; }
+  /// The scenario the world was built from.
+  const core::Scenario& scenario() const { return m_scenario; }
+  /// Where the grid lies in the plane (metres per cell, origin).
+  const discretizer::GridFrame& frame() const { return m_frame; }
+  /// The raster the physics world uses (map cells or the C-space raster of a metric field).
+  const discretizer::GridMap& map() const { return m_map; }
+  /// Start cell of each robot.
+  const std::vector<core::Cell>& starts() const { return m_starts; }
+  /// Reachable free cells: the cells an episode must cover.
+  int target_cells() const { return m_target_cells; }
+  /// Free cells of the raster, reachable or not.
+  int free_cells() const { return m_map.free_count(); }
+  /// Lower bounds on joint steps to full coverage.
+  const discretizer::LowerBounds& bounds() const { return m_bounds; }
+  /// Mask over map cells of the target (reachable free) cells.
+  const std::vector<std::uint8_t>& target_mask() const { return m_target; }
+
+  /// Puts `state` at the start of an episode: a fresh Box2D world with every robot at rest on
+  /// its start cell's centre, start cells covered with visit count 1, nothing else covered or
+  /// remembered, metrics zero, and the first sensing done.
+  void reset(PhysicsCoverageState& state) const;
+
+  /// One joint step with one action per robot; writes one reward per robot. Returns done.
+  bool step(PhysicsCoverageState& state, std::span<const Action> actions,
+            std::span<double> rewards) const;
+
+  /// True when every target cell is covered.
+  bool is_done(const PhysicsCoverageState& state) const { return state.done; }
+  /// Target cells covered so far.
+  int covered(const PhysicsCoverageState& state) const { return m_target_cells - state.uncovered; }
+  /// Physics metrics of the episode so far (the learner's optional stats hook).
+  const PhysicsMetrics& metrics(const PhysicsCoverageState& state) const { return state.metrics; }
+
+  /// The window of robot `robot` (key cells, key order) as cell types.
+  void window(const PhysicsCoverageState& state, int robot,
+              std::span<discretizer::CellType> out) const;
+
+  /// The packed observation of robot `robot`, same packing as GridWorld::observe. `Cells` is
+  /// accepted for the learner's interface; the window size comes from delta().
+  template <int W, int Cells = 0>
+  discretizer::ObsKey<W> observe(const PhysicsCoverageState& state, int robot) const {
+    std::array<discretizer::CellType, discretizer::key_cells(discretizer::kMaxDelta)> cells;
+    const std::span<discretizer::CellType> used(cells.data(), m_offsets.size());
+    window(state, robot, used);
+    return discretizer::pack<W>(std::span<const discretizer::CellType>(used));
+  }
+
+  /// The cell of the robot's centre.
+  core::Cell cell_of(const PhysicsCoverageState& state, int robot) const {
+    return state.cells[robot];
+  }
+  /// Map cell -> padded index.
+  std::int32_t to_padded(core::Cell c) const {
+    return (c.row + m_delta) * m_stride + (c.col + m_delta);
+  }
+  /// Width of the padded arrays.
+  int stride() const { return m_stride; }
+
+ private:
+  /// Senses every robot's window and updates the shared memory.
+  void sense(PhysicsCoverageState& state) const;
+  /// The true type of a padded cell now.
+  discretizer::CellType true_type(const PhysicsCoverageState& state, std::int32_t p) const;
+
+  core::Scenario m_scenario;
+  PhysicsCoverageConfig m_config;
+  discretizer::GridFrame m_frame;
+  discretizer::GridMap m_map;
+  std::vector<core::Cell> m_starts;
+  std::vector<std::uint8_t> m_target;
+  discretizer::LowerBounds m_bounds;
+  int m_robots = 0;
+  int m_delta = 0;
+  int m_actions = 4;
+  int m_stride = 0;
+  int m_padded_rows = 0;
+  int m_target_cells = 0;
+  double m_new_cell = 10.0;
+  double m_revisit = 1.0;
+  bool m_all_seen = true;  ///< square without occlusion: every window cell is seen
+  bool m_occlusion = false;
+  bool m_shared = true;
+  std::vector<core::Cell> m_offsets;     ///< (dcol, drow) of each key cell, key order
+  std::vector<std::int32_t> m_window;    ///< padded offset of each key cell
+  std::vector<std::uint8_t> m_in_shape;  ///< per key cell: inside the sensing shape
+  std::vector<discretizer::CellType>
+      m_static;                           ///< per padded cell: Uncovered (free), Obstacle, OOB
+  std::vector<std::uint8_t> m_is_target;  ///< per padded cell: a target cell
+};
+
+}  // namespace fieldcov::env
