@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "env/task.h"
+
 namespace fieldcov::env {
 
 using discretizer::CellClass;
@@ -10,25 +12,17 @@ using discretizer::CellType;
 
 GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
     : m_map(discretizer::rasterize(scenario)) {
-  m_robots = config.robots > 0 ? config.robots : scenario.robots.count;
-  m_delta = config.delta > 0 ? config.delta : scenario.sensing.radius;
-  m_actions = scenario.robots.actions;
-  m_new_cell = scenario.reward.new_cell;
-  m_revisit = scenario.reward.revisit;
-  if (m_delta < 1 || m_delta > discretizer::kMaxDelta) {
-    throw core::InputError({scenario.source, 0, 0}, "sensing.radius",
-                           "an integer in 1.." + std::to_string(discretizer::kMaxDelta),
-                           std::to_string(m_delta));
-  }
-  if (m_robots < 1 || m_robots > 254) {
-    throw core::InputError({scenario.source, 0, 0}, "robots.count", "an integer in 1..254",
-                           std::to_string(m_robots));
-  }
+  const Team team = resolve_team(scenario, config.robots, config.delta);
+  m_robots = team.robots;
+  m_delta = team.delta;
+  m_actions = team.actions;
+  m_new_cell = team.new_cell;
+  m_revisit = team.revisit;
   m_starts = discretizer::start_cells(scenario, m_robots);
-  m_target = discretizer::reachable_mask(m_map, m_starts);
-  m_target_cells = 0;
-  for (std::uint8_t t : m_target) m_target_cells += t;
-  m_bounds = discretizer::lower_bounds(m_map, m_target, m_starts, m_actions);
+  Targets targets = find_targets(m_map, m_starts, m_actions);
+  m_target = std::move(targets.mask);
+  m_target_cells = targets.cells;
+  m_bounds = targets.bounds;
 
   m_stride = m_map.cols + 2 * m_delta;
   const int padded_rows = m_map.rows + 2 * m_delta;

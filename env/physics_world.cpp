@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "env/task.h"
+
 namespace fieldcov::env {
 
 using discretizer::CellClass;
@@ -34,23 +36,15 @@ double entry_parameter(const core::Point& a, const core::Point& b, const core::P
 PhysicsCoverageWorld::PhysicsCoverageWorld(const core::Scenario& scenario,
                                            PhysicsCoverageConfig config)
     : m_scenario(scenario), m_config(std::move(config)) {
-  m_robots = m_config.robots > 0 ? m_config.robots : scenario.robots.count;
-  m_delta = m_config.delta > 0 ? m_config.delta : scenario.sensing.radius;
-  m_actions = scenario.robots.actions;
-  m_new_cell = scenario.reward.new_cell;
-  m_revisit = scenario.reward.revisit;
+  const Team team = resolve_team(scenario, m_config.robots, m_config.delta);
+  m_robots = team.robots;
+  m_delta = team.delta;
+  m_actions = team.actions;
+  m_new_cell = team.new_cell;
+  m_revisit = team.revisit;
   m_occlusion = scenario.sensing.occlusion;
   m_shared = scenario.sensing.memory == core::SensingMemory::Shared;
   m_all_seen = scenario.sensing.shape == core::SensingShape::Square && !m_occlusion;
-  if (m_delta < 1 || m_delta > discretizer::kMaxDelta) {
-    throw core::InputError({scenario.source, 0, 0}, "sensing.radius",
-                           "an integer in 1.." + std::to_string(discretizer::kMaxDelta),
-                           std::to_string(m_delta));
-  }
-  if (m_robots < 1 || m_robots > 254) {
-    throw core::InputError({scenario.source, 0, 0}, "robots.count", "an integer in 1..254",
-                           std::to_string(m_robots));
-  }
   if (m_config.starts.empty()) {
     m_starts = discretizer::start_cells(scenario, m_robots);
   } else {
@@ -80,10 +74,10 @@ PhysicsCoverageWorld::PhysicsCoverageWorld(const core::Scenario& scenario,
                                  "] for robot " + std::to_string(i + 1));
     }
   }
-  m_target = discretizer::reachable_mask(m_map, m_starts);
-  m_target_cells = 0;
-  for (std::uint8_t t : m_target) m_target_cells += t;
-  m_bounds = discretizer::lower_bounds(m_map, m_target, m_starts, m_actions);
+  Targets targets = find_targets(m_map, m_starts, m_actions);
+  m_target = std::move(targets.mask);
+  m_target_cells = targets.cells;
+  m_bounds = targets.bounds;
 
   m_stride = m_map.cols + 2 * m_delta;
   m_padded_rows = m_map.rows + 2 * m_delta;
