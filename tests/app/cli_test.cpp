@@ -17,28 +17,20 @@
 #include <nlohmann/json.hpp>
 
 #include "core/version.h"
+#include "support/cli.h"
 
 namespace fieldcov::app {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-const std::string kBinary = FIELDCOV_BINARY;
-const std::string kPaper = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/paper-12x12.toml";
-
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::expect_bad_input;
+using testing::kBinary;
+using testing::kPaper;
+using testing::quote;
+using testing::Result;
+using testing::run;
+using testing::slurp;
 
 void spit(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
@@ -52,46 +44,11 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-// A fresh folder per test, so that ctest -j can run the tests side by side.
-fs::path test_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::path(::testing::TempDir()) /
-      ("fieldcov-cli-" + std::string(info->test_suite_name()) + "-" + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `fieldcov ARGS` (ARGS already quoted where needed) in `cwd`, capturing stdout and stderr.
-Result run(const fs::path& dir, const std::string& args, const fs::path& cwd = {}) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  std::string cmd = quote(kBinary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
-  if (!cwd.empty()) cmd = "cd " + quote(cwd) + " && " + cmd;
-  const int raw = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+fs::path test_dir() { return testing::test_dir("fieldcov-cli"); }
 
 // Trains on the paper field into `out`; returns the run.
 Result train(const fs::path& dir, const fs::path& out, const std::string& extra = "") {
   return run(dir, "train " + quote(kPaper) + " --out " + quote(out) + " --quiet " + extra);
-}
-
-// Expects exit status 2 and exactly one line on stderr that contains every one of `needles`.
-void expect_bad_input(const Result& r, std::initializer_list<std::string> needles) {
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("fieldcov: ", 0), 0u) << r.err;
-  for (const std::string& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
 }
 
 json read_json(const fs::path& p) { return json::parse(slurp(p)); }

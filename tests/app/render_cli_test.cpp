@@ -16,6 +16,7 @@
 #include "app/grid_scene.h"
 #include "env/grid_world.h"
 #include "render/renderer.h"
+#include "support/cli.h"
 #include "support/paper_field.h"
 
 namespace fieldcov::app {
@@ -23,53 +24,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBinary = FIELDCOV_BINARY;
-const std::string kPaper = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/paper-12x12.toml";
+using testing::kPaper;
+using testing::quote;
+using testing::Result;
+using testing::run;
+using testing::slurp;
 
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path test_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::path(::testing::TempDir()) /
-      ("fieldcov-render-cli-" + std::string(info->test_suite_name()) + "-" + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-Result run(const fs::path& dir, const std::string& args) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = quote(kBinary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
-  const int raw = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+fs::path test_dir() { return testing::test_dir("fieldcov-render-cli"); }
 
 // Exit status 2 with exactly one line on stderr containing `needle`.
 void expect_bad_input(const Result& r, const std::string& needle) {
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  testing::expect_bad_input(r, {needle});
 }
 
 struct Png {

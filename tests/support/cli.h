@@ -1,0 +1,78 @@
+#pragma once
+// Running the built `fieldcov` binary from tests: each test in its own folder, stdout and
+// stderr captured, and the one-line bad-input contract checked.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace fieldcov::testing {
+
+namespace fs = std::filesystem;
+
+/// The binary under test and the bundled paper scenario (absolute paths from the build).
+inline const std::string kBinary = FIELDCOV_BINARY;
+inline const std::string kPaper = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/paper-12x12.toml";
+
+/// `s` quoted for the shell.
+inline std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// A whole file ("" when it cannot be read).
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh folder for the running test, so that ctest -j can run tests side by side.
+inline fs::path test_dir(const std::string& prefix) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(::testing::TempDir()) /
+                       (prefix + "-" + std::string(info->test_suite_name()) + "-" + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Exit status and output of one run.
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+/// Runs `fieldcov ARGS` (ARGS already quoted where needed) in `cwd`, capturing stdout and stderr
+/// into `dir`.
+inline Result run(const fs::path& dir, const std::string& args, const fs::path& cwd = {}) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  std::string cmd = quote(kBinary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
+  if (!cwd.empty()) cmd = "cd " + quote(cwd) + " && " + cmd;
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+/// Exit status 2 and exactly one line on stderr, starting "fieldcov: " and containing every one
+/// of `needles`.
+inline void expect_bad_input(const Result& r, std::initializer_list<std::string> needles) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("fieldcov: ", 0), 0u) << r.err;
+  for (const std::string& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << r.err;
+}
+
+}  // namespace fieldcov::testing
