@@ -17,6 +17,7 @@
 #include "env/grid_world.h"
 #include "render/renderer.h"
 #include "support/cli.h"
+#include "support/ffprobe.h"
 #include "support/paper_field.h"
 
 namespace fieldcov::app {
@@ -57,19 +58,7 @@ Png load_png(const fs::path& p) {
   return png;
 }
 
-std::string probe(const fs::path& file) {
-  const std::string cmd =
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=width,height,nb_read_frames,pix_fmt,codec_name -of csv=p=0 " +
-      quote(file.string());
-  std::FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[256];
-  while (p && std::fgets(buf, sizeof(buf), p)) out += buf;
-  if (p) pclose(p);
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
+std::string probe(const fs::path& file) { return testing::ffprobe_summary(file); }
 
 TEST(RenderCli, RenderDrawsTheScenarioAsLoaded) {
   const fs::path dir = test_dir();

@@ -18,6 +18,7 @@
 #include "render/renderer.h"
 #include "render/svg.h"
 #include "render/video.h"
+#include "support/ffprobe.h"
 
 namespace fieldcov::render {
 namespace {
@@ -257,19 +258,7 @@ TEST(Figure, LogTicksLabelDecades) {
   EXPECT_EQ(lin.back().label, "1000");
 }
 
-std::string probe(const fs::path& file) {
-  const std::string cmd =
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=width,height,nb_read_frames,pix_fmt,codec_name -of csv=p=0 '" +
-      file.string() + "'";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[256];
-  while (p && std::fgets(buf, sizeof(buf), p)) out += buf;
-  if (p) pclose(p);
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
+std::string probe(const fs::path& file) { return testing::ffprobe_summary(file); }
 
 TEST(Video, FfprobeSeesTheRequestedSizeAndFrameCount) {
   const fs::path file = temp_dir("video") / "clip.mp4";
