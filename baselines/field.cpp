@@ -1,0 +1,75 @@
+#include "baselines/field.h"
+
+namespace fieldcov::baselines {
+
+Field make_field(const discretizer::GridMap& map, const std::vector<std::uint8_t>& target,
+                 const std::vector<core::Cell>& starts, int robots, int delta, int actions,
+                 bool sequential) {
+  Field f;
+  f.cols = map.cols;
+  f.rows = map.rows;
+  f.free.resize(map.cells.size());
+  for (std::size_t k = 0; k < map.cells.size(); ++k) {
+    f.free[k] = map.cells[k] == discretizer::CellClass::Free ? 1 : 0;
+  }
+  f.target = target;
+  FIELDCOV_ASSERT(f.target.size() == f.free.size());
+  FIELDCOV_ASSERT(static_cast<int>(starts.size()) >= robots);
+  for (int i = 0; i < robots; ++i) f.starts.push_back(f.index(starts[i]));
+  f.robots = robots;
+  f.delta = delta;
+  f.actions = actions;
+  f.sequential = sequential;
+  return f;
+}
+
+int move_target(const Field& field, std::span<const std::uint8_t> passable, int from, int a) {
+  const int col = from % field.cols;
+  const int row = from / field.cols;
+  const int dc = env::kActionDCol[a];
+  const int dr = env::kActionDRow[a];
+  const int c = col + dc;
+  const int r = row + dr;
+  if (c < 0 || r < 0 || c >= field.cols || r >= field.rows) return kUnreached;
+  const int to = r * field.cols + c;
+  if (!passable[to]) return kUnreached;
+  if (dc != 0 && dr != 0) {
+    // Both cells beside the corner lie inside the map, since the target cell does.
+    if (!passable[row * field.cols + c] || !passable[r * field.cols + col]) return kUnreached;
+  }
+  return to;
+}
+
+env::Action action_between(const Field& field, int from, int to) {
+  const int dc = to % field.cols - from % field.cols;
+  const int dr = to / field.cols - from / field.cols;
+  for (int a = 0; a < env::kMaxActions; ++a) {
+    if (env::kActionDCol[a] == dc && env::kActionDRow[a] == dr) return static_cast<env::Action>(a);
+  }
+  FIELDCOV_ASSERT(false);
+  return env::Action::Left;
+}
+
+void bfs(const Field& field, std::span<const std::uint8_t> passable, std::span<const int> sources,
+         std::vector<int>& dist, std::vector<int>* order) {
+  dist.assign(passable.size(), kUnreached);
+  std::vector<int> local;
+  std::vector<int>& queue = order != nullptr ? *order : local;
+  queue.clear();
+  for (int s : sources) {
+    if (dist[s] != kUnreached) continue;
+    dist[s] = 0;
+    queue.push_back(s);
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int from = queue[head];
+    for (int a = 0; a < field.actions; ++a) {
+      const int to = move_target(field, passable, from, a);
+      if (to == kUnreached || dist[to] != kUnreached) continue;
+      dist[to] = dist[from] + 1;
+      queue.push_back(to);
+    }
+  }
+}
+
+}  // namespace fieldcov::baselines

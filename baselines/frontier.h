@@ -1,0 +1,80 @@
+#pragma once
+// The frontier baseline: every robot heads along a shortest path over the known map to the
+// nearest known uncovered cell, claiming it so no two robots chase one cell.
+//
+// Knowledge. A cell is known once it has been inside some robot's (2 delta + 1)^2 square window
+// (the paper's window, shared by the team, as the grid world's shared coverage is); the policy
+// records the windows itself every step, so it needs nothing from the world but robot cells and
+// coverage. Coverage itself is always shared. Known cells are what the raster says they are;
+// unknown cells inside the map are taken as passable (optimistic): the robot finds out when
+// they come into its window, well before it could try to enter them. (In the physics world with
+// disc sensing or occlusion this knows a little more than the robots' sensors see: it uses the
+// square window all the same.)
+//
+// One joint step, in robot order:
+//   1. Search (BFS) from the robot over known free and unknown cells, other robots' cells
+//      blocked. Goal: the nearest known uncovered cell no earlier robot has claimed. Among equally
+//      near cells the one with the fewest uncovered or unknown open neighbours wins (so the robot
+//      does not leave single cells behind), then the BFS order: neighbours are expanded left, up,
+//      right, down (then the diagonals when the field has them).
+//   2. If there is none: the nearest unclaimed unknown cell (exploration).
+//   3. If still none, the same search with other robots' cells passable: the nearest unclaimed
+//      uncovered cell, then any uncovered cell, then any unknown cell.
+//   4. Nothing left: the robot has no goal.
+// The goal is claimed; the moves towards it are resolved by baselines::Mover (mover.h), which
+// also breaks standoffs between robots.
+#include <span>
+#include <vector>
+
+#include "baselines/field.h"
+#include "baselines/mover.h"
+#include "env/actions.h"
+
+namespace fieldcov::baselines {
+
+/// The frontier policy. Call reset() after the world's reset, then act() before every step.
+class FrontierPolicy {
+ public:
+  /// Starts an episode of `world` from `state` (just reset).
+  template <class World>
+  void reset(const World& world, const typename World::State& state) {
+    m_field = make_field(world);
+    read_view(world, state, m_field, m_view);
+    begin(m_field, m_view);
+  }
+  /// One action per robot for the state's joint step.
+  template <class World>
+  void act(const World& world, const typename World::State& state, std::span<env::Action> out) {
+    FIELDCOV_ASSERT(m_field.robots == world.robots());
+    read_view(world, state, m_field, m_view);
+    choose(m_view, out);
+  }
+
+  /// The world-free core of reset(): `field` is kept.
+  void begin(const Field& field, const View& view);
+  /// The world-free core of act().
+  void choose(const View& view, std::span<env::Action> out);
+
+  /// Per map cell: known to the team so far.
+  const std::vector<std::uint8_t>& known() const { return m_known; }
+  /// Per robot: the goal cell chosen at the last step, or -1 when it had none.
+  const std::vector<int>& goals() const { return m_goals; }
+
+ private:
+  void observe(const View& view);
+
+  Field m_field;
+  View m_view;
+  Mover m_mover;
+  std::vector<std::uint8_t> m_known;
+  std::vector<int> m_goals;
+  std::vector<Intent> m_intents;
+  // Scratch.
+  std::vector<std::uint8_t> m_open;  // known free or unknown in-map cells
+  std::vector<std::uint8_t> m_mask;
+  std::vector<std::uint8_t> m_claimed;
+  std::vector<int> m_dist;
+  std::vector<int> m_order;
+};
+
+}  // namespace fieldcov::baselines

@@ -1,0 +1,58 @@
+#pragma once
+// Turns what each robot wants (a distance field to its goal, or nothing) into one action per
+// robot that the world will carry out as intended, shared by the frontier and planner baselines.
+//
+// The rules, applied in robot order each joint step:
+//   - A robot may enter a neighbour cell that is free (a diagonal must not cut an obstacle's
+//     corner), that no earlier robot has chosen as its next cell, and that no other robot stands
+//     on, except, in a sequential world (GridWorld), a cell an earlier robot leaves in this step.
+//     So every move the mover emits is carried out by the grid world; in the physics world no two
+//     robots head for one cell, none follows or swaps with another.
+//   - A robot with a goal takes the allowed neighbour nearest its goal that is nearer than its own
+//     cell (ties: an uncovered cell first, then action order). When there is none it waits.
+//   - Waiting: there is no "stay" action, so a waiting robot moves into a statically blocked
+//     neighbour (refused by both worlds); in the grid world a neighbour where a robot that does
+//     not move this step stands works too; failing both it steps to an allowed neighbour
+//     (covered first).
+//   - Deadlock breaking: a robot without a goal, or one whose best move (ignoring other robots)
+//     is into a cell held by a robot that wants its cell in turn, makes way (the higher index of
+//     the two): it steps to an allowed neighbour off the requester's way, if it can. A robot that
+//     has waited kPatience steps in a row side-steps to its allowed neighbour nearest its goal
+//     (ties in an action order that rotates with the step and the robot), so no standoff lasts.
+#include <span>
+#include <vector>
+
+#include "baselines/field.h"
+#include "env/actions.h"
+
+namespace fieldcov::baselines {
+
+/// What one robot wants this step.
+struct Intent {
+  bool idle = true;       ///< no goal: it waits, unless it stands in another robot's way
+  std::vector<int> dist;  ///< with a goal: steps to it from every cell (kUnreached: no way)
+};
+
+/// Move resolution with per-robot wait counters (state across the steps of one episode).
+class Mover {
+ public:
+  /// Consecutive waits after which a robot with a goal side-steps.
+  static constexpr int kPatience = 3;
+
+  /// Starts an episode.
+  void reset(const Field& field);
+  /// Writes one action per robot for `intents` (one per robot) in the team's `view`.
+  void resolve(const Field& field, const View& view, std::span<const Intent> intents,
+               std::span<env::Action> out);
+
+ private:
+  std::vector<int> m_waits;
+  // Per-step scratch.
+  std::vector<int> m_occupant;  // per cell: 1 + robot standing on it, or 0
+  std::vector<std::uint8_t> m_reserved;
+  std::vector<int> m_next;
+  std::vector<int> m_desired;
+  std::vector<int> m_make_way;  // per robot: the robot it makes way for, or -1
+};
+
+}  // namespace fieldcov::baselines

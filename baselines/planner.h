@@ -1,0 +1,124 @@
+#pragma once
+// The planner baseline: an offline plan with full knowledge of the field, the reference of what
+// coordinated robots can do.
+//
+// Regions (DARP-style). The target cells are split among the robots into regions that are
+// 4-connected and contain their robot's start:
+//   1. Voronoi growth: a multi-source BFS (4-connected, over target cells) from all starts at
+//      once; a cell joins the region of the cell that reached it (ties: robot order), so every
+//      region is connected through its BFS tree.
+//   2. Cell balancing: while two adjacent regions differ by two cells or more, the larger gives
+//      the smaller one boundary cell (not its start, and only if it stays connected): the one
+//      nearest the smaller region's start relative to its own start. Every move lowers the sum of
+//      squared sizes, so this ends.
+//   3. Route balancing (robots >= 2, fields up to kLocalSearchCells target cells): local search
+//      on the route lengths themselves. A move gives one boundary cell of a region to an adjacent
+//      region (same conditions); the best move by the route lengths sorted in descending order,
+//      compared lexicographically (the longest route first, then the next...), is applied until
+//      none improves or the evaluation budget is spent.
+// Routes. Each robot's region is visited in an order starting at its start cell, where the cost
+// of going from one cell to the next is the shortest path inside the region. The order is built
+// greedily (nearest unvisited cell; ties: the cell with the fewest unvisited region neighbours,
+// Warnsdorff's rule, then one of four fixed scan orders, the best of the four kept) and improved
+// by 2-opt (reversing a stretch) and or-opt (moving a stretch of 1..3 cells elsewhere, either
+// way round) until neither improves. A route's length is the sum of those costs, an upper bound
+// on the moves its robot makes.
+// Execution. Each robot heads for the first cell of its route that is not covered yet, along a
+// shortest path inside its region (or over all target cells when it has been pushed out of it,
+// or another robot blocks the way), with the moves resolved by baselines::Mover as the frontier
+// baseline's. Regions are disjoint, so robots on their own routes never meet. A robot whose
+// route is done helps: it takes the uncovered cell it can reach in fewer steps than that cell's
+// owner would by its route, with a margin (kHelpMargin), claimed so no two helpers take one
+// cell; with no such cell it waits.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "baselines/field.h"
+#include "baselines/mover.h"
+#include "env/actions.h"
+
+namespace fieldcov::baselines {
+
+/// How the plan is made.
+struct PlannerOptions {
+  bool balance_routes = true;            ///< step 3 (route balancing)
+  std::int64_t max_evaluations = 20000;  ///< budget of route evaluations in step 3
+  bool help = true;                      ///< robots done with their route help the others
+};
+
+/// Step 3 runs on fields with at most this many target cells.
+inline constexpr int kLocalSearchCells = 1500;
+/// Regions larger than this get the greedy route only (no distance matrix, no 2-opt).
+inline constexpr int kMatrixCells = 2000;
+/// A helper takes a cell only when it is this many steps sooner than its owner.
+inline constexpr int kHelpMargin = 2;
+
+/// The offline plan.
+struct Plan {
+  std::vector<int> owner;                 ///< per map cell: robot whose region it is, or -1
+  std::vector<std::vector<int>> route;    ///< per robot: its region's cells in visiting order
+  std::vector<std::vector<int>> leg;      ///< per robot: moves from route[k-1] to route[k]
+  std::vector<std::int64_t> route_steps;  ///< per robot: length of its route (moves)
+  std::vector<int> region_size;           ///< per robot: cells in its region
+  std::int64_t evaluations = 0;           ///< route evaluations spent on route balancing
+};
+
+/// Splits the field's target cells among its robots and routes each region (see above).
+Plan make_plan(const Field& field, const PlannerOptions& options = {});
+
+/// The greedy + 2-opt + or-opt route through `cells` (a connected set containing `start`),
+/// start first; returns its length. `legs`, when given, gets the moves of each leg (0 first).
+std::int64_t route_cells(const Field& field, std::span<const int> cells, int start,
+                         std::vector<int>& order, std::vector<int>* legs = nullptr);
+
+/// The planner policy. Call reset() after the world's reset, then act() before every step.
+class PlannerPolicy {
+ public:
+  explicit PlannerPolicy(PlannerOptions options = {}) : m_options(options) {}
+
+  /// Starts an episode of `world` from `state` (just reset); plans unless the field is the one
+  /// planned last.
+  template <class World>
+  void reset(const World& world, const typename World::State& state) {
+    Field field = make_field(world);
+    View view;
+    read_view(world, state, field, view);
+    begin(field, view);
+  }
+  /// One action per robot for the state's joint step.
+  template <class World>
+  void act(const World& world, const typename World::State& state, std::span<env::Action> out) {
+    FIELDCOV_ASSERT(m_field.robots == world.robots());
+    read_view(world, state, m_field, m_view);
+    choose(m_view, out);
+  }
+
+  /// The world-free core of reset().
+  void begin(const Field& field, const View& view);
+  /// The world-free core of act().
+  void choose(const View& view, std::span<env::Action> out);
+
+  /// The plan of the current field.
+  const Plan& plan() const { return m_plan; }
+
+ private:
+  PlannerOptions m_options;
+  Field m_field;
+  bool m_planned = false;
+  Plan m_plan;
+  std::vector<std::vector<std::uint8_t>> m_region;  // per robot: mask of its region
+  std::vector<std::vector<int>> m_position;         // per robot, per map cell: index in route
+  std::vector<std::vector<std::int64_t>> m_prefix;  // per robot: route length up to each index
+  std::vector<std::uint8_t> m_targets;              // the target mask, minus other robots
+  View m_view;
+  Mover m_mover;
+  std::vector<std::size_t> m_next;  // per robot: first route index not known to be covered
+  std::vector<Intent> m_intents;
+  std::vector<std::uint8_t> m_mask;
+  std::vector<std::uint8_t> m_claimed;
+  std::vector<int> m_dist;
+  std::vector<int> m_order;
+};
+
+}  // namespace fieldcov::baselines
