@@ -1,3 +1,3 @@
 fieldcov_module(core
-  SOURCES error.cpp io.cpp rng.cpp geometry.cpp scenario.cpp
+  SOURCES error.cpp io.cpp rng.cpp geometry.cpp layout.cpp movingai.cpp scenario.cpp
   DEPS Eigen3::Eigen tomlplusplus::tomlplusplus)

@@ -20,6 +20,8 @@
 #include <toml++/toml.h>
 
 #include "core/geometry.h"
+#include "core/layout.h"
+#include "core/movingai.h"
 
 namespace fieldcov::core {
 
@@ -52,7 +54,29 @@ const KeySpec& schema() {
                                      {"map_file", Kind::Value, {}},
                                      {"boundary", Kind::Value, {}},
                                      {"holes", Kind::Value, {}},
-                                     {"obstacle", Kind::TableArray, {{"polygon", Kind::Value, {}}}},
+                                     {"obstacle",
+                                      Kind::TableArray,
+                                      {
+                                          {"polygon", Kind::Value, {}},
+                                          {"circle",
+                                           Kind::Table,
+                                           {
+                                               {"center", Kind::Value, {}},
+                                               {"radius", Kind::Value, {}},
+                                               {"sides", Kind::Value, {}},
+                                           }},
+                                      }},
+                                     {"random",
+                                      Kind::Table,
+                                      {
+                                          {"obstacles", Kind::Value, {}},
+                                          {"blobs", Kind::Value, {}},
+                                          {"blob_size", Kind::Value, {}},
+                                          {"margin", Kind::Value, {}},
+                                          {"connected", Kind::Value, {}},
+                                          {"cols", Kind::Value, {}},
+                                          {"rows", Kind::Value, {}},
+                                      }},
                                  }},
                                 {"robots",
                                  Kind::Table,
@@ -62,6 +86,10 @@ const KeySpec& schema() {
                                      {"radius", Kind::Value, {}},
                                      {"max_speed", Kind::Value, {}},
                                      {"max_accel", Kind::Value, {}},
+                                     {"placement", Kind::Value, {}},
+                                     {"starts", Kind::Value, {}},
+                                     {"starts_unit", Kind::Value, {}},
+                                     {"min_separation", Kind::Value, {}},
                                  }},
                                 {"sensing",
                                  Kind::Table,
@@ -167,9 +195,10 @@ std::string suggestion(const KeySpec& level, std::string_view prefix, std::strin
 // Locations and value descriptions.
 
 struct Context {
-  std::string source;                    // file name in messages
-  std::string_view text;                 // the TOML text as read, for map row positions
-  std::set<std::string> override_names;  // pseudo-sources "--set KEY=VALUE"
+  std::string source;                     // file name in messages
+  std::string_view text;                  // the TOML text as read, for map row positions
+  std::set<std::string> override_names;   // pseudo-sources "--set KEY=VALUE"
+  const MovingAiMap* movingai = nullptr;  // the field, when the scenario is a .map file
 
   SourceLocation where(const toml::source_region& region) const {
     const std::string path = region.path ? *region.path : source;
@@ -370,7 +399,12 @@ struct Reader {
     if (array->size() < 3) {
       fail(node, key, "at least 3 vertices", std::to_string(array->size()));
     }
+    if (array->size() > limits::kMaxVertices) {
+      fail(node, key, "at most " + std::to_string(limits::kMaxVertices) + " vertices",
+           std::to_string(array->size()));
+    }
     Polygon polygon;
+    std::vector<const toml::node*> vertices;
     for (std::size_t i = 0; i < array->size(); ++i) {
       const toml::node& vertex = *array->get(i);
       const std::string vkey = key + "[" + std::to_string(i) + "]";
@@ -379,9 +413,53 @@ struct Reader {
         fail(vertex, vkey, "a pair [x, y] of numbers", found_text(vertex));
       }
       polygon.emplace_back(number(*pair->get(0), vkey), number(*pair->get(1), vkey));
+      vertices.push_back(&vertex);
+    }
+    return checked(std::move(polygon), node, key, vertices);
+  }
+
+  // A circle {center = [x, y], radius = r, sides = n} as a regular polygon with n sides
+  // (limits::kCircleSides unless given), its first vertex at angle 0.
+  Polygon circle(const toml::node& node, const std::string& key) const {
+    const auto* t = node.as_table();
+    if (t == nullptr) {
+      fail(node, key, "a table {center = [x, y], radius = r}", found_text(node));
+    }
+    const toml::node* center = t->get("center");
+    const toml::node* radius = t->get("radius");
+    if (center == nullptr) fail(node, key + ".center", "a centre [x, y] in metres", "none");
+    if (radius == nullptr) fail(node, key + ".radius", "a radius in metres", "none");
+    const auto* pair = center->as_array();
+    if (pair == nullptr || pair->size() != 2) {
+      fail(*center, key + ".center", "a pair [x, y] of numbers", found_text(*center));
+    }
+    const Point c(number(*pair->get(0), key + ".center"), number(*pair->get(1), key + ".center"));
+    double r = 0.0;
+    read(t, "radius", key, r, 0.0, true);
+    int sides = limits::kCircleSides;
+    read_int(t, "sides", key, sides, 3, 1024);
+    Polygon polygon;
+    constexpr double kTwoPi = 6.283185307179586;
+    for (int i = 0; i < sides; ++i) {
+      const double a = kTwoPi * i / sides;
+      polygon.emplace_back(c.x() + r * std::cos(a), c.y() + r * std::sin(a));
+      if (!std::isfinite(polygon.back().x()) || !std::isfinite(polygon.back().y())) {
+        fail(*radius, key + ".radius", "a circle with finite coordinates", value_text(*radius));
+      }
+    }
+    return checked(std::move(polygon), node, key, {});
+  }
+
+  // Checks a polygon is simple with non-zero area; returns it counter-clockwise. `vertices` are
+  // the nodes of its vertices (for locations), or empty when it was generated.
+  Polygon checked(Polygon polygon, const toml::node& node, const std::string& key,
+                  const std::vector<const toml::node*>& vertices) const {
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
       for (std::size_t j = 0; j < i; ++j) {
         if (polygon[j] == polygon[i]) {
-          throw InputError::message(ctx.where(vertex), vkey,
+          const std::string vkey = key + "[" + std::to_string(i) + "]";
+          throw InputError::message(vertices.empty() ? ctx.where(node) : ctx.where(*vertices[i]),
+                                    vertices.empty() ? key : vkey,
                                     "vertex " + std::to_string(i) + " repeats vertex " +
                                         std::to_string(j) + " (a polygon must be simple)");
         }
@@ -609,6 +687,11 @@ void read_map(const Reader& r, const toml::node& node, FieldSpec& field) {
   };
 
   const std::size_t width = rows[0].size();
+  if (rows.size() > static_cast<std::size_t>(limits::kMaxGridSide) ||
+      width > static_cast<std::size_t>(limits::kMaxGridSide)) {
+    r.fail(node, key, "at most " + std::to_string(limits::kMaxGridSide) + " rows and columns",
+           std::to_string(rows.size()) + " rows of " + std::to_string(width));
+  }
   for (std::size_t k = 1; k < rows.size(); ++k) {
     if (rows[k].size() != width) {
       SourceLocation at = where(k, 0);
@@ -672,46 +755,171 @@ void read_map(const Reader& r, const toml::node& node, FieldSpec& field) {
 // ---------------------------------------------------------------------------------------------
 // Sections.
 
+// A path in the scenario relative to the scenario file's folder (absolute paths stay).
+std::string relative_to_source(const std::string& source, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || source.empty()) return path;
+  return (std::filesystem::path(source).parent_path() / p).lexically_normal().string();
+}
+
+void take_movingai(const MovingAiMap& map, FieldSpec& field) {
+  field.cols = map.cols;
+  field.rows = map.rows;
+  field.cells = map.cells;
+  field.map_starts.clear();
+}
+
+// [field.random]: the generator's settings, and the walled empty field of `cols` x `rows` when
+// the field has no map of its own.
+void read_random(const Reader& r, const toml::node& node, bool has_map, bool has_boundary,
+                 FieldSpec& field) {
+  const std::string prefix = "field.random";
+  if (!node.is_table()) r.fail(node, prefix, "a table ([field.random])", found_text(node));
+  const toml::table* t = node.as_table();
+  RandomLayoutSpec spec;
+  spec.where = r.ctx.where(node);
+  constexpr std::int64_t kCells =
+      static_cast<std::int64_t>(limits::kMaxGridSide) * limits::kMaxGridSide;
+  r.read_int(t, "obstacles", prefix, spec.obstacles, 0, kCells);
+  r.read_int(t, "blobs", prefix, spec.blobs, 0, kCells);
+  r.read_int(t, "blob_size", prefix, spec.blob_size, 1, kCells);
+  r.read_int(t, "margin", prefix, spec.margin, 0, limits::kMaxGridSide);
+  r.read(t, "connected", prefix, spec.connected);
+  const toml::node* cols = t->get("cols");
+  const toml::node* rows = t->get("rows");
+  if (has_boundary) {
+    throw InputError::message(spec.where, prefix,
+                              "random layouts need a grid field (field.map, field.map_file, or "
+                              "field.random.cols and rows), not field.boundary");
+  }
+  if (has_map) {
+    if (cols != nullptr || rows != nullptr) {
+      throw InputError::message(r.ctx.where(cols != nullptr ? *cols : *rows),
+                                cols != nullptr ? "field.random.cols" : "field.random.rows",
+                                "only for a field without a map (the map has its own size)");
+    }
+  } else {
+    if (cols == nullptr || rows == nullptr) {
+      r.fail(node, cols == nullptr ? "field.random.cols" : "field.random.rows",
+             "the size of the walled field (cols and rows, wall ring included) when there is no "
+             "field.map",
+             "none");
+    }
+    r.read_int(t, "cols", prefix, field.cols, 3, limits::kMaxGridSide);
+    r.read_int(t, "rows", prefix, field.rows, 3, limits::kMaxGridSide);
+    field.cells.assign(static_cast<std::size_t>(field.cols) * field.rows, MapCell::Free);
+    for (int row = 0; row < field.rows; ++row) {
+      for (int col = 0; col < field.cols; ++col) {
+        if (row == 0 || col == 0 || row == field.rows - 1 || col == field.cols - 1) {
+          field.cells[static_cast<std::size_t>(row) * field.cols + col] = MapCell::Blocked;
+        }
+      }
+    }
+    field.where = spec.where;
+  }
+  field.random = std::move(spec);
+}
+
 void read_field(const Reader& r, const toml::table& root, FieldSpec& field) {
   const toml::table* t = r.table(root, "field", "field");
   r.read(t, "cell_size", "field", field.cell_size, 0.0, true);
   const toml::node* map = t ? t->get("map") : nullptr;
+  const toml::node* map_file = t ? t->get("map_file") : nullptr;
   const toml::node* boundary = t ? t->get("boundary") : nullptr;
   const toml::node* holes = t ? t->get("holes") : nullptr;
   const toml::node* obstacles = t ? t->get("obstacle") : nullptr;
+  const toml::node* random = t ? t->get("random") : nullptr;
 
-  if (const toml::node* map_file = t ? t->get("map_file") : nullptr) {
-    throw InputError::message(r.ctx.where(*map_file), "field.map_file",
-                              "MovingAI maps are not supported yet (a later version adds them); "
-                              "draw the field with field.map or give field.boundary");
+  if (r.ctx.movingai != nullptr) {
+    for (const auto& [node, key] :
+         {std::pair{map, "field.map"}, std::pair{map_file, "field.map_file"},
+          std::pair{boundary, "field.boundary"}, std::pair{holes, "field.holes"},
+          std::pair{obstacles, "field.obstacle"}}) {
+      if (node != nullptr) {
+        throw InputError::message(
+            r.ctx.where(*node), key,
+            "the field is the MovingAI map " + r.ctx.source + " itself; it cannot be replaced");
+      }
+    }
+    take_movingai(*r.ctx.movingai, field);
+    field.map_file = r.ctx.source;
+    field.where = {r.ctx.source, 0, 0};
+    if (random != nullptr) read_random(r, *random, true, false, field);
+    return;
   }
-  if (map != nullptr && boundary != nullptr) {
-    throw InputError::message(
-        r.ctx.where(*boundary), "field.boundary",
-        "give either field.map or field.boundary, not both (field.map is at " +
-            format_location(r.ctx.where(*map)) + ")");
+
+  // Exactly one form: map, map_file, boundary (or none with field.random cols/rows).
+  std::vector<std::pair<const toml::node*, const char*>> forms;
+  for (const auto& form : {std::pair{map, "field.map"}, std::pair{map_file, "field.map_file"},
+                           std::pair{boundary, "field.boundary"}}) {
+    if (form.first != nullptr) forms.push_back(form);
   }
-  if (map == nullptr && boundary == nullptr) {
+  // The second in file order is the one reported (overrides, without a line, come last).
+  std::stable_sort(forms.begin(), forms.end(), [&](const auto& a, const auto& b) {
+    const SourceLocation x = r.ctx.where(*a.first);
+    const SourceLocation y = r.ctx.where(*b.first);
+    return std::tuple(x.line == 0, x.line, x.column) < std::tuple(y.line == 0, y.line, y.column);
+  });
+  const std::pair<const toml::node*, const char*>* first = nullptr;
+  for (const auto& form : forms) {
+    if (first != nullptr) {
+      throw InputError::message(r.ctx.where(*form.first), form.second,
+                                "give only one of field.map, field.map_file and field.boundary "
+                                "(" +
+                                    std::string(first->second) + " is at " +
+                                    format_location(r.ctx.where(*first->first)) + ")");
+    }
+    first = &form;
+  }
+  if (first == nullptr && random == nullptr) {
     const SourceLocation at = t ? r.ctx.where(*t) : SourceLocation{r.ctx.source, 0, 0};
-    throw InputError(at, "field", "field.map (an ASCII picture) or field.boundary (metres)",
+    throw InputError(at, "field",
+                     "field.map (an ASCII picture) or field.boundary (metres), or field.map_file "
+                     "(a MovingAI map) or field.random.cols and rows (a walled empty field)",
                      "neither");
   }
+  if (first != nullptr) field.where = r.ctx.where(*first->first);
 
-  if (map != nullptr) {
+  if (boundary == nullptr) {
     for (const auto& [node, key] :
          {std::pair{holes, "field.holes"}, std::pair{obstacles, "field.obstacle"}}) {
       if (node != nullptr) {
         throw InputError::message(r.ctx.where(*node), key,
                                   "only allowed with field.boundary (a metric field), not with "
-                                  "field.map");
+                                  "a grid field");
       }
     }
-    read_map(r, *map, field);
+    if (map != nullptr) {
+      read_map(r, *map, field);
+    } else if (map_file != nullptr) {
+      const std::string given = r.string(*map_file, "field.map_file");
+      const std::string path = relative_to_source(r.ctx.source, given);
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec)) {
+        throw InputError::message(
+            r.ctx.where(*map_file), "field.map_file",
+            "cannot read the MovingAI map " + quote(given) + " (looked for " + path +
+                "): " + (std::filesystem::exists(path, ec) ? "not a file" : "no such file"));
+      }
+      take_movingai(load_movingai(path), field);
+      field.map_file = path;
+    }
+    if (random != nullptr)
+      read_random(r, *random, map != nullptr || map_file != nullptr, false, field);
     return;
   }
+  if (random != nullptr) read_random(r, *random, false, true, field);
 
   field.boundary = r.polygon(*boundary, "field.boundary");
+  std::size_t total_vertices = field.boundary.size();
   auto check_inside = [&](const Polygon& p, const toml::node& node, const std::string& key) {
+    total_vertices += p.size();
+    if (total_vertices > limits::kMaxTotalVertices) {
+      r.fail(node, key,
+             "at most " + std::to_string(limits::kMaxTotalVertices) +
+                 " vertices in all polygons of the field together",
+             "more");
+    }
     if (!polygon_within(p, field.boundary)) {
       r.fail(node, key, "a polygon inside field.boundary", "one reaching outside it");
     }
@@ -735,14 +943,106 @@ void read_field(const Reader& r, const toml::table& root, FieldSpec& field) {
       const toml::node& element = *array->get(i);
       const std::string key = "field.obstacle[" + std::to_string(i) + "]";
       const auto* table = element.as_table();
-      if (table == nullptr) r.fail(element, key, "a table with a polygon", found_text(element));
-      const toml::node* polygon = table->get("polygon");
-      if (polygon == nullptr) {
-        r.fail(element, key + ".polygon", "a polygon (an array of [x, y] pairs)", "none");
+      if (table == nullptr) {
+        r.fail(element, key, "a table with a polygon or a circle", found_text(element));
       }
-      field.obstacles.push_back(r.polygon(*polygon, key + ".polygon"));
-      check_inside(field.obstacles.back(), *polygon, key + ".polygon");
+      const toml::node* polygon = table->get("polygon");
+      const toml::node* circle = table->get("circle");
+      if (polygon == nullptr && circle == nullptr) {
+        r.fail(element, key + ".polygon",
+               "a polygon (an array of [x, y] pairs) or a circle ({center = [x, y], radius = r})",
+               "none");
+      }
+      if (polygon != nullptr && circle != nullptr) {
+        throw InputError::message(r.ctx.where(*circle), key + ".circle",
+                                  "give either a polygon or a circle, not both");
+      }
+      if (polygon != nullptr) {
+        field.obstacles.push_back(r.polygon(*polygon, key + ".polygon"));
+        check_inside(field.obstacles.back(), *polygon, key + ".polygon");
+      } else {
+        field.obstacles.push_back(r.circle(*circle, key + ".circle"));
+        check_inside(field.obstacles.back(), *circle, key + ".circle");
+      }
     }
+  }
+
+  // The raster covers the bounding box with whole cells (discretizer::grid_frame).
+  Point lo = field.boundary.front();
+  Point hi = lo;
+  for (const Point& p : field.boundary) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double cols = std::ceil((hi.x() - lo.x()) / field.cell_size);
+  const double rows = std::ceil((hi.y() - lo.y()) / field.cell_size);
+  if (!(cols <= limits::kMaxGridSide && rows <= limits::kMaxGridSide)) {
+    const toml::node* cell_size = t->get("cell_size");
+    const toml::node& at = cell_size != nullptr ? *cell_size : *boundary;
+    r.fail(at, cell_size != nullptr ? "field.cell_size" : "field.boundary",
+           "at most " + std::to_string(limits::kMaxGridSide) + " cells per side of the raster",
+           format_number(hi.x() - lo.x()) + " x " + format_number(hi.y() - lo.y()) +
+               " m in cells of " + format_number(field.cell_size) + " m: " + format_number(cols) +
+               " x " + format_number(rows) + " cells");
+  }
+}
+
+// robots.starts: [[col, row], ...] cells, or [[x, y], ...] metres with starts_unit = "metre".
+void read_starts(const Reader& r, const toml::node& node, bool metric, RobotsSpec& robots) {
+  const std::string key = "robots.starts";
+  const auto* array = node.as_array();
+  if (array == nullptr) {
+    r.fail(node, key, metric ? "an array of [x, y] points" : "an array of [col, row] cells",
+           found_text(node));
+  }
+  if (array->empty()) r.fail(node, key, "at least one start", "an empty array");
+  if (array->size() > limits::kMaxStarts) {
+    r.fail(node, key, "at most " + std::to_string(limits::kMaxStarts) + " starts",
+           std::to_string(array->size()));
+  }
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& entry = *array->get(i);
+    const std::string ekey = key + "[" + std::to_string(i) + "]";
+    const auto* pair = entry.as_array();
+    StartSpec start;
+    start.metric = metric;
+    start.where = r.ctx.where(entry);
+    if (pair == nullptr || pair->size() != 2) {
+      r.fail(entry, ekey, metric ? "a point [x, y] in metres" : "a cell [col, row]",
+             found_text(entry));
+    }
+    if (metric) {
+      start.point = Point(r.number(*pair->get(0), ekey), r.number(*pair->get(1), ekey));
+    } else {
+      std::array<int, 2> v{};
+      for (std::size_t k = 0; k < 2; ++k) {
+        const toml::node& x = *pair->get(k);
+        if (!x.is_integer()) {
+          r.fail(x, ekey,
+                 "an integer cell " + std::string(k == 0 ? "column" : "row") +
+                     " (for metres set robots.starts_unit = \"metre\")",
+                 found_text(x));
+        }
+        const std::int64_t n = x.as_integer()->get();
+        if (n < 0 || n >= limits::kMaxGridSide) {
+          r.fail(x, ekey,
+                 std::string(k == 0 ? "a column" : "a row") + " in 0.." +
+                     std::to_string(limits::kMaxGridSide - 1),
+                 std::to_string(n));
+        }
+        v[k] = static_cast<int>(n);
+      }
+      start.cell = {v[0], v[1]};
+      for (std::size_t j = 0; j < robots.starts.size(); ++j) {
+        if (robots.starts[j].cell == start.cell) {
+          throw InputError(start.where, ekey, "a cell no other robot starts on",
+                           "cell [" + std::to_string(v[0]) + ", " + std::to_string(v[1]) +
+                               "], the start of robot " + std::to_string(j + 1) +
+                               " (robots.starts[" + std::to_string(j) + "])");
+        }
+      }
+    }
+    robots.starts.push_back(start);
   }
 }
 
@@ -750,22 +1050,57 @@ void read_robots(const Reader& r, const toml::table& root, const FieldSpec& fiel
                  RobotsSpec& robots) {
   const toml::table* t = r.table(root, "robots", "robots");
   const int digits = static_cast<int>(field.map_starts.size());
-  robots.count = digits > 0 ? digits : 1;
-  const toml::node* count = r.read_int(t, "count", "robots", robots.count, 1);
-  if (count != nullptr && digits > 0 && robots.count > digits) {
-    r.fail(*count, "robots.count",
-           "at most " + std::to_string(digits) + " (start digits in field.map)",
-           std::to_string(robots.count));
-  }
-  if (field.has_map()) {
-    const auto free_cells = std::count(field.cells.begin(), field.cells.end(), MapCell::Free);
-    if (robots.count > free_cells) {
-      const SourceLocation at =
-          count ? r.ctx.where(*count) : r.ctx.where(*root["field"]["map"].node());
-      throw InputError(at, "robots.count",
-                       "at most " + std::to_string(free_cells) + " (free cells in field.map)",
-                       std::to_string(robots.count));
+
+  constexpr std::array<std::string_view, 3> kUnits{"cell", "metre", "meter"};
+  const bool metric = r.read_choice(t, "starts_unit", "robots", kUnits) > 0;
+  const toml::node* starts = t ? t->get("starts") : nullptr;
+  if (starts != nullptr) read_starts(r, *starts, metric, robots);
+
+  constexpr std::array<std::string_view, 3> kPlacements{"map", "given", "random"};
+  const int placement = r.read_choice(t, "placement", "robots", kPlacements);
+  const toml::node* placement_node = t ? t->get("placement") : nullptr;
+  if (placement == 0) {
+    robots.placement = Placement::Map;
+    if (digits == 0) {
+      r.fail(*placement_node, "robots.placement",
+             "start digits in field.map for \"map\" (or \"given\" with robots.starts, or "
+             "\"random\")",
+             "none in the field");
     }
+  } else if (placement == 1) {
+    robots.placement = Placement::Given;
+    if (starts == nullptr) {
+      r.fail(*placement_node, "robots.placement", "robots.starts for \"given\"", "none");
+    }
+  } else if (placement == 2) {
+    robots.placement = Placement::Random;
+  } else {
+    robots.placement = starts != nullptr ? Placement::Given
+                       : digits > 0      ? Placement::Map
+                                         : Placement::Random;
+  }
+  if (placement_node != nullptr) {
+    robots.placement_where = r.ctx.where(*placement_node);
+  } else if (starts != nullptr) {
+    robots.placement_where = r.ctx.where(*starts);
+  }
+
+  switch (robots.placement) {
+    case Placement::Map:
+      robots.count = digits;
+      break;
+    case Placement::Given:
+      robots.count = static_cast<int>(robots.starts.size());
+      break;
+    case Placement::Random:
+      robots.count = 1;
+      break;
+  }
+  const toml::node* count = r.read_int(t, "count", "robots", robots.count, 1);
+  robots.count_where = count != nullptr ? r.ctx.where(*count) : field.where;
+  if (const toml::node* sep = r.read_int(t, "min_separation", "robots", robots.min_separation, 1,
+                                         limits::kMaxSeparation)) {
+    robots.separation_where = r.ctx.where(*sep);
   }
   if (const toml::node* actions = t ? t->get("actions") : nullptr) {
     const std::int64_t v = r.integer(*actions, "robots.actions");
@@ -775,6 +1110,20 @@ void read_robots(const Reader& r, const toml::table& root, const FieldSpec& fiel
   r.read(t, "radius", "robots", robots.radius, 0.0, true);
   r.read(t, "max_speed", "robots", robots.max_speed, 0.0, true);
   r.read(t, "max_accel", "robots", robots.max_accel, 0.0, true);
+
+  // A robot fits in a cell, so robots in neighbouring cells never overlap.
+  if (2.0 * robots.radius > field.cell_size) {
+    const toml::node* radius = t ? t->get("radius") : nullptr;
+    const toml::node* cell_size = root["field"]["cell_size"].node();
+    const SourceLocation at = radius != nullptr      ? r.ctx.where(*radius)
+                              : cell_size != nullptr ? r.ctx.where(*cell_size)
+                                                     : field.where;
+    throw InputError(at, radius != nullptr ? "robots.radius" : "field.cell_size",
+                     "a robot no larger than a cell: robots.radius at most field.cell_size / 2 "
+                     "(" +
+                         format_number(field.cell_size / 2.0) + " m)",
+                     "radius " + format_number(robots.radius) + " m");
+  }
 }
 
 void read_sensing(const Reader& r, const toml::table& root, SensingSpec& sensing) {
@@ -822,8 +1171,24 @@ Scenario validate(const Context& ctx, const toml::table& root) {
   r.read(&root, "name", "", s.name);
   r.read(&root, "description", "", s.description);
   r.read_int(&root, "seed", "", s.seed, 0);
+  s.layout_seed = s.seed;
   read_field(r, root, s.field);
   read_robots(r, root, s.field, s.robots);
+  if (s.field.random) {
+    // Generated obstacles keep off every cell a robot may start on.
+    RandomLayoutSpec& random = *s.field.random;
+    for (const auto& digit : s.field.map_starts) {
+      if (digit) random.keep_free.push_back(*digit);
+    }
+    const StartGrid grid = map_grid(s.field);
+    for (const StartSpec& start : s.robots.starts) {
+      random.keep_free.push_back(start.metric ? grid.cell_at(start.point) : start.cell);
+    }
+    random.base = s.field.cells;
+    generate_layout(s.field, s.layout_seed);
+  }
+  // Grid fields are checked here; metric fields when discretizer::start_cells rasterizes them.
+  if (s.field.has_map()) resolve_starts(s, s.robots.count, map_grid(s.field));
   read_sensing(r, root, s.sensing);
   read_reward(r, root, s.reward);
   read_learner(r, root, s.learner);
@@ -836,6 +1201,108 @@ std::string trim(std::string_view s) {
   while (!s.empty() && space(s.front())) s.remove_prefix(1);
   while (!s.empty() && space(s.back())) s.remove_suffix(1);
   return std::string(s);
+}
+
+// Rejects keys with more than limits::kMaxKeyDepth dotted parts and values nested deeper than
+// that, before toml++ sees them: it builds (and later destroys) nested tables recursively, so a
+// key of 100000 parts would overflow the stack. A light scan: strings and comments are skipped,
+// dots count only where a key is expected (line starts, table headers, after '{' or ',' in an
+// inline table), brackets and braces count everywhere else.
+void check_nesting(std::string_view text, const std::string& source) {
+  int line = 1;
+  std::size_t line_start = 0;
+  bool in_key = true;      // reading a key (or a table header)
+  int key_parts = 1;       // dotted parts of the current key
+  std::vector<char> nest;  // open '[' and '{' of values
+  auto fail = [&](std::size_t i, const std::string& what) {
+    throw InputError::message(
+        {source, line, static_cast<int>(i - line_start) + 1}, "",
+        what + " nested more than " + std::to_string(limits::kMaxKeyDepth) + " levels deep");
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      line_start = i + 1;
+      if (nest.empty()) {
+        in_key = true;
+        key_parts = 1;
+      }
+      continue;
+    }
+    if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      const bool triple = text.substr(i, 3) == std::string(3, c);
+      const std::size_t open = triple ? 3 : 1;
+      std::size_t j = i + open;
+      for (; j < text.size(); ++j) {
+        if (c == '"' && text[j] == '\\') {
+          ++j;
+          continue;
+        }
+        if (text[j] == '\n') {
+          if (!triple) break;  // a bad string: toml++ reports it
+          ++line;
+          line_start = j + 1;
+        }
+        if (text[j] == c && (!triple || text.substr(j, 3) == std::string(3, c))) break;
+      }
+      if (j < text.size() && text[j] == c && triple) {
+        // Up to two more quotes may end the string ("""a""""" is legal).
+        j += 2;
+        while (j + 1 < text.size() && text[j + 1] == c) ++j;
+      }
+      i = j < text.size() && text[j] == '\n' ? j - 1 : std::min(j, text.size());
+      continue;
+    }
+    if (in_key) {
+      if (c == '.') {
+        if (++key_parts > limits::kMaxKeyDepth) fail(i, "a key");
+      } else if (c == '=') {
+        in_key = false;
+        key_parts = 1;
+      } else if (c == '}' && !nest.empty()) {
+        nest.pop_back();  // an empty inline table
+        in_key = false;
+      } else if (c == ']') {
+        key_parts = 1;
+      }
+      continue;
+    }
+    if (c == '[' || c == '{') {
+      nest.push_back(c);
+      if (static_cast<int>(nest.size()) > limits::kMaxKeyDepth) fail(i, "a value");
+      if (c == '{') {
+        in_key = true;
+        key_parts = 1;
+      }
+    } else if ((c == ']' || c == '}') && !nest.empty()) {
+      nest.pop_back();
+    } else if (c == ',' && !nest.empty() && nest.back() == '{') {
+      in_key = true;
+      key_parts = 1;
+    }
+  }
+}
+
+// A MovingAI map as a scenario: the map is the field, everything else has its default.
+Scenario movingai_scenario(const std::string& text, const std::string& source_name,
+                           const std::vector<Override>& overrides) {
+  if (text.size() > limits::kMaxFileBytes) {
+    throw InputError::message(
+        {source_name, 0, 0}, "",
+        "the map is larger than " + std::to_string(limits::kMaxFileBytes >> 20) + " MiB");
+  }
+  const MovingAiMap map = parse_movingai(text, source_name);
+  Context ctx{source_name, {}, {}};
+  ctx.movingai = &map;
+  toml::table root;
+  for (const Override& o : overrides) apply_override(ctx, root, o);
+  check_unknown_keys(ctx, root);
+  return validate(ctx, root);
 }
 
 }  // namespace
@@ -855,24 +1322,24 @@ Override parse_override(const std::string& text) {
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw InputError::message({path, 0, 0}, "", "cannot read the scenario: no such file");
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError::message({path, 0, 0}, "", "cannot read the scenario: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError::message({path, 0, 0}, "",
-                              std::string("cannot read the scenario: ") + std::strerror(errno));
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_input_file(path, "scenario");
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".map") return movingai_scenario(text, path, overrides);
   return load_scenario_string(text, path, overrides);
 }
 
 Scenario load_scenario_string(const std::string& toml_text, const std::string& source_name,
                               const std::vector<Override>& overrides) {
+  if (looks_like_movingai(toml_text)) {
+    return movingai_scenario(toml_text, source_name, overrides);
+  }
+  if (toml_text.size() > limits::kMaxFileBytes) {
+    throw InputError::message(
+        {source_name, 0, 0}, "",
+        "the scenario is larger than " + std::to_string(limits::kMaxFileBytes >> 20) + " MiB");
+  }
+  check_nesting(toml_text, source_name);
   Context ctx{source_name, toml_text, {}};
   toml::table root;
   try {

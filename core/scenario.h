@@ -1,6 +1,7 @@
 #pragma once
 // The scenario: everything fixed about a study (field, robots, sensing, reward, learner, physics).
 // A loaded Scenario never changes; all that changes during an episode lives in a world's state.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -27,6 +28,37 @@ struct Cell {
 /// What a map character says of a cell.
 enum class MapCell : std::uint8_t { Free, Blocked, Outside };
 
+/// Limits on what a scenario may ask for, so that a hostile or mistaken file fails fast instead of
+/// exhausting memory or time. Every limit is reported as an InputError naming the key.
+namespace limits {
+inline constexpr std::size_t kMaxFileBytes = 16u << 20;  ///< scenario and .map files: 16 MiB
+inline constexpr int kMaxKeyDepth = 64;            ///< dotted key parts and nesting of [ and {
+inline constexpr int kMaxGridSide = 4096;          ///< cells per side of a map or metric raster
+inline constexpr std::size_t kMaxVertices = 4096;  ///< vertices of one polygon
+inline constexpr std::size_t kMaxTotalVertices = 16384;  ///< vertices of all polygons together
+inline constexpr int kCircleSides = 32;          ///< sides of a circle obstacle unless given
+inline constexpr int kMaxSeparation = 64;        ///< robots.min_separation, cells
+inline constexpr std::size_t kMaxStarts = 1024;  ///< entries of robots.starts
+}  // namespace limits
+
+/// `[field.random]`: obstacles generated from a seed on top of a map (or of a walled empty field
+/// of `cols` x `rows` cells including the wall ring). The paper's generator: `obstacles` single
+/// cells, each uniformly random among the free cells at least `margin` cells from the array's
+/// edge (margin 1 keeps the wall ring of the paper's field clear) that are not start cells; before
+/// them, `blobs` clusters of up to `blob_size` 4-connected cells grown cell by cell from a random
+/// free cell. With `connected` (the default) an obstacle is only put where it does not split the
+/// free cells around it into parts, so a connected field stays connected.
+struct RandomLayoutSpec {
+  int obstacles = 0;            ///< single-cell obstacles
+  int blobs = 0;                ///< clustered blobs
+  int blob_size = 4;            ///< cells per blob (fewer when it runs out of room)
+  int margin = 1;               ///< cells from the array edge kept clear
+  bool connected = true;        ///< never split the free space
+  std::vector<MapCell> base;    ///< the field's cells before generation, rows * cols
+  std::vector<Cell> keep_free;  ///< cells no obstacle may take (map digits, robots.starts cells)
+  SourceLocation where;         ///< of the [field.random] table, for errors when regenerating
+};
+
 /// The field. Exactly one form is set: `map` (an ASCII picture) or `boundary` (metric polygons).
 struct FieldSpec {
   double cell_size = 1.0;  ///< metres per grid cell
@@ -37,14 +69,40 @@ struct FieldSpec {
   int rows = 0;                                 ///< map height in cells
   std::vector<MapCell> cells;                   ///< row-major, rows * cols
   std::vector<std::optional<Cell>> map_starts;  ///< index k-1 holds the start of robot k, if drawn
+  std::string map_file;  ///< the MovingAI .map file the cells came from (as resolved), or ""
+  std::optional<RandomLayoutSpec> random;  ///< set when the layout is generated (field.random)
 
   // Metric form (metres, y up): parsed and validated; the physics world uses it.
   Polygon boundary;                ///< any simple polygon, stored counter-clockwise
   std::vector<Polygon> holes;      ///< stored counter-clockwise
   std::vector<Polygon> obstacles;  ///< stored counter-clockwise, concave allowed
 
+  SourceLocation where;  ///< of field.map, field.boundary or field.map_file (for errors)
+
   bool has_map() const { return cols > 0; }
+  /// Whether obstacles are generated from a seed ([field.random]); see core/layout.h.
+  bool has_random_layout() const { return random.has_value(); }
   MapCell at(int col, int row) const { return cells[static_cast<std::size_t>(row) * cols + col]; }
+};
+
+/// How the robots' start cells are chosen (`robots.placement`).
+enum class Placement : std::uint8_t {
+  Map,     ///< "map": the start digits drawn in field.map, robot k at digit k
+  Given,   ///< "given": robots.starts, robot k at entry k
+  Random,  ///< "random": distinct free cells of the raster, seeded, `min_separation` apart
+};
+
+/// One entry of `robots.starts` as written. `robots.starts_unit` says how all entries read:
+/// "cell" (the default): `[col, row]` integers, row 0 at the top as in the map picture;
+/// "metre": `[x, y]` numbers in metres, y up, in the frame of discretizer/cspace.h (a map's
+/// lower-left corner is (0, 0); a metric field's frame starts at its bounding box's lower-left
+/// corner, so metres are the boundary's own coordinates). A metric start takes the cell that holds
+/// the point.
+struct StartSpec {
+  bool metric = false;    ///< true: `point` holds metres; false: `cell` holds the cell
+  Cell cell;              ///< when !metric
+  Point point{0.0, 0.0};  ///< when metric
+  SourceLocation where;   ///< of the entry, for errors found against the raster
 };
 
 /// Robot team.
@@ -54,6 +112,16 @@ struct RobotsSpec {
   double radius = 0.3;  ///< metres (physics world)
   double max_speed = 1.0;  ///< m/s
   double max_accel = 2.0;  ///< m/s^2
+  /// From robots.placement; by default "given" when robots.starts is set, else "map" when the
+  /// map has start digits, else "random".
+  Placement placement = Placement::Random;
+  std::vector<StartSpec> starts;  ///< robots.starts (placement Given)
+  /// Random placement only: any two starts are at least this many cells apart in Chebyshev
+  /// distance (max(|dcol|, |drow|)); 1 = distinct cells, 2 = not even diagonal neighbours.
+  int min_separation = 1;
+  SourceLocation count_where;       ///< of robots.count (line 0 when defaulted)
+  SourceLocation placement_where;   ///< of robots.placement or robots.starts
+  SourceLocation separation_where;  ///< of robots.min_separation
 };
 
 enum class SensingShape : std::uint8_t { Square, Disc };
@@ -94,8 +162,11 @@ struct PhysicsSpec {
 struct Scenario {
   std::string name;
   std::string description;
-  std::uint64_t seed = 1111;  ///< layout seed
-  std::string source;         ///< path the scenario was loaded from ("" when built in code)
+  std::uint64_t seed = 1111;  ///< the scenario's seed
+  /// Seed of the generated layout and of random placement: `seed` as loaded, another one after
+  /// core::with_layout_seed (core/layout.h).
+  std::uint64_t layout_seed = 1111;
+  std::string source;  ///< path the scenario was loaded from ("" when built in code)
   FieldSpec field;
   RobotsSpec robots;
   SensingSpec sensing;
@@ -115,10 +186,15 @@ struct Override {
 /// Parses "KEY=VALUE" as given on the command line; throws InputError when there is no '='.
 Override parse_override(const std::string& text);
 
-/// Loads a scenario from a TOML file, applies overrides, validates. Throws InputError.
+/// Loads a scenario from a TOML file, applies overrides, validates. Throws InputError. A MovingAI
+/// `.map` file (by its extension, or text starting with "type") is a scenario too: the field is
+/// the map, every other key has its default (name = the file's stem, robots placed at random),
+/// and overrides apply as to any scenario. `field.map_file` paths are relative to the folder of
+/// `path`.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
 
-/// The same from TOML text in memory; `source_name` is used in error messages.
+/// The same from TOML (or MovingAI) text in memory; `source_name` is used in error messages and
+/// its folder is where relative `field.map_file` paths are looked up.
 Scenario load_scenario_string(const std::string& toml_text, const std::string& source_name,
                               const std::vector<Override>& overrides = {});
 

@@ -4,6 +4,7 @@
 #include <deque>
 #include <string>
 
+#include "core/layout.h"
 #include "discretizer/cspace.h"
 
 namespace fieldcov::discretizer {
@@ -36,25 +37,33 @@ GridMap rasterize(const core::Scenario& scenario) {
 }
 
 std::vector<core::Cell> start_cells(const core::Scenario& scenario, int count) {
-  if (!scenario.field.has_map()) {
-    // Kept from when rasterize() refused metric fields, so the grid world still says why.
-    throw core::InputError::message(
-        {scenario.source, 0, 0}, "field.boundary",
-        "the grid world needs a map field (field.map); start cells for metric polygons are not "
-        "supported yet");
-  }
-  const auto& drawn = scenario.field.map_starts;
-  std::vector<core::Cell> starts;
-  for (int k = 0; k < count; ++k) {
-    if (k >= static_cast<int>(drawn.size()) || !drawn[k]) {
-      throw core::InputError(
-          {scenario.source, 0, 0}, "robots.count",
-          "at most " + std::to_string(drawn.size()) + " (start digits in field.map)",
-          std::to_string(count));
+  if (scenario.field.has_map())
+    return core::resolve_starts(scenario, count, core::map_grid(scenario.field));
+  const GridMap map = rasterize(scenario);
+  const GridFrame frame = grid_frame(scenario.field);
+  core::StartGrid grid;
+  grid.cols = map.cols;
+  grid.rows = map.rows;
+  grid.cell = [&map](core::Cell c) {
+    switch (map.at(c.col, c.row)) {
+      case CellClass::Free:
+        return core::MapCell::Free;
+      case CellClass::Obstacle:
+        return core::MapCell::Blocked;
+      case CellClass::OutOfBounds:
+        break;
     }
-    starts.push_back(*drawn[k]);
-  }
-  return starts;
+    return core::MapCell::Outside;
+  };
+  // Points beyond the frame's box give (-1, -1) before GridFrame::cell_at converts to int.
+  grid.cell_at = [&frame](const core::Point& p) {
+    const double w = frame.cols * frame.cell_size;
+    const double h = frame.rows * frame.cell_size;
+    const core::Point d = p - frame.origin;
+    if (!(d.x() >= 0.0 && d.x() < w && d.y() >= 0.0 && d.y() < h)) return core::Cell{-1, -1};
+    return frame.cell_at(p);
+  };
+  return core::resolve_starts(scenario, count, grid);
 }
 
 std::vector<std::uint8_t> reachable_mask(const GridMap& map,

@@ -33,8 +33,12 @@ struct GridMap {
 /// centred on it fits).
 GridMap rasterize(const core::Scenario& scenario);
 
-/// Start cells of the first `count` robots (from the map's start digits). Throws core::InputError
-/// when the scenario does not give that many, or is a metric field (no start cells yet).
+/// Start cells of the first `count` robots, by robots.placement (core::resolve_starts): the map's
+/// start digits, robots.starts (cells, or metres mapped to cells by the GridFrame of
+/// discretizer/cspace.h, as the C-space raster uses), or seeded random free cells. Map and metric
+/// fields alike; a metric field's cells are those of its C-space raster, so a start must be a
+/// cell where the robot disc fits. Throws core::InputError naming the key and its line when the
+/// starts cannot be had (too few, overlapping, blocked, outside the field, impossible separation).
 std::vector<core::Cell> start_cells(const core::Scenario& scenario, int count);
 
 /// Mask (1 = reachable) of the free cells 4-connected to any start cell. Diagonal moves never

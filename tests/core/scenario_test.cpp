@@ -237,6 +237,9 @@ polygon = [[2,2],[3,5],[4,2]]
 
 [[field.obstacle]]
 polygon = [[1,7],[5,7],[5,12],[3,9],[1,12]]  # concave
+
+[robots]
+radius = 0.25  # a robot fits in a 0.5 m cell
 )",
                                           "metric.toml");
   const FieldSpec& f = s.field;
@@ -298,7 +301,21 @@ TEST(Scenario, KnownKeysAreDottedAndComplete) {
                         "field.boundary",
                         "field.holes",
                         "field.obstacle.polygon",
+                        "field.obstacle.circle.center",
+                        "field.obstacle.circle.radius",
+                        "field.obstacle.circle.sides",
+                        "field.random.obstacles",
+                        "field.random.blobs",
+                        "field.random.blob_size",
+                        "field.random.margin",
+                        "field.random.connected",
+                        "field.random.cols",
+                        "field.random.rows",
                         "robots.count",
+                        "robots.placement",
+                        "robots.starts",
+                        "robots.starts_unit",
+                        "robots.min_separation",
                         "robots.actions",
                         "robots.radius",
                         "robots.max_speed",
@@ -320,7 +337,7 @@ TEST(Scenario, KnownKeysAreDottedAndComplete) {
                         "physics.position_iterations"}) {
     EXPECT_EQ(unique.count(k), 1u) << k;
   }
-  EXPECT_EQ(keys.size(), 29u);
+  EXPECT_EQ(keys.size(), 43u);
   // Every key outside an array of tables can be set; none is reported unknown.
   for (const std::string& key : keys) {
     if (key.starts_with("field.")) continue;  // a field override would change the field's form
@@ -536,11 +553,14 @@ map = """
 """
 boundary = [[0,0],[1,0],[0,1]]
 )"),
-              HasSubstr("test.toml:5:12: field.boundary: give either field.map or field.boundary, "
-                        "not both (field.map is at test.toml:2:7)"));
+              HasSubstr("test.toml:5:12: field.boundary: give only one of field.map, "
+                        "field.map_file and field.boundary (field.map is at test.toml:2:7)"));
+  EXPECT_THAT(load_error("[field]\nmap_file = \"a.map\"\nmap = \".\"\n"),
+              HasSubstr("test.toml:3:7: field.map: give only one of field.map, field.map_file "
+                        "and field.boundary (field.map_file is at test.toml:2:12)"));
   EXPECT_THAT(load_error("seed = 1\n\n[field]\ncell_size = 1.0\n"),
               HasSubstr("test.toml:3:1: field: expected field.map (an ASCII picture) or "
-                        "field.boundary (metres), got neither"));
+                        "field.boundary (metres), or field.map_file"));
   EXPECT_THAT(load_error("seed = 1\n"), HasSubstr("test.toml: field: expected field.map"));
 }
 
@@ -549,10 +569,11 @@ TEST(ScenarioError, HolesNeedAMetricField) {
               HasSubstr("test.toml:7:9: field.holes: only allowed with field.boundary"));
 }
 
-TEST(ScenarioError, MapFileIsNotSupportedYet) {
-  const std::string msg = load_error("[field]\nmap_file = \"maps/room-32-32-4.map\"\n");
-  EXPECT_THAT(msg, AllOf(HasSubstr("test.toml:2:12: field.map_file: MovingAI maps are not "
-                                   "supported yet"),
+TEST(ScenarioError, MapFileThatCannotBeRead) {
+  const std::string msg = load_error("[field]\nmap_file = \"maps/no-such-room.map\"\n");
+  EXPECT_THAT(msg, AllOf(HasSubstr("test.toml:2:12: field.map_file: cannot read the MovingAI map "
+                                   "\"maps/no-such-room.map\" (looked for maps/no-such-room.map): "
+                                   "no such file"),
                          Not(HasSubstr("unknown key"))));
 }
 

@@ -63,11 +63,9 @@ TEST(CSpace, TriangleObstacle) {
             "......\n"
             "......\n");
   // A larger disc (0.75 m) no longer fits 0.5 m from the walls, 0.707 m from a vertex or 0.671 m
-  // from the left edge; (1.5, 3.5) is 1.118 m from it and 1.5 m from the walls.
-  const core::Scenario big = metric(
-      "boundary = [[0,0],[6,0],[6,6],[0,6]]\n[[field.obstacle]]\npolygon = [[2,2],[4,2],[3,4]]",
-      0.75);
-  EXPECT_EQ(picture(rasterize(big)),
+  // from the left edge; (1.5, 3.5) is 1.118 m from it and 1.5 m from the walls. (A scenario may
+  // not ask for a robot larger than a cell, so the raster is asked directly.)
+  EXPECT_EQ(picture(rasterize_metric(s.field, 0.75)),
             "######\n"
             "#.##.#\n"
             "#.##.#\n"
