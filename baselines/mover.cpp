@@ -72,8 +72,23 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
     out[i] = action_between(field, view.robots[i], to);
   };
   // A move the world refuses, so the robot stays (see the header for the order of preference).
+  // A step to an allowed covered neighbour (the first in action order), or false.
+  auto shuffle = [&](int i) {
+    const int cur = view.robots[i];
+    for (int a = 0; a < field.actions; ++a) {
+      const int to = move_target(field, free, cur, a);
+      if (to != kUnreached && view.covered[to] && allowed(i, to)) {
+        commit(i, to);
+        return true;
+      }
+    }
+    return false;
+  };
   auto wait = [&](int i) {
     const int cur = view.robots[i];
+    // All at once (physics): bumping into a wall is a contact and a failed primitive, so a
+    // robot rather steps to a covered neighbour and back.
+    if (!field.sequential && shuffle(i)) return;
     m_next[i] = cur;
     m_reserved[cur] = 1;
     for (int a = 0; a < 4; ++a) {

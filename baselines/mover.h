@@ -10,10 +10,11 @@
 //     robots head for one cell, none follows or swaps with another.
 //   - A robot with a goal takes the allowed neighbour nearest its goal that is nearer than its own
 //     cell (ties: an uncovered cell first, then action order). When there is none it waits.
-//   - Waiting: there is no "stay" action, so a waiting robot moves into a statically blocked
-//     neighbour (refused by both worlds); in the grid world a neighbour where a robot that does
-//     not move this step stands works too; failing both it steps to an allowed neighbour
-//     (covered first).
+//   - Waiting: there is no "stay" action. In the grid world a waiting robot moves into a
+//     statically blocked neighbour, or one where a robot that does not move this step stands (the
+//     world refuses both), failing that it steps to an allowed neighbour (covered first). In the
+//     physics world, where bumping into a wall is a contact and a failed primitive, it steps to
+//     an allowed covered neighbour (and back later), failing that bumps into a wall.
 //   - Deadlock breaking: a robot without a goal, or one whose best move (ignoring other robots)
 //     is into a cell held by a robot that wants its cell in turn, makes way (the higher index of
 //     the two): it steps to an allowed neighbour off the requester's way, if it can. A robot that

@@ -58,6 +58,61 @@ std::vector<int> grow_regions(const Field& f4) {
   return owner;
 }
 
+/// Step 1, alternative starts for step 3: balanced growth. The smallest region (ties: robot
+/// order) takes one unowned target cell next to it at a time: the one nearest its start
+/// (`variant` 0) or the one whose distance from its start exceeds the nearest other start's by
+/// the least (`variant` 1); ties by cell index. A region with no unowned neighbour stops growing.
+std::vector<int> grow_balanced(const Field& f4, int variant) {
+  const int n = f4.robots;
+  std::vector<std::vector<int>> from_start(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const int source[1] = {f4.starts[i]};
+    bfs(f4, f4.target, source, from_start[i]);
+  }
+  std::vector<int> owner(f4.free.size(), -1);
+  std::vector<int> size(static_cast<std::size_t>(n), 1);
+  std::vector<std::uint8_t> active(static_cast<std::size_t>(n), 1);
+  for (int i = 0; i < n; ++i) owner[f4.starts[i]] = i;
+  for (;;) {
+    int r = -1;
+    for (int i = 0; i < n; ++i) {
+      if (active[i] && (r < 0 || size[i] < size[r])) r = i;
+    }
+    if (r < 0) return owner;
+    int best = -1;
+    int best_key = 0;
+    for (int k = 0; k < static_cast<int>(owner.size()); ++k) {
+      if (!f4.target[k] || owner[k] >= 0 || from_start[r][k] == kUnreached) continue;
+      bool touches = false;
+      for (int a = 0; a < 4 && !touches; ++a) {
+        const int to = move_target(f4, f4.target, k, a);
+        touches = to != kUnreached && owner[to] == r;
+      }
+      if (!touches) continue;
+      int key = from_start[r][k];
+      if (variant == 1) {
+        int nearest_other = kFar;
+        for (int j = 0; j < n; ++j) {
+          if (j != r && from_start[j][k] != kUnreached) {
+            nearest_other = std::min(nearest_other, from_start[j][k]);
+          }
+        }
+        if (nearest_other < kFar) key -= nearest_other;
+      }
+      if (best < 0 || key < best_key) {
+        best = k;
+        best_key = key;
+      }
+    }
+    if (best < 0) {
+      active[r] = 0;
+      continue;
+    }
+    owner[best] = r;
+    ++size[r];
+  }
+}
+
 /// Step 2: cell balancing between adjacent regions.
 void balance_cells(const Field& f4, std::vector<int>& owner) {
   const int n = f4.robots;
@@ -196,10 +251,13 @@ std::vector<std::int64_t> objective(std::vector<std::int64_t> steps) {
   return steps;
 }
 
-/// Step 3: local search on the route lengths.
+/// Step 3: local search on the route lengths. Besides improving moves it takes moves that keep
+/// the objective (a plateau), a cell moved recently being tabu for kTabu iterations, so it can
+/// cross to a better partition that no single move reaches; the best partition seen is kept.
 void balance_routes(const Field& f, const Field& f4, std::vector<int>& owner,
                     std::vector<std::int64_t>& steps, const PlannerOptions& options,
                     std::int64_t& evaluations) {
+  constexpr int kTabu = 12;
   const int n = f.robots;
   std::vector<int> size(static_cast<std::size_t>(n), 0);
   for (int o : owner) {
@@ -209,10 +267,18 @@ void balance_routes(const Field& f, const Field& f4, std::vector<int>& owner,
   std::vector<int> dist, order, route;
   std::vector<std::vector<int>> cells(static_cast<std::size_t>(n));
   for (int r = 0; r < n; ++r) cells[r] = cells_of(owner, r);
-  while (evaluations < options.max_evaluations) {
-    std::vector<std::int64_t> best_objective = objective(steps);
-    int best_cell = -1, best_from = -1, best_to = -1;
-    std::int64_t best_from_steps = 0, best_to_steps = 0;
+  std::vector<std::int64_t> moved_at(owner.size(), -kTabu - 1);
+  std::vector<int> best_owner = owner;
+  std::vector<std::int64_t> best_steps = steps;
+  std::vector<std::int64_t> best_ever = objective(steps);
+  int plateau = 0;
+  for (std::int64_t iteration = 0;
+       evaluations < options.max_evaluations && plateau < options.plateau_moves; ++iteration) {
+    const std::vector<std::int64_t> current = objective(steps);
+    std::vector<std::int64_t> pick_objective;
+    int pick_gap = 0;
+    int pick_cell = -1, pick_from = -1, pick_to = -1;
+    std::int64_t pick_from_steps = 0, pick_to_steps = 0;
     for (int k = 0; k < static_cast<int>(owner.size()) && evaluations < options.max_evaluations;
          ++k) {
       const int a = owner[k];
@@ -227,6 +293,7 @@ void balance_routes(const Field& f, const Field& f4, std::vector<int>& owner,
       }
       if (takers.empty()) continue;
       if (!connected_without(f4, owner, a, f4.starts[a], k, size[a], mask, dist, order)) continue;
+      const bool tabu = iteration - moved_at[k] <= kTabu;
       std::vector<int> smaller;
       for (int c : cells[a]) {
         if (c != k) smaller.push_back(c);
@@ -242,25 +309,40 @@ void balance_routes(const Field& f, const Field& f4, std::vector<int>& owner,
         trial[a] = from_steps;
         trial[b] = to_steps;
         std::vector<std::int64_t> value = objective(trial);
-        if (value < best_objective) {
-          best_objective = std::move(value);
-          best_cell = k;
-          best_from = a;
-          best_to = b;
-          best_from_steps = from_steps;
-          best_to_steps = to_steps;
+        // Tabu cells only for a new best; ties between moves: the larger size gap first.
+        if (value > current || (tabu && !(value < best_ever))) continue;
+        const int gap = size[a] - size[b];
+        if (pick_cell >= 0 &&
+            (value > pick_objective || (value == pick_objective && gap <= pick_gap))) {
+          continue;
         }
+        pick_objective = std::move(value);
+        pick_gap = gap;
+        pick_cell = k;
+        pick_from = a;
+        pick_to = b;
+        pick_from_steps = from_steps;
+        pick_to_steps = to_steps;
       }
     }
-    if (best_cell < 0) return;
-    owner[best_cell] = best_to;
-    --size[best_from];
-    ++size[best_to];
-    steps[best_from] = best_from_steps;
-    steps[best_to] = best_to_steps;
-    cells[best_from] = cells_of(owner, best_from);
-    cells[best_to] = cells_of(owner, best_to);
+    if (pick_cell < 0) break;
+    plateau = pick_objective < current ? 0 : plateau + 1;
+    owner[pick_cell] = pick_to;
+    moved_at[pick_cell] = iteration;
+    --size[pick_from];
+    ++size[pick_to];
+    steps[pick_from] = pick_from_steps;
+    steps[pick_to] = pick_to_steps;
+    cells[pick_from] = cells_of(owner, pick_from);
+    cells[pick_to] = cells_of(owner, pick_to);
+    if (pick_objective < best_ever) {
+      best_ever = pick_objective;
+      best_owner = owner;
+      best_steps = steps;
+    }
   }
+  owner = std::move(best_owner);
+  steps = std::move(best_steps);
 }
 
 }  // namespace
@@ -390,23 +472,36 @@ std::int64_t route_cells(const Field& field, std::span<const int> cells, int sta
 
 Plan make_plan(const Field& field, const PlannerOptions& options) {
   const Field f4 = cardinal(field);
-  Plan plan;
-  plan.owner = grow_regions(f4);
-  balance_cells(f4, plan.owner);
   const int n = field.robots;
-  plan.route_steps.assign(static_cast<std::size_t>(n), 0);
-  std::vector<int> order;
   int targets = 0;
   for (std::uint8_t t : field.target) targets += t;
-  for (int r = 0; r < n; ++r) {
-    const std::vector<int> cells = cells_of(plan.owner, r);
-    plan.route_steps[r] = route_cells(field, cells, field.starts[r], order);
-  }
-  if (options.balance_routes && n >= 2 && targets <= kLocalSearchCells) {
-    balance_routes(field, f4, plan.owner, plan.route_steps, options, plan.evaluations);
+  const bool search = options.balance_routes && n >= 2 && targets <= kLocalSearchCells;
+  Plan plan;
+  std::vector<std::int64_t> best_objective;
+  std::vector<int> order;
+  // Step 3 runs from three starting partitions; the best result (ties: the earlier) is kept.
+  for (int start = 0; start < (search ? 3 : 1); ++start) {
+    std::vector<int> owner = start == 0 ? grow_regions(f4) : grow_balanced(f4, start - 1);
+    balance_cells(f4, owner);
+    std::vector<std::int64_t> steps(static_cast<std::size_t>(n), 0);
+    for (int r = 0; r < n; ++r) {
+      const std::vector<int> cells = cells_of(owner, r);
+      steps[r] = route_cells(field, cells, field.starts[r], order);
+    }
+    if (search) {
+      std::int64_t spent = 0;  // the budget is per starting partition
+      balance_routes(field, f4, owner, steps, options, spent);
+      plan.evaluations += spent;
+    }
+    std::vector<std::int64_t> value = objective(steps);
+    if (start == 0 || value < best_objective) {
+      best_objective = std::move(value);
+      plan.owner = std::move(owner);
+    }
   }
   plan.route.resize(static_cast<std::size_t>(n));
   plan.leg.resize(static_cast<std::size_t>(n));
+  plan.route_steps.assign(static_cast<std::size_t>(n), 0);
   plan.region_size.assign(static_cast<std::size_t>(n), 0);
   for (int r = 0; r < n; ++r) {
     const std::vector<int> cells = cells_of(plan.owner, r);

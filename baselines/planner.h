@@ -11,11 +11,17 @@
 //      the smaller one boundary cell (not its start, and only if it stays connected): the one
 //      nearest the smaller region's start relative to its own start. Every move lowers the sum of
 //      squared sizes, so this ends.
-//   3. Route balancing (robots >= 2, fields up to kLocalSearchCells target cells): local search
+//   3. Route balancing (robots >= 2, fields up to kLocalSearchCells target cells), from three
+//      starting partitions (steps 1-2, and balanced growth, where the smallest region takes the
+//      unowned neighbour cell nearest its start, or relatively farthest from the other starts,
+//      each followed by step 2), the best result kept: local search
 //      on the route lengths themselves. A move gives one boundary cell of a region to an adjacent
 //      region (same conditions); the best move by the route lengths sorted in descending order,
-//      compared lexicographically (the longest route first, then the next...), is applied until
-//      none improves or the evaluation budget is spent.
+//      compared lexicographically (the longest route first, then the next...), is applied. Moves
+//      that keep the objective are taken too (ties: the larger size gap first), a moved cell
+//      being tabu for a few iterations, so the search can cross plateaus; it stops after
+//      plateau_moves such moves without a new best, or when the evaluation budget is spent, and
+//      keeps the best partition seen.
 // Routes. Each robot's region is visited in an order starting at its start cell, where the cost
 // of going from one cell to the next is the shortest path inside the region. The order is built
 // greedily (nearest unvisited cell; ties: the cell with the fewest unvisited region neighbours,
@@ -43,8 +49,9 @@ namespace fieldcov::baselines {
 /// How the plan is made.
 struct PlannerOptions {
   bool balance_routes = true;            ///< step 3 (route balancing)
-  std::int64_t max_evaluations = 20000;  ///< budget of route evaluations in step 3
-  bool help = true;                      ///< robots done with their route help the others
+  std::int64_t max_evaluations = 20000;  ///< budget of route evaluations per start of step 3
+  int plateau_moves = 40;  ///< step 3 stops after this many moves in a row without a new best
+  bool help = true;        ///< robots done with their route help the others
 };
 
 /// Step 3 runs on fields with at most this many target cells.
