@@ -55,7 +55,7 @@ struct PlannerOptions {
 };
 
 /// Step 3 runs on fields with at most this many target cells.
-inline constexpr int kLocalSearchCells = 1500;
+inline constexpr int kLocalSearchCells = 400;
 /// Regions larger than this get the greedy route only (no distance matrix, no 2-opt).
 inline constexpr int kMatrixCells = 2000;
 /// A helper takes a cell only when it is this many steps sooner than its owner.

@@ -318,6 +318,77 @@ TEST(Baselines, StepByStepMatchesRunEpisode) {
   }
 }
 
+TEST(Baselines, FrontierGoalsAreKnownAndDistinct) {
+  const env::GridWorld w = grid(testing::paper_scenario(), 5);
+  FrontierPolicy p;
+  env::GridState st;
+  w.reset(st);
+  p.reset(w, st);
+  std::vector<env::Action> act(5);
+  std::vector<double> reward(5);
+  while (!w.is_done(st) && st.steps < kCap) {
+    p.act(w, st, act);
+    std::vector<int> goals;
+    for (int g : p.goals()) {
+      if (g < 0) continue;
+      EXPECT_TRUE(p.known()[g]) << "step " << st.steps;
+      goals.push_back(g);
+    }
+    // Two robots share a goal only when fewer known uncovered cells are left than robots.
+    std::sort(goals.begin(), goals.end());
+    if (std::adjacent_find(goals.begin(), goals.end()) != goals.end()) {
+      int open = 0;
+      for (int r = 0; r < w.map().rows; ++r) {
+        for (int c = 0; c < w.map().cols; ++c) {
+          const int k = r * w.map().cols + c;
+          open += p.known()[k] && w.target_mask()[k] && st.visits[w.to_padded({c, r})] == 0;
+        }
+      }
+      EXPECT_LT(open, 5) << "step " << st.steps;
+    }
+    w.step(st, act, reward);
+  }
+  EXPECT_TRUE(w.is_done(st));
+  // At the start only the five windows (and start cells) are known.
+  w.reset(st);
+  p.reset(w, st);
+  int known = 0;
+  for (std::uint8_t k : p.known()) known += k;
+  EXPECT_GT(known, 25);
+  EXPECT_LT(known, 144);
+}
+
+TEST(Baselines, OtherRadiiAndDiagonalMoves) {
+  const std::string path = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/paper-12x12.toml";
+  for (int delta : {1, 3}) {
+    const core::Scenario s =
+        core::load_scenario(path, {core::Override{"sensing.radius", std::to_string(delta), ""}});
+    for (int n : {1, 3}) {
+      const env::GridWorld w = grid(s, n);
+      for (BaselineKind k : kKinds) {
+        expect_complete(baseline_episode_grid(w, k, kCap),
+                        std::string(baseline_name(k)) + " delta=" + std::to_string(delta));
+      }
+    }
+  }
+  const core::Scenario diag =
+      core::load_scenario(path, {core::Override{"robots.actions", "8", ""}});
+  for (int n : {1, 3, 5}) {
+    const env::GridWorld w = grid(diag, n);
+    ASSERT_EQ(w.actions(), 8);
+    for (BaselineKind k : kKinds) {
+      const learner::EpisodeStats e = baseline_episode_grid(w, k, kCap);
+      expect_complete(e, std::string(baseline_name(k)) + " diagonals N=" + std::to_string(n));
+      EXPECT_GE(e.steps, w.bounds().counting);
+    }
+  }
+  const env::PhysicsCoverageWorld pw = physics(diag, 3);
+  for (BaselineKind k : kKinds) {
+    expect_complete(baseline_episode_physics(pw, k, 2000),
+                    std::string(baseline_name(k)) + " physics diagonals");
+  }
+}
+
 TEST(Baselines, CompletePhysicsWorld) {
   struct Case {
     core::Scenario scenario;
