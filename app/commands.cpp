@@ -1,6 +1,7 @@
 #include "app/commands.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,8 @@
 #include "core/io.h"
 #include "core/version.h"
 #include "env/grid_world.h"
+#include "env/physics_world.h"
+#include "physics/world.h"
 #include "learner/runner.h"
 #include "render/gl_context.h"
 
@@ -43,21 +46,68 @@ const PaperRow* paper_row(const core::Scenario& s, int robots, int delta) {
   return nullptr;
 }
 
-void require_grid_world(const RunOptions& o) {
-  if (o.world == "grid") return;
-  if (o.world == "physics") {
-    throw core::InputError::message({"--world", 0, 0}, "world",
-                                    "the physics world is not available in this version; use "
-                                    "--world grid");
-  }
+void check_world(const RunOptions& o) {
+  if (o.world == "grid" || o.world == "physics") return;
   throw core::InputError({"--world", 0, 0}, "world", "grid or physics", "'" + o.world + "'");
+}
+
+// Builds the world --world names and calls f(world).
+template <class F>
+int with_world(const RunOptions& o, const core::Scenario& s, F&& f) {
+  check_world(o);
+  if (o.world == "physics") {
+    const env::PhysicsCoverageWorld world(s);
+    return f(world);
+  }
+  const env::GridWorld world(s);
+  return f(world);
+}
+
+template <class World>
+constexpr bool is_physics() {
+  return std::is_same_v<World, env::PhysicsCoverageWorld>;
+}
+
+learner::TrainResult train_on(const env::GridWorld& w, const learner::TrainOptions& o,
+                              learner::AnyQTable& t, const learner::EpisodeCallback& cb) {
+  return learner::train_grid(w, o, t, cb);
+}
+learner::TrainResult train_on(const env::PhysicsCoverageWorld& w, const learner::TrainOptions& o,
+                              learner::AnyQTable& t, const learner::EpisodeCallback& cb) {
+  return learner::train_physics(w, o, t, cb);
+}
+learner::EpisodeStats greedy_on(const env::GridWorld& w, learner::AnyQTable& t,
+                                std::int64_t cap) {
+  return learner::greedy_episode_grid(w, t, cap);
+}
+learner::EpisodeStats greedy_on(const env::PhysicsCoverageWorld& w, learner::AnyQTable& t,
+                                std::int64_t cap) {
+  return learner::greedy_episode_physics(w, t, cap);
+}
+learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
+  return learner::random_episode_grid(w, rng, cap);
+}
+learner::EpisodeStats random_on(const env::PhysicsCoverageWorld& w, core::Rng& rng,
+                                std::int64_t cap) {
+  return learner::random_episode_physics(w, rng, cap);
+}
+
+// Default cap of greedy episodes. A greedy policy may cycle without ever finishing; in the grid
+// world a cycle to learner.max_steps costs milliseconds, in the physics world every joint step is
+// a simulated primitive, so there the cap is 20 joint steps per cell to cover (far above any
+// finishing episode: the paper's worst random-start training episodes take ~15 per cell).
+template <class World>
+std::int64_t default_greedy_cap(const World& world, const core::Scenario& s) {
+  if (!is_physics<World>()) return s.learner.max_steps;
+  return std::min<std::int64_t>(s.learner.max_steps, 20LL * std::max(1, world.target_cells()));
 }
 
 std::string scenario_stem(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }
 
-std::string default_run_dir(const RunOptions& o, const env::GridWorld& w) {
+template <class World>
+std::string default_run_dir(const RunOptions& o, const World& w) {
   return "runs/" + scenario_stem(o.scenario) + "-" + o.world + "-N" + std::to_string(w.robots()) +
          "-d" + std::to_string(w.delta()) + "-s" + std::to_string(o.seed);
 }
@@ -68,7 +118,13 @@ std::string episodes_csv(const std::vector<learner::EpisodeStats>& eps) {
   for (const auto& e : eps) {
     out += std::to_string(e.episode) + "," + std::to_string(e.steps) + "," + fmt_double(e.reward) +
            "," + fmt_double(e.epsilon) + "," + std::to_string(e.covered) + "," +
-           std::to_string(e.target) + "," + std::to_string(e.q_states) + ",,,\n";
+           std::to_string(e.target) + "," + std::to_string(e.q_states) + ",";
+    if (e.physics) {
+      out += fmt_double(e.sim_time_s) + "," + std::to_string(e.collisions) + "," +
+             fmt_double(e.energy_j) + "\n";
+    } else {
+      out += ",,\n";
+    }
   }
   return out;
 }
@@ -94,22 +150,38 @@ core::Scenario load_with_flags(const RunOptions& o) {
   return core::load_scenario(o.scenario, overrides);
 }
 
-int cmd_train(const RunOptions& o) {
-  require_grid_world(o);
-  const core::Scenario scenario = load_with_flags(o);
-  const env::GridWorld world(scenario);
+namespace {
+
+// Physics totals of a run's episodes.
+struct PhysicsTotals {
+  double sim_time_s = 0.0;
+  std::int64_t collisions = 0;
+  double energy_j = 0.0;
+  std::int64_t failed_primitives = 0;
+  void add(const learner::EpisodeStats& e) {
+    sim_time_s += e.sim_time_s;
+    collisions += e.collisions;
+    energy_j += e.energy_j;
+    failed_primitives += e.failed_primitives;
+  }
+};
+
+template <class World>
+int train_in(const RunOptions& o, const core::Scenario& scenario, const World& world) {
   const std::string dir = o.out.empty() ? default_run_dir(o, world) : o.out;
 
   learner::TrainOptions options;
   options.learner = scenario.learner;
   options.seed = o.seed;
+  options.greedy_max_steps = default_greedy_cap(world, scenario);
   learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
   Progress progress(scenario.learner.episodes, !o.quiet && Progress::stderr_is_terminal(), "train");
   const learner::TrainResult r =
-      learner::train_grid(world, options, table, [&](const learner::EpisodeStats& e) {
-        progress.update(e.episode, "eps " + fmt_fixed(e.epsilon, 3) + "  steps " +
-                                       std::to_string(e.steps) + "  states " +
-                                       std::to_string(e.q_states));
+      train_on(world, options, table, [&](const learner::EpisodeStats& e) {
+        std::string line = "eps " + fmt_fixed(e.epsilon, 3) + "  steps " +
+                           std::to_string(e.steps) + "  states " + std::to_string(e.q_states);
+        if (e.physics) line += "  sim " + fmt_fixed(e.sim_time_s, 0) + " s";
+        progress.update(e.episode, line);
       });
   progress.finish();
 
@@ -154,6 +226,35 @@ int cmd_train(const RunOptions& o) {
   j["moves_per_second"] =
       r.train_seconds > 0 ? static_cast<double>(r.moves) / r.train_seconds : 0.0;
   j["q_states"] = learner::table_states(table);
+  j["greedy_max_steps"] = options.greedy_max_steps;
+  PhysicsTotals totals;
+  for (const auto& e : r.episodes) totals.add(e);
+  if constexpr (is_physics<World>()) {
+    // Training totals, then the final greedy episode's own figures.
+    j["sim_time_s"] = totals.sim_time_s;
+    j["collisions"] = totals.collisions;
+    j["energy_j"] = totals.energy_j;
+    j["failed_primitives"] = totals.failed_primitives;
+    j["real_time_factor"] = r.train_seconds > 0 ? totals.sim_time_s / r.train_seconds : 0.0;
+    j["joint_steps_per_second"] =
+        r.train_seconds > 0 ? static_cast<double>(r.moves) / world.robots() / r.train_seconds : 0.0;
+    j["final_greedy_sim_time_s"] = r.greedy.sim_time_s;
+    j["final_greedy_collisions"] = r.greedy.collisions;
+    j["final_greedy_energy_j"] = r.greedy.energy_j;
+    j["final_greedy_failed_primitives"] = r.greedy.failed_primitives;
+    j["physics"] = {{"dt", scenario.physics.dt},
+                    {"velocity_iterations", scenario.physics.velocity_iterations},
+                    {"position_iterations", scenario.physics.position_iterations},
+                    {"robot_radius", scenario.robots.radius},
+                    {"max_speed", scenario.robots.max_speed},
+                    {"max_accel", scenario.robots.max_accel},
+                    {"sensing_shape", scenario.sensing.shape == core::SensingShape::Disc
+                                          ? "disc"
+                                          : "square"},
+                    {"occlusion", scenario.sensing.occlusion},
+                    {"memory", scenario.sensing.memory == core::SensingMemory::Shared ? "shared"
+                                                                                      : "none"}};
+  }
   j["learner"] = {{"alpha", scenario.learner.alpha},
                   {"gamma", scenario.learner.gamma},
                   {"epsilon", scenario.learner.epsilon},
@@ -163,22 +264,37 @@ int cmd_train(const RunOptions& o) {
   write_json(dir + "/summary.json", j);
 
   std::printf(
-      "%s  N=%d delta=%d seed=%llu  episodes %d: max %lld  min %lld  %s %.1f"
+      "%s  %s  N=%d delta=%d seed=%llu  episodes %d: max %lld  min %lld  %s %.1f"
       "  greedy %s  (bounds %lld counting, %lld parity)\n",
-      scenario.name.c_str(), world.robots(), world.delta(), static_cast<unsigned long long>(o.seed),
+      scenario.name.c_str(), o.world.c_str(), world.robots(), world.delta(), static_cast<unsigned long long>(o.seed),
       scenario.learner.episodes, static_cast<long long>(smax), static_cast<long long>(smin),
       long_run ? "avg after ep. 500" : "avg", avg_after,
       r.greedy.completed ? std::to_string(r.greedy.steps).c_str() : "did not finish",
       static_cast<long long>(world.bounds().counting),
       static_cast<long long>(world.bounds().parity));
   if (const PaperRow* p = paper_row(scenario, world.robots(), world.delta())) {
-    std::printf("%*s  paper (Table %s):    max %.0f  min %.0f  avg after ep. 500 %.1f\n",
-                static_cast<int>(scenario.name.size()), "", p->delta == 2 ? "I" : "II", p->max,
+    std::printf("%*s  paper (Table %s, grid):  max %.0f  min %.0f  avg after ep. 500 %.1f\n",
+                static_cast<int>(scenario.name.size() + o.world.size() + 2), "", p->delta == 2 ? "I" : "II", p->max,
                 p->min, p->avg);
   }
-  std::printf("%.2f M robot-moves/s, %zu Q-table states; results in %s/\n",
-              r.train_seconds > 0 ? r.moves / r.train_seconds / 1e6 : 0.0,
-              learner::table_states(table), dir.c_str());
+  if (is_physics<World>()) {
+    std::printf("%.0f joint steps/s, %zu Q-table states; results in %s/\n",
+                r.train_seconds > 0 ? r.moves / world.robots() / r.train_seconds : 0.0,
+                learner::table_states(table), dir.c_str());
+  } else {
+    std::printf("%.2f M robot-moves/s, %zu Q-table states; results in %s/\n",
+                r.train_seconds > 0 ? r.moves / r.train_seconds / 1e6 : 0.0,
+                learner::table_states(table), dir.c_str());
+  }
+  if constexpr (is_physics<World>()) {
+    std::printf(
+        "physics: %.0f simulated s in %.1f s of training (real-time factor %.0f), %lld contact "
+        "begins, %.0f J, %lld failed primitives\n",
+        totals.sim_time_s, r.train_seconds,
+        r.train_seconds > 0 ? totals.sim_time_s / r.train_seconds : 0.0,
+        static_cast<long long>(totals.collisions), totals.energy_j,
+        static_cast<long long>(totals.failed_primitives));
+  }
 
   TrainFigures figures;
   figures.steps_max = smax;
@@ -186,6 +302,7 @@ int cmd_train(const RunOptions& o) {
   figures.steps_avg = avg_after;
   figures.long_run = long_run;
   figures.seed = o.seed;
+  figures.greedy_max_steps = options.greedy_max_steps;
   if (const PaperRow* p = paper_row(scenario, world.robots(), world.delta()))
     figures.paper = std::array<double, 3>{p->max, p->min, p->avg};
   try {
@@ -200,26 +317,20 @@ int cmd_train(const RunOptions& o) {
   return 0;
 }
 
-int cmd_eval(const RunOptions& o, const EvalOptions& e) {
-  require_grid_world(o);
-  RunOptions flags = o;
-  flags.episodes.reset();  // eval's --episodes counts evaluation episodes, not learner.episodes
-  std::optional<learner::AnyQTable> table;
-  const bool builtin = e.policy == "random" || e.policy == "frontier" || e.policy == "planner";
-  if (e.policy == "frontier" || e.policy == "planner") {
-    throw core::InputError::message({"--policy", 0, 0}, "policy",
-                                    "the '" + e.policy +
-                                        "' baseline is not available in this version; use a "
-                                        "qtable.bin or 'random'");
-  }
-  learner::QTableInfo info;
-  if (!builtin) {
-    table = learner::load_qtable(e.policy, &info);
-    // The policy fixes the radius and the move set unless the user asks for others.
-    if (!flags.delta) flags.delta = info.delta;
-  }
-  const core::Scenario scenario = load_with_flags(flags);
-  const env::GridWorld world(scenario);
+}  // namespace
+
+int cmd_train(const RunOptions& o) {
+  check_world(o);
+  const core::Scenario scenario = load_with_flags(o);
+  return with_world(o, scenario, [&](const auto& world) { return train_in(o, scenario, world); });
+}
+
+namespace {
+
+template <class World>
+int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& scenario,
+            const World& world, std::optional<learner::AnyQTable>& table,
+            const learner::QTableInfo& info, bool builtin) {
   if (table) {
     if (info.delta != world.delta()) {
       throw core::InputError({e.policy, 0, 0}, "qtable.header.delta",
@@ -234,7 +345,7 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
     }
   }
   const int episodes = o.episodes.value_or(10);
-  const std::int64_t cap = e.max_steps.value_or(scenario.learner.max_steps);
+  const std::int64_t cap = e.max_steps.value_or(default_greedy_cap(world, scenario));
   if (episodes < 1)
     throw core::InputError({"--episodes", 0, 0}, "episodes", ">= 1", std::to_string(episodes));
   if (cap < 1)
@@ -244,15 +355,25 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
   const PixelSize frame_size = recording ? check_record_options(e.record) : PixelSize{};
 
   core::Rng rng(o.seed, "evaluation");
+  RecordOptions record = e.record;
+  if (is_physics<World>() && recording && record.speed == 0) {
+    // The automatic playback speed needs the episode's length: run it once unrecorded (it is
+    // deterministic; a copy of the random stream gives the same draws).
+    core::Rng probe = rng;
+    record.episode_sim_seconds =
+        (table ? greedy_on(world, *table, cap) : random_on(world, probe, cap)).sim_time_s;
+  }
+  int frames = 0;
   std::vector<learner::EpisodeStats> eps;
   Progress progress(episodes, !o.quiet && Progress::stderr_is_terminal(), "eval");
   for (int k = 1; k <= episodes; ++k) {
     learner::EpisodeStats s =
         recording && k == 1
             ? record_episode(scenario, world, table ? &*table : nullptr, rng, cap,
-                             builtin ? e.policy : std::string("qtable"), e.record, frame_size)
-        : table ? learner::greedy_episode_grid(world, *table, cap)
-                : learner::random_episode_grid(world, rng, cap);
+                             builtin ? e.policy : std::string("qtable"), record, frame_size,
+                             &frames)
+        : table ? greedy_on(world, *table, cap)
+                : random_on(world, rng, cap);
     s.episode = k;
     eps.push_back(s);
     progress.update(k, "steps " + std::to_string(s.steps));
@@ -298,14 +419,23 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
   j["coverage_mean"] = coverage;
   j["bound_counting"] = world.bounds().counting;
   j["bound_parity"] = world.bounds().parity;
+  if constexpr (is_physics<World>()) {
+    PhysicsTotals t;
+    for (const auto& s : eps) t.add(s);
+    j["sim_time_s_mean"] = t.sim_time_s / episodes;
+    j["collisions_mean"] = static_cast<double>(t.collisions) / episodes;
+    j["energy_j_mean"] = t.energy_j / episodes;
+    j["failed_primitives"] = t.failed_primitives;
+  }
   j["version"] = kVersion;
 
   if (!o.out.empty()) {
     core::write_file_atomic(o.out + "/episodes.csv", episodes_csv(eps));
     write_json(o.out + "/summary.json", j);
   }
-  std::printf("%s on %s  N=%d delta=%d: %zu/%d episodes completed",
-              j["policy"].get<std::string>().c_str(), scenario.name.c_str(), world.robots(),
+  std::printf("%s on %s (%s)  N=%d delta=%d: %zu/%d episodes completed",
+              j["policy"].get<std::string>().c_str(), scenario.name.c_str(), o.world.c_str(),
+              world.robots(),
               world.delta(), done_steps.size(), episodes);
   if (!done_steps.empty()) {
     std::printf(", steps mean %.1f (min %.0f, max %.0f), %.2fx the parity bound %lld",
@@ -314,31 +444,61 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
                 static_cast<long long>(world.bounds().parity));
   }
   std::printf(", mean coverage %.1f%%\n", 100.0 * coverage);
+  if constexpr (is_physics<World>()) {
+    std::printf("physics: %.1f simulated s, %.1f contact begins, %.1f J per episode; %lld failed "
+                "primitives\n",
+                j["sim_time_s_mean"].get<double>(), j["collisions_mean"].get<double>(),
+                j["energy_j_mean"].get<double>(),
+                static_cast<long long>(j["failed_primitives"].get<std::int64_t>()));
+  }
   if (!o.out.empty()) std::printf("results in %s/\n", o.out.c_str());
   if (!e.record.video.empty())
-    std::printf("video of episode 1 (%lld frames, %dx%d) in %s\n",
-                static_cast<long long>(eps.front().steps + 1), frame_size.width, frame_size.height,
-                e.record.video.c_str());
+    std::printf("video of episode 1 (%d frames, %dx%d) in %s\n", frames, frame_size.width,
+                frame_size.height, e.record.video.c_str());
   if (!e.record.frames.empty())
-    std::printf("frames of episode 1 (%lld PNGs) in %s/\n",
-                static_cast<long long>(eps.front().steps + 1), e.record.frames.c_str());
+    std::printf("frames of episode 1 (%d PNGs) in %s/\n", frames, e.record.frames.c_str());
   return 0;
+}
+
+}  // namespace
+
+int cmd_eval(const RunOptions& o, const EvalOptions& e) {
+  check_world(o);
+  RunOptions flags = o;
+  flags.episodes.reset();  // eval's --episodes counts evaluation episodes, not learner.episodes
+  std::optional<learner::AnyQTable> table;
+  const bool builtin = e.policy == "random" || e.policy == "frontier" || e.policy == "planner";
+  if (e.policy == "frontier" || e.policy == "planner") {
+    throw core::InputError::message({"--policy", 0, 0}, "policy",
+                                    "the '" + e.policy +
+                                        "' baseline is not available in this version; use a "
+                                        "qtable.bin or 'random'");
+  }
+  learner::QTableInfo info;
+  if (!builtin) {
+    table = learner::load_qtable(e.policy, &info);
+    // The policy fixes the radius and the move set unless the user asks for others.
+    if (!flags.delta) flags.delta = info.delta;
+  }
+  const core::Scenario scenario = load_with_flags(flags);
+  return with_world(o, scenario, [&](const auto& world) {
+    return eval_in(o, e, scenario, world, table, info, builtin);
+  });
 }
 
 int cmd_render(const RunOptions& o, const std::string& out,
                const std::optional<std::string>& size) {
-  require_grid_world(o);
+  check_world(o);
   if (size) parse_size(*size, "--size", false);
   check_writable_file(out, "--out");
   const core::Scenario s = load_with_flags(o);
-  const env::GridWorld world(s);
-  return cmd_render(s, world, out, size);
+  return with_world(o, s, [&](const auto& world) { return cmd_render(s, world, out, size); });
 }
 
-int cmd_validate(const RunOptions& o) {
-  require_grid_world(o);
-  const core::Scenario s = load_with_flags(o);
-  const env::GridWorld world(s);
+namespace {
+
+template <class World>
+int validate_in(const RunOptions& o, const core::Scenario& s, const World& world) {
   const auto& map = world.map();
   std::printf("scenario     %s (%s)\n", s.name.c_str(), o.scenario.c_str());
   if (!s.description.empty()) std::printf("description  %s\n", s.description.c_str());
@@ -369,20 +529,118 @@ int cmd_validate(const RunOptions& o) {
               static_cast<long long>(world.bounds().parity));
   std::printf("learner      alpha %g gamma %g epsilon %g decay %g, %d episodes\n", s.learner.alpha,
               s.learner.gamma, s.learner.epsilon, s.learner.decay, s.learner.episodes);
-  std::printf("ok\n");
+  if constexpr (is_physics<World>()) {
+    std::printf("physics      robot radius %g m, max speed %g m/s, max accel %g m/s^2, dt %g s, "
+                "%d/%d iterations\n",
+                s.robots.radius, s.robots.max_speed, s.robots.max_accel, s.physics.dt,
+                s.physics.velocity_iterations, s.physics.position_iterations);
+    std::printf("sensing      %s, occlusion %s, memory %s\n",
+                s.sensing.shape == core::SensingShape::Disc ? "disc" : "square",
+                s.sensing.occlusion ? "on" : "off",
+                s.sensing.memory == core::SensingMemory::Shared ? "shared" : "none");
+  }
+  std::printf("world        %s\nok\n", o.world.c_str());
   return 0;
 }
 
-int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::string& trace_out) {
-  require_grid_world(o);
+}  // namespace
+
+int cmd_validate(const RunOptions& o) {
+  check_world(o);
   const core::Scenario s = load_with_flags(o);
-  const env::GridWorld world(s);
+  return with_world(o, s, [&](const auto& world) { return validate_in(o, s, world); });
+}
+
+int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::string& trace_out) {
+  check_world(o);
+  const core::Scenario s = load_with_flags(o);
+  return with_world(o, s, [&](const auto& world) {
   const ActionScript script = parse_action_csv(core::read_file(actions_csv, "actions"), actions_csv,
                                                world.robots(), world.actions());
   core::write_file_atomic(trace_out, replay_trace(world, script));
   std::printf("replayed %zu steps of %d robots; trace in %s\n", script.size(), world.robots(),
               trace_out.c_str());
   return 0;
+  });
+}
+
+namespace {
+
+// One physics-world measurement: joint steps, simulated and wall seconds, time inside Box2D.
+struct PhysicsRun {
+  std::int64_t joint_steps = 0;
+  double sim_s = 0.0, wall_s = 0.0, step_s = 0.0;
+  void print(const char* what, int robots) const {
+    std::printf("| %s | %d | %lld | %.2f | %.0f | %.0f | %.0f %% |\n", what, robots,
+                static_cast<long long>(joint_steps), wall_s, joint_steps / wall_s, sim_s / wall_s,
+                100.0 * (wall_s - step_s) / wall_s);
+  }
+};
+
+template <class F>
+PhysicsRun measure_physics(F&& run) {
+  PhysicsRun m;
+  const double step0 = physics::step_seconds_this_thread();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const learner::EpisodeStats& e : run()) {
+    m.joint_steps += e.steps;
+    m.sim_s += e.sim_time_s;
+  }
+  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m.step_s = physics::step_seconds_this_thread() - step0;
+  return m;
+}
+
+}  // namespace
+
+void bench_physics(const core::Scenario& paper, bool quick) {
+  std::printf(
+      "\nphysics-world throughput, %s, single thread (share outside b2World::Step: everything "
+      "but Box2D's solver, from Box2D's own profile)\n",
+      paper.name.c_str());
+  std::printf(
+      "| run | robots | joint steps | seconds | joint steps/s | real-time factor | outside "
+      "Step |\n|---|---:|---:|---:|---:|---:|---:|\n");
+  for (int n : {3, 5}) {
+    core::Scenario s = paper;
+    s.robots.count = n;
+    // The paper's full run for N = 3 (the target: under 60 s); a shorter slice else.
+    const bool full = n == 3 && !quick;
+    s.learner.episodes = full ? 1000 : (quick ? 20 : 100);
+    const env::PhysicsCoverageWorld world(s);
+    learner::TrainOptions options;
+    options.learner = s.learner;
+    options.seed = 1;
+    options.greedy_max_steps = 1;
+    const PhysicsRun m = measure_physics([&] {
+      learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
+      return learner::train_physics(world, options, table).episodes;
+    });
+    const std::string what = "train, " + std::to_string(s.learner.episodes) + " episodes";
+    m.print(what.c_str(), n);
+  }
+  {
+    // 32 robots on an open 64 x 64 m field, uniformly random joint steps.
+    const core::Scenario open = core::load_scenario_string(
+        "name = \"open-64x64\"\n[field]\ncell_size = 1.0\n"
+        "boundary = [[0, 0], [64, 0], [64, 64], [0, 64]]\n[robots]\ncount = 1\n",
+        "open-64x64.toml");
+    env::PhysicsCoverageConfig config;
+    config.robots = 32;
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 8; ++c) config.starts.push_back({4 + 8 * c, 8 + 16 * r});
+    }
+    const env::PhysicsCoverageWorld world(open, config);
+    core::Rng rng(1, "bench");
+    const int episodes = quick ? 2 : 10;
+    const PhysicsRun m = measure_physics([&] {
+      std::vector<learner::EpisodeStats> eps;
+      for (int k = 0; k < episodes; ++k)
+        eps.push_back(learner::random_episode_physics(world, rng, 20));
+      return eps;
+    });
+    m.print("random moves, 64 x 64 m open field", 32);
+  }
 }
 
 int cmd_bench(const std::string& scenario_path, bool quick) {
@@ -420,6 +678,8 @@ int cmd_bench(const std::string& scenario_path, bool quick) {
     std::printf("| %d | %lld | %.3f | %.1f | %zu | %.0f |\n", delta, static_cast<long long>(moves),
                 seconds, best / 1e6, states, bytes);
   }
+  std::fflush(stdout);
+  bench_physics(scenario, quick);
   std::fflush(stdout);
   bench_render(scenario, quick);
   return 0;

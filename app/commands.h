@@ -48,6 +48,10 @@ int cmd_validate(const RunOptions& o);
 /// `fieldcov replay`: plays `actions_csv`, writes the trace to `trace_out`.
 int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::string& trace_out);
 
+/// The physics section of `fieldcov bench`: joint steps/s, real-time factor and the share of time
+/// outside b2World::Step, on the paper field (N = 3 and 5) and a 64 x 64 m field with 32 robots.
+void bench_physics(const core::Scenario& paper, bool quick);
+
 /// `fieldcov bench`: training and rendering throughput on the paper field, printed as tables.
 int cmd_bench(const std::string& scenario, bool quick);
 

@@ -6,9 +6,8 @@ core::Point cell_centre(const env::GridWorld& world, double cell_size, core::Cel
   return {(c.col + 0.5) * cell_size, (world.map().rows - c.row - 0.5) * cell_size};
 }
 
-render::Scene grid_scene(const env::GridWorld& world, const env::GridState& state, double cell_size,
-                         const GridSceneOptions& options) {
-  const discretizer::GridMap& map = world.map();
+render::Scene raster_scene(const discretizer::GridMap& map, double cell_size, bool obstacle_rects,
+                           const std::function<std::uint8_t(core::Cell)>& first_robot) {
   render::Scene s;
   s.width = map.cols * cell_size;
   s.height = map.rows * cell_size;
@@ -27,6 +26,7 @@ render::Scene grid_scene(const env::GridWorld& world, const env::GridState& stat
           break;
         case discretizer::CellClass::Obstacle: {
           s.grid.cells[i] = render::SceneCell::Obstacle;
+          if (!obstacle_rects) break;
           // One rectangle per horizontal run of obstacle cells (fewer polygons, same area).
           if (col > 0 && map.at(col - 1, row) == discretizer::CellClass::Obstacle) break;
           int end = col + 1;
@@ -40,12 +40,21 @@ render::Scene grid_scene(const env::GridWorld& world, const env::GridState& stat
           s.grid.cells[i] = render::SceneCell::OutOfBounds;
           break;
       }
-      if (options.coverage && !state.first_robot.empty()) {
-        s.grid.first_robot[i] =
-            state.first_robot[static_cast<std::size_t>(world.to_padded({col, row}))];
-      }
+      if (first_robot) s.grid.first_robot[i] = first_robot({col, row});
     }
   }
+  return s;
+}
+
+render::Scene grid_scene(const env::GridWorld& world, const env::GridState& state, double cell_size,
+                         const GridSceneOptions& options) {
+  const bool coverage = options.coverage && !state.first_robot.empty();
+  render::Scene s = raster_scene(
+      world.map(), cell_size, true,
+      coverage ? std::function<std::uint8_t(core::Cell)>([&](core::Cell c) {
+        return state.first_robot[static_cast<std::size_t>(world.to_padded(c))];
+      })
+               : nullptr);
   for (int r = 0; r < static_cast<int>(state.pos.size()); ++r) {
     const core::Point p = cell_centre(world, cell_size, world.cell_of(state, r));
     s.robots.push_back({p.x(), p.y(), options.robot_radius * cell_size, r + 1});
@@ -62,9 +71,16 @@ render::Scene grid_scene(const env::GridWorld& world, const env::GridState& stat
 
 void TrailRecorder::add(const env::GridWorld& world, const env::GridState& state,
                         double cell_size) {
-  m_trails.resize(state.pos.size());
-  for (std::size_t r = 0; r < state.pos.size(); ++r) {
-    const core::Point p = cell_centre(world, cell_size, world.cell_of(state, static_cast<int>(r)));
+  std::vector<core::Point> points;
+  for (std::size_t r = 0; r < state.pos.size(); ++r)
+    points.push_back(cell_centre(world, cell_size, world.cell_of(state, static_cast<int>(r))));
+  add(points);
+}
+
+void TrailRecorder::add(const std::vector<core::Point>& points) {
+  m_trails.resize(points.size());
+  for (std::size_t r = 0; r < points.size(); ++r) {
+    const core::Point& p = points[r];
     auto& t = m_trails[r];
     if (t.empty() || !t.back().isApprox(p)) t.push_back(p);
     if (m_limit > 0 && t.size() > m_limit) t.erase(t.begin());

@@ -2,6 +2,8 @@
 // The adapter from the grid world to render's Scene. It lives in app/ because it is the one
 // place that knows both sides: render/ reads only Scene (and core), env/ knows nothing of
 // drawing. A physics-world adapter would sit next to it and fill in continuous poses.
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,12 @@ struct GridSceneOptions {
   bool legend = false;               ///< robot-colour legend below the field
 };
 
+/// The raster part of a scene: cells, and with `obstacle_rects` one rectangle per run of
+/// obstacle cells. `first_robot(cell)` gives 1 + the robot that covered a cell first (0: not
+/// covered); pass nullptr to leave coverage out.
+render::Scene raster_scene(const discretizer::GridMap& map, double cell_size, bool obstacle_rects,
+                           const std::function<std::uint8_t(core::Cell)>& first_robot);
+
 /// Centre of a map cell in metres (x right, y up; row 0 at the top).
 core::Point cell_centre(const env::GridWorld& world, double cell_size, core::Cell c);
 
@@ -34,6 +42,8 @@ class TrailRecorder {
  public:
   /// Appends the robots' current cells; repeats of the last point are skipped.
   void add(const env::GridWorld& world, const env::GridState& state, double cell_size);
+  /// Appends one point per robot (metres); repeats of the last point are skipped.
+  void add(const std::vector<core::Point>& points);
   /// Keeps at most `n` points per robot (the most recent).
   void limit(std::size_t n) { m_limit = n; }
   /// Per robot paths.

@@ -61,17 +61,25 @@ int main(int argc, char** argv) {
   fieldcov::app::EvalOptions eval_e;
   auto* eval = app.add_subcommand("eval", "evaluate a policy greedily");
   add_scenario_options(eval, eval_o, true);
-  eval->add_option("--policy", eval_e.policy, "qtable.bin, or random")->required();
+  eval->add_option("--policy", eval_e.policy,
+                   "qtable.bin (trained in either world), or random")
+      ->required();
   eval->add_option("--episodes", eval_o.episodes, "evaluation episodes (default 10)");
   eval->add_option("--max-steps", eval_e.max_steps,
-                   "step cap per episode (default learner.max_steps)");
+                   "step cap per episode (default learner.max_steps; physics world: at most 20 "
+                   "per cell to cover)");
   eval->add_option("--out", eval_o.out, "write episodes.csv and summary.json here");
   eval->add_option("--video", eval_e.record.video, "MP4 video of the first episode (needs ffmpeg)")
       ->type_name("F.mp4");
   eval->add_option("--frames", eval_e.record.frames,
-                   "one PNG per joint step of the first episode, in this folder")
+                   "the first episode's video frames as PNGs in this folder (grid: one per joint "
+                   "step; physics: one per 1/fps simulated seconds)")
       ->type_name("DIR");
-  eval->add_option("--fps", eval_e.record.fps, "video frames per second (default 10)");
+  eval->add_option("--fps", eval_e.record.fps,
+                   "video frames per second (default 10)");
+  eval->add_option("--speed", eval_e.record.speed,
+                   "physics videos: simulated seconds per video second (default: real time, "
+                   "sped up to last at most 2 minutes)");
   eval->add_option("--size", eval_e.record.size, "frame size in pixels (default 640x640)")
       ->type_name("WxH");
 

@@ -142,8 +142,11 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
   return script;
 }
 
-std::string replay_trace(const env::GridWorld& world, const ActionScript& script) {
-  env::GridState state;
+namespace {
+
+template <class World>
+std::string trace_any(const World& world, const ActionScript& script) {
+  typename World::State state;
   world.reset(state);
   std::string out = "step,robot,action,col,row,reward,done\n";
   const int n = world.robots();
@@ -163,6 +166,16 @@ std::string replay_trace(const env::GridWorld& world, const ActionScript& script
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::string replay_trace(const env::GridWorld& world, const ActionScript& script) {
+  return trace_any(world, script);
+}
+
+std::string replay_trace(const env::PhysicsCoverageWorld& world, const ActionScript& script) {
+  return trace_any(world, script);
 }
 
 }  // namespace fieldcov::app

@@ -5,6 +5,7 @@
 
 #include "env/actions.h"
 #include "env/grid_world.h"
+#include "env/physics_world.h"
 
 namespace fieldcov::app {
 
@@ -19,5 +20,7 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
 /// Plays the script from reset and returns the trace CSV
 /// (`step,robot,action,col,row,reward,done`). Steps after the episode ends are ignored.
 std::string replay_trace(const env::GridWorld& world, const ActionScript& script);
+/// The same in the physics world: `col,row` is the cell of the robot's centre after the step.
+std::string replay_trace(const env::PhysicsCoverageWorld& world, const ActionScript& script);
 
 }  // namespace fieldcov::app

@@ -12,6 +12,7 @@
 
 #include "app/format.h"
 #include "app/grid_scene.h"
+#include "app/physics_scene.h"
 #include "core/io.h"
 #include "learner/runner.h"
 #include "render/renderer.h"
@@ -23,26 +24,41 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The grid world with a hook after reset and after every joint step, so that the learner's own
-// episode loop (learner::run_episode) drives the recording: the recorded episode is exactly the
-// episode eval would have run.
-template <class F>
+// A world with a hook after reset and after every joint step (and, in the physics world, after
+// every physics step inside one), so that the learner's own episode loop (learner::run_episode)
+// drives the recording: the recorded episode is exactly the episode eval would have run.
+template <class World, class F, class G>
 struct RecordingWorld {
-  using State = env::GridState;
-  const env::GridWorld& world;
+  using State = typename World::State;
+  const World& world;
   F& on_state;
+  G* on_physics_step;  // physics world only; nullptr: none
 
   int robots() const { return world.robots(); }
   int actions() const { return world.actions(); }
   int target_cells() const { return world.target_cells(); }
   int covered(const State& s) const { return world.covered(s); }
   bool is_done(const State& s) const { return world.is_done(s); }
+  auto metrics(const State& s) const
+    requires requires { world.metrics(s); }
+  {
+    return world.metrics(s);
+  }
   void reset(State& s) const {
     world.reset(s);
     on_state(s);
   }
   bool step(State& s, std::span<const env::Action> a, std::span<double> r) const {
-    const bool done = world.step(s, a, r);
+    bool done = false;
+    if constexpr (std::is_same_v<World, env::PhysicsCoverageWorld>) {
+      if (on_physics_step) {
+        done = world.step(s, a, r, [this](const State& st) { (*on_physics_step)(st); });
+      } else {
+        done = world.step(s, a, r);
+      }
+    } else {
+      done = world.step(s, a, r);
+    }
     on_state(s);
     return done;
   }
@@ -52,18 +68,23 @@ struct RecordingWorld {
   }
 };
 
+struct NoHook {
+  template <class S>
+  void operator()(const S&) const {}
+};
+
 // One episode of `table` at `epsilon` without learning, calling on_state(state) after reset and
-// after each joint step.
-template <class F>
-learner::EpisodeStats observed_episode(const env::GridWorld& world, learner::AnyQTable& table,
+// after each joint step, and on_physics_step(state) after each physics step (physics world).
+template <class World, class F, class G = NoHook>
+learner::EpisodeStats observed_episode(const World& world, learner::AnyQTable& table,
                                        core::Rng& rng, double epsilon, std::int64_t max_steps,
-                                       F&& on_state) {
+                                       F&& on_state, G* on_physics_step = nullptr) {
   return learner::with_delta(world.delta(), [&](auto delta) {
     constexpr int kDelta = decltype(delta)::value;
     constexpr int W = discretizer::key_words(kDelta);
     constexpr int kCells = discretizer::key_cells(kDelta);
-    RecordingWorld<std::remove_reference_t<F>> rw{world, on_state};
-    env::GridState state;
+    RecordingWorld<World, std::remove_reference_t<F>, G> rw{world, on_state, on_physics_step};
+    typename World::State state;
     learner::EpisodeParams p;
     p.epsilon = epsilon;
     p.learn = false;
@@ -75,9 +96,28 @@ learner::EpisodeStats observed_episode(const env::GridWorld& world, learner::Any
   });
 }
 
+template <class World>
+constexpr const char* world_name() {
+  return std::is_same_v<World, env::GridWorld> ? "grid world" : "physics world";
+}
+
+void add_trail(TrailRecorder& t, const env::GridWorld& world, const env::GridState& s,
+               double cell_size) {
+  t.add(world, s, cell_size);
+}
+void add_trail(TrailRecorder& t, const env::PhysicsCoverageWorld& world,
+               const env::PhysicsCoverageState& s, double) {
+  t.add(robot_points(world, s));
+}
+
+double sim_time(const env::GridState&) { return 0.0; }
+// Simulated seconds since reset (also inside a joint step: each episode has a fresh Box2D world).
+double sim_time(const env::PhysicsCoverageState& s) { return s.physics ? s.physics->time() : 0.0; }
+
 std::string fmt_pct(double fraction) { return fmt_fixed(100.0 * fraction, 1) + " %"; }
 
-std::string team_text(const env::GridWorld& world) {
+template <class World>
+std::string team_text(const World& world) {
   return "N = " + std::to_string(world.robots()) + ", δ = " + std::to_string(world.delta());
 }
 
@@ -130,8 +170,18 @@ void check_writable_dir(const std::string& dir, const std::string& flag) {
   check_writable_file((fs::path(dir) / "frame_00000.png").string(), flag);
 }
 
+double playback_speed(const RecordOptions& r) {
+  if (r.speed > 0) return r.speed;
+  return std::max(1.0, r.episode_sim_seconds / kMaxAutoVideoSeconds);
+}
+
 PixelSize check_record_options(const RecordOptions& r) {
   const PixelSize size = parse_size(r.size, "--size", !r.video.empty());
+  if (!(r.speed >= 0 && r.speed <= 1e6)) {
+    throw core::InputError({"--speed", 0, 0}, "speed",
+                           "simulated seconds per video second in (0, 1e6], or 0 for automatic",
+                           fmt_double(r.speed));
+  }
   if (!(r.fps > 0 && r.fps <= 240)) {
     throw core::InputError({"--fps", 0, 0}, "fps", "a number in (0, 240]", fmt_double(r.fps));
   }
@@ -147,10 +197,15 @@ PixelSize check_record_options(const RecordOptions& r) {
   return size;
 }
 
-learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::GridWorld& world,
-                                     learner::AnyQTable* table, core::Rng& rng,
-                                     std::int64_t max_steps, const std::string& policy_name,
-                                     const RecordOptions& options, PixelSize size) {
+namespace {
+
+template <class World>
+learner::EpisodeStats record_any(const core::Scenario& scenario, const World& world,
+                                 learner::AnyQTable* table, core::Rng& rng, std::int64_t max_steps,
+                                 const std::string& policy_name, const RecordOptions& options,
+                                 PixelSize size, int* frames_out) {
+  constexpr bool kPhysics = std::is_same_v<World, env::PhysicsCoverageWorld>;
+  using State = typename World::State;
   render::Renderer renderer;
   std::optional<render::VideoWriter> video;
   if (!options.video.empty()) {
@@ -161,19 +216,23 @@ learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::
     video.emplace(options.video, vc);
   }
   TrailRecorder trails;
-  trails.limit(12);
   render::Image frame;
   GridSceneOptions so;
   so.sensing_fill = false;
   int index = 0;
   const std::string title =
-      scenario.name + " · " + policy_name + " · " + team_text(world) + " · grid world";
-  auto on_state = [&](const env::GridState& s) {
-    trails.add(world, s, scenario.field.cell_size);
-    so.overlay = {title, "episode 1   step " + std::to_string(s.steps) + "   coverage " +
-                             fmt_pct(static_cast<double>(world.covered(s)) / world.target_cells()) +
-                             (s.done ? "   done" : "")};
-    render::Scene scene = grid_scene(world, s, scenario.field.cell_size, so);
+      scenario.name + " · " + policy_name + " · " + team_text(world) + " · " + world_name<World>();
+  const double cs = scenario.field.cell_size;
+  auto draw = [&](const State& s, bool done) {
+    std::string line = "episode 1   step " + std::to_string(s.steps);
+    if (kPhysics) {
+      line += "   t " + fmt_fixed(sim_time(s), 1) + " s";
+      if (playback_speed(options) > 1.0) line += " (" + fmt_fixed(playback_speed(options), 0) + "x)";
+    }
+    line += "   coverage " + fmt_pct(static_cast<double>(world.covered(s)) / world.target_cells()) +
+            (done ? "   done" : "");
+    so.overlay = {title, line};
+    render::Scene scene = scene_of(world, s, cs, so);
     scene.trails = trails.trails();
     renderer.render(scene, size.width, size.height, frame);
     if (video) video->write(frame);
@@ -184,23 +243,69 @@ learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::
     }
     ++index;
   };
-  learner::EpisodeStats stats;
-  if (table) {
-    core::Rng unused(0, "greedy");
-    stats = observed_episode(world, *table, unused, 0.0, max_steps, on_state);
+  // Grid world: one frame per joint step. Physics world: one frame per 1/fps simulated seconds
+  // (the video plays in real time), taken between physics steps, plus the first and last state.
+  std::int64_t every = 1, physics_steps = 0;
+  if constexpr (kPhysics) {
+    trails.limit(600);
+    every = std::max<std::int64_t>(
+        1, std::llround(playback_speed(options) / (options.fps * scenario.physics.dt)));
   } else {
-    // Epsilon 1 on an empty table: the same draws as learner::random_episode_grid.
-    learner::AnyQTable empty = learner::make_qtable(world.delta(), world.actions());
-    stats = observed_episode(world, empty, rng, 1.0, max_steps, on_state);
+    trails.limit(12);
+  }
+  auto on_state = [&](const State& s) {
+    add_trail(trails, world, s, cs);
+    if (!kPhysics || s.steps == 0 || s.done || s.steps >= max_steps) draw(s, s.done);
+  };
+  auto on_physics = [&](const State& s) {
+    add_trail(trails, world, s, cs);
+    if (++physics_steps % every == 0) draw(s, false);
+  };
+  learner::EpisodeStats stats;
+  // Random: epsilon 1 on an empty table, the same draws as learner::random_episode_*.
+  std::optional<learner::AnyQTable> empty;
+  if (!table) empty.emplace(learner::make_qtable(world.delta(), world.actions()));
+  learner::AnyQTable* policy = table ? table : &*empty;
+  const double epsilon = table ? 0.0 : 1.0;
+  core::Rng unused(0, "greedy");
+  core::Rng* draws = table ? &unused : &rng;
+  if constexpr (kPhysics) {
+    stats = observed_episode(world, *policy, *draws, epsilon, max_steps, on_state, &on_physics);
+  } else {
+    stats = observed_episode(world, *policy, *draws, epsilon, max_steps, on_state);
   }
   if (video) video->close();
+  if (frames_out) *frames_out = index;
   return stats;
 }
 
-render::Figure learning_curve(const core::Scenario& scenario, const env::GridWorld& world,
-                              const learner::TrainResult& result, std::uint64_t seed) {
+}  // namespace
+
+learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::GridWorld& world,
+                                     learner::AnyQTable* table, core::Rng& rng,
+                                     std::int64_t max_steps, const std::string& policy_name,
+                                     const RecordOptions& options, PixelSize size,
+                                     int* frames) {
+  return record_any(scenario, world, table, rng, max_steps, policy_name, options, size, frames);
+}
+
+learner::EpisodeStats record_episode(const core::Scenario& scenario,
+                                     const env::PhysicsCoverageWorld& world,
+                                     learner::AnyQTable* table, core::Rng& rng,
+                                     std::int64_t max_steps, const std::string& policy_name,
+                                     const RecordOptions& options, PixelSize size,
+                                     int* frames) {
+  return record_any(scenario, world, table, rng, max_steps, policy_name, options, size, frames);
+}
+
+namespace {
+
+template <class World>
+render::Figure curve_any(const core::Scenario& scenario, const World& world,
+                         const learner::TrainResult& result, std::uint64_t seed) {
   render::Figure f;
-  f.title = scenario.name + ": " + team_text(world) + ", seed " + std::to_string(seed);
+  f.title = scenario.name + ": " + team_text(world) + ", " + world_name<World>() + ", seed " +
+            std::to_string(seed);
   f.x_label = "Episode";
   f.y_label = "Joint steps to full coverage";
   f.log_y = true;
@@ -236,13 +341,30 @@ render::Figure learning_curve(const core::Scenario& scenario, const env::GridWor
   return f;
 }
 
-void write_train_figures(const std::string& dir, const core::Scenario& scenario,
-                         const env::GridWorld& world, const learner::TrainResult& result,
-                         learner::AnyQTable& table, const TrainFigures& tf) {
+}  // namespace
+
+render::Figure learning_curve(const core::Scenario& scenario, const env::GridWorld& world,
+                              const learner::TrainResult& result, std::uint64_t seed) {
+  return curve_any(scenario, world, result, seed);
+}
+render::Figure learning_curve(const core::Scenario& scenario,
+                              const env::PhysicsCoverageWorld& world,
+                              const learner::TrainResult& result, std::uint64_t seed) {
+  return curve_any(scenario, world, result, seed);
+}
+
+namespace {
+
+template <class World>
+void figures_any(const std::string& dir, const core::Scenario& scenario, const World& world,
+                 const learner::TrainResult& result, learner::AnyQTable& table,
+                 const TrainFigures& tf) {
+  constexpr bool kPhysics = std::is_same_v<World, env::PhysicsCoverageWorld>;
+  using State = typename World::State;
   const learner::EpisodeStats& g = result.greedy;
   const double coverage = static_cast<double>(g.covered) / g.target;
   // summary.md: a Table-I style row, and the paper's row when there is one.
-  std::string md = "# " + scenario.name + ", grid world, N = " + std::to_string(world.robots()) +
+  std::string md = "# " + scenario.name + ", " + world_name<World>() + ", N = " + std::to_string(world.robots()) +
                    ", δ = " + std::to_string(world.delta()) + ", seed " + std::to_string(tf.seed) +
                    "\n\n";
   md += "| | N | δ | episodes | max steps | min steps | " +
@@ -264,26 +386,23 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
   md += "\nFree cells to cover: " + std::to_string(world.target_cells()) +
         ". Training: " + fmt_fixed(result.train_seconds, 2) + " s for " +
         std::to_string(result.moves) + " robot-moves.\n\n";
+  if (kPhysics && g.physics) {
+    md += "Final greedy episode in the physics world: " + fmt_fixed(g.sim_time_s, 1) +
+          " simulated seconds, " + std::to_string(g.collisions) + " contact begins, " +
+          fmt_fixed(g.energy_j, 1) + " J of actuator work, " +
+          std::to_string(g.failed_primitives) + " failed primitives.\n\n";
+  }
   md +=
       "![learning curve](learning-curve.png)\n\n![coverage of the final greedy episode]"
       "(coverage.png)\n";
   core::write_file_atomic(dir + "/summary.md", md);
 
-  const render::Figure curve = learning_curve(scenario, world, result, tf.seed);
+  const render::Figure curve = curve_any(scenario, world, result, tf.seed);
   render::Renderer renderer;  // throws RenderError without GL or font
   core::write_file_atomic(dir + "/learning-curve.svg", render::figure_svg(curve, &renderer.font()));
   render::write_png(dir + "/learning-curve.png", renderer.render(curve));
 
-  // The final greedy episode again (deterministic), keeping its last state and paths.
-  env::GridState last;
-  TrailRecorder trails;
-  core::Rng unused(0, "greedy");
-  const learner::EpisodeStats again = observed_episode(
-      world, table, unused, 0.0, scenario.learner.max_steps, [&](const env::GridState& s) {
-        last = s;
-        trails.add(world, s, scenario.field.cell_size);
-      });
-  FIELDCOV_ASSERT(again.steps == g.steps);
+  // The final greedy episode again (deterministic), drawn in its last state.
   GridSceneOptions so;
   so.sensing = false;
   so.legend = true;
@@ -295,11 +414,36 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
                           std::to_string(world.bounds().parity) + ")"
                     : "did NOT complete: " + fmt_pct(coverage) + " covered when the cap of " +
                           std::to_string(g.steps) + " joint steps was hit"};
-  const render::Scene scene = grid_scene(world, last, scenario.field.cell_size, so);
+  if (kPhysics) so.overlay.back() += " · " + fmt_fixed(g.sim_time_s, 1) + " s simulated";
+  render::Scene scene;
+  core::Rng unused(0, "greedy");
+  const learner::EpisodeStats again =
+      observed_episode(world, table, unused, 0.0, tf.greedy_max_steps, [&](const State& s) {
+        if (s.done || s.steps >= tf.greedy_max_steps)
+          scene = scene_of(world, s, scenario.field.cell_size, so);
+      });
+  FIELDCOV_ASSERT(again.steps == g.steps);
   render::write_png(dir + "/coverage.png", renderer.render(scene, 800, 880));
 }
 
-int cmd_render(const core::Scenario& scenario, const env::GridWorld& world, const std::string& out,
+}  // namespace
+
+void write_train_figures(const std::string& dir, const core::Scenario& scenario,
+                         const env::GridWorld& world, const learner::TrainResult& result,
+                         learner::AnyQTable& table, const TrainFigures& figures) {
+  figures_any(dir, scenario, world, result, table, figures);
+}
+void write_train_figures(const std::string& dir, const core::Scenario& scenario,
+                         const env::PhysicsCoverageWorld& world,
+                         const learner::TrainResult& result, learner::AnyQTable& table,
+                         const TrainFigures& figures) {
+  figures_any(dir, scenario, world, result, table, figures);
+}
+
+namespace {
+
+template <class World>
+int render_any(const core::Scenario& scenario, const World& world, const std::string& out,
                const std::optional<std::string>& size_text) {
   const discretizer::GridMap& map = world.map();
   PixelSize size{800, 800};
@@ -310,7 +454,7 @@ int cmd_render(const core::Scenario& scenario, const env::GridWorld& world, cons
     size.height = static_cast<int>(std::lround(std::clamp(800 * aspect, 200.0, 1600.0))) + 100;
   }
   check_writable_file(out, "--out");
-  env::GridState state;
+  typename World::State state;
   world.reset(state);
   GridSceneOptions so;
   so.coverage = false;
@@ -319,13 +463,25 @@ int cmd_render(const core::Scenario& scenario, const env::GridWorld& world, cons
                     " cells of " + fmt_double(scenario.field.cell_size) + " m",
                 std::to_string(world.free_cells()) + " free cells (" + std::to_string(unreachable) +
                     " unreachable), " + std::to_string(world.robots()) +
-                    " robots at their starts, δ = " + std::to_string(world.delta())};
+                    " robots at their starts, δ = " + std::to_string(world.delta()) + " · " +
+                    world_name<World>()};
   render::Renderer renderer;
-  const render::Scene scene = grid_scene(world, state, scenario.field.cell_size, so);
+  const render::Scene scene = scene_of(world, state, scenario.field.cell_size, so);
   render::write_png(out, renderer.render(scene, size.width, size.height));
   std::printf("%s: %dx%d pixels, %d x %d cells; written to %s\n", scenario.name.c_str(), size.width,
               size.height, map.cols, map.rows, out.c_str());
   return 0;
+}
+
+}  // namespace
+
+int cmd_render(const core::Scenario& scenario, const env::GridWorld& world, const std::string& out,
+               const std::optional<std::string>& size) {
+  return render_any(scenario, world, out, size);
+}
+int cmd_render(const core::Scenario& scenario, const env::PhysicsCoverageWorld& world,
+               const std::string& out, const std::optional<std::string>& size) {
+  return render_any(scenario, world, out, size);
 }
 
 void bench_render(const core::Scenario& paper, bool quick) {

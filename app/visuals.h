@@ -8,6 +8,7 @@
 
 #include "core/scenario.h"
 #include "env/grid_world.h"
+#include "env/physics_world.h"
 #include "learner/qlearning.h"
 #include "learner/qtable.h"
 #include "render/figure.h"
@@ -36,17 +37,38 @@ struct RecordOptions {
   std::string frames;            ///< --frames DIR ("" = none)
   double fps = 10.0;             ///< --fps
   std::string size = "640x640";  ///< --size WxH
+  /// --speed: physics world only, simulated seconds per second of video; 0 = real time, sped up
+  /// as needed so that the video lasts at most kMaxAutoVideoSeconds.
+  double speed = 0.0;
+  /// How long the episode to record will simulate (the caller runs it once first; the episode is
+  /// deterministic); sets the automatic speed. 0 = unknown: real time.
+  double episode_sim_seconds = 0.0;
 };
+
+/// Longest physics video the automatic --speed makes, in seconds.
+inline constexpr double kMaxAutoVideoSeconds = 120.0;
+
+/// Simulated seconds per video second for a physics recording of `r`.
+double playback_speed(const RecordOptions& r);
 
 /// Validates `r`'s flags (sizes, fps, writable paths) before any work; throws InputError.
 PixelSize check_record_options(const RecordOptions& r);
 
-/// Runs one episode of `table` (epsilon-greedy, no learning; `random` = uniformly random moves
-/// as in learner::random_episode_grid) and writes a frame for the reset state and each joint step.
+/// Runs one episode of `table` (greedy, no learning; nullptr = uniformly random moves as in
+/// learner::random_episode_*) and writes its frames: in the grid world one for the reset state
+/// and each joint step; in the physics world one per 1/fps simulated seconds (real-time
+/// playback), plus the first and the last state. `frames` (optional) gets the number written.
 learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::GridWorld& world,
                                      learner::AnyQTable* table, core::Rng& rng,
                                      std::int64_t max_steps, const std::string& policy_name,
-                                     const RecordOptions& options, PixelSize size);
+                                     const RecordOptions& options, PixelSize size,
+                                     int* frames = nullptr);
+learner::EpisodeStats record_episode(const core::Scenario& scenario,
+                                     const env::PhysicsCoverageWorld& world,
+                                     learner::AnyQTable* table, core::Rng& rng,
+                                     std::int64_t max_steps, const std::string& policy_name,
+                                     const RecordOptions& options, PixelSize size,
+                                     int* frames = nullptr);
 
 /// Table I figures of a training run.
 struct TrainFigures {
@@ -55,10 +77,14 @@ struct TrainFigures {
   bool long_run = false;                       ///< more than 500 episodes
   std::optional<std::array<double, 3>> paper;  ///< the paper's max, min, avg for this N, delta
   std::uint64_t seed = 1;
+  std::int64_t greedy_max_steps = 100000;  ///< the cap the final greedy episode ran with
 };
 
 /// The learning-curve figure of a run: steps per episode, moving average, parity bound.
 render::Figure learning_curve(const core::Scenario& scenario, const env::GridWorld& world,
+                              const learner::TrainResult& result, std::uint64_t seed);
+render::Figure learning_curve(const core::Scenario& scenario,
+                              const env::PhysicsCoverageWorld& world,
                               const learner::TrainResult& result, std::uint64_t seed);
 
 /// Writes learning-curve.png/.svg, coverage.png and summary.md into `dir`. summary.md and the
@@ -66,10 +92,16 @@ render::Figure learning_curve(const core::Scenario& scenario, const env::GridWor
 void write_train_figures(const std::string& dir, const core::Scenario& scenario,
                          const env::GridWorld& world, const learner::TrainResult& result,
                          learner::AnyQTable& table, const TrainFigures& figures);
+void write_train_figures(const std::string& dir, const core::Scenario& scenario,
+                         const env::PhysicsCoverageWorld& world,
+                         const learner::TrainResult& result, learner::AnyQTable& table,
+                         const TrainFigures& figures);
 
 /// `fieldcov render`: the scenario as loaded, with its raster, starts and windows.
 int cmd_render(const core::Scenario& scenario, const env::GridWorld& world, const std::string& out,
                const std::optional<std::string>& size);
+int cmd_render(const core::Scenario& scenario, const env::PhysicsCoverageWorld& world,
+               const std::string& out, const std::optional<std::string>& size);
 
 /// The render section of `fieldcov bench`: frames/s at 640x640 and seconds for a 1000-frame MP4.
 void bench_render(const core::Scenario& scenario, bool quick);

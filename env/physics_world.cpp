@@ -142,6 +142,18 @@ void PhysicsCoverageWorld::reset(PhysicsCoverageState& s) const {
 
 bool PhysicsCoverageWorld::step(PhysicsCoverageState& s, std::span<const Action> actions,
                                 std::span<double> rewards) const {
+  return step_impl(s, actions, rewards, nullptr);
+}
+
+bool PhysicsCoverageWorld::step(PhysicsCoverageState& s, std::span<const Action> actions,
+                                std::span<double> rewards,
+                                const PhysicsStepObserver& on_physics_step) const {
+  return step_impl(s, actions, rewards, on_physics_step ? &on_physics_step : nullptr);
+}
+
+bool PhysicsCoverageWorld::step_impl(PhysicsCoverageState& s, std::span<const Action> actions,
+                                     std::span<double> rewards,
+                                     const PhysicsStepObserver* on_physics_step) const {
   FIELDCOV_ASSERT(s.physics != nullptr);
   FIELDCOV_ASSERT(static_cast<int>(actions.size()) == m_robots);
   FIELDCOV_ASSERT(static_cast<int>(rewards.size()) == m_robots);
@@ -151,7 +163,14 @@ bool PhysicsCoverageWorld::step(PhysicsCoverageState& s, std::span<const Action>
     const int a = static_cast<int>(actions[i]);
     move_buf[i] = {kActionDCol[a], kActionDRow[a]};
   }
-  s.last = s.physics->joint_step(std::span<const physics::Move>(move_buf.data(), m_robots));
+  const std::span<const physics::Move> moves(move_buf.data(), m_robots);
+  if (on_physics_step) {
+    s.physics->begin_step(moves);
+    while (s.physics->advance()) (*on_physics_step)(s);
+    s.last = s.physics->end_step();
+  } else {
+    s.last = s.physics->joint_step(moves);
+  }
 
   // 2. Cover and score, in robot order (see the header for the rule).
   for (int i = 0; i < m_robots; ++i) {

@@ -37,6 +37,7 @@
 // occlusion every cell is seen and the observation equals GridWorld's for the same cells.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -127,6 +128,15 @@ class PhysicsCoverageWorld {
   bool step(PhysicsCoverageState& state, std::span<const Action> actions,
             std::span<double> rewards) const;
 
+  /// Called after every fixed physics step inside a joint step (videos draw from it). The
+  /// state's cells, coverage and metrics are those of the joint step's start; the robots'
+  /// poses are current (state.physics).
+  using PhysicsStepObserver = std::function<void(const PhysicsCoverageState&)>;
+  /// The same joint step, calling `on_physics_step` after each physics step. Same outcome as
+  /// step(): observing changes nothing.
+  bool step(PhysicsCoverageState& state, std::span<const Action> actions, std::span<double> rewards,
+            const PhysicsStepObserver& on_physics_step) const;
+
   /// True when every target cell is covered.
   bool is_done(const PhysicsCoverageState& state) const { return state.done; }
   /// Target cells covered so far.
@@ -160,6 +170,8 @@ class PhysicsCoverageWorld {
   int stride() const { return m_stride; }
 
  private:
+  bool step_impl(PhysicsCoverageState& state, std::span<const Action> actions,
+                 std::span<double> rewards, const PhysicsStepObserver* on_physics_step) const;
   /// Senses every robot's window and updates the shared memory.
   void sense(PhysicsCoverageState& state) const;
   /// The true type of a padded cell now.

@@ -148,6 +148,9 @@ EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World
 struct TrainOptions {
   core::LearnerSpec learner;
   std::uint64_t seed = 1;  ///< exploration seed
+  /// Step cap of the greedy episode after training; 0: learner.max_steps. (A greedy policy can
+  /// cycle forever; in the physics world every joint step costs real simulation time.)
+  std::int64_t greedy_max_steps = 0;
 };
 
 /// The outcome of a training run.
@@ -211,6 +214,7 @@ TrainResult train(const World& world, QTable<W, A>& table, const TrainOptions& o
   EpisodeParams greedy = p;
   greedy.epsilon = 0.0;
   greedy.learn = false;
+  if (options.greedy_max_steps > 0) greedy.max_steps = options.greedy_max_steps;
   result.greedy = run_episode<Cells>(world, table, state, rng, greedy);
   result.greedy.episode = options.learner.episodes + 1;
   return result;

@@ -59,6 +59,13 @@ struct Primitive {
 
 }  // namespace
 
+namespace {
+// Wall time inside b2World::Step on this thread, from Box2D's own per-step profile.
+thread_local double t_step_seconds = 0.0;
+}  // namespace
+
+double step_seconds_this_thread() { return t_step_seconds; }
+
 struct PhysicsWorld::Impl {
   // Fixed spec.
   WorldConfig config;
@@ -256,6 +263,7 @@ bool PhysicsWorld::advance() {
     body->ApplyForceToCenter(to_b2(force), true);
   }
   w.world.Step(static_cast<float>(w.dt), w.velocity_iterations, w.position_iterations);
+  t_step_seconds += 1e-3 * static_cast<double>(w.world.GetProfile().step);
   ++w.steps;
 
   // Sense: speed governor, swept cells, arrival, stall and time-out.

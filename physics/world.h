@@ -90,6 +90,10 @@ struct StepReport {
   double sim_time_s = 0.0;               ///< seconds: physics_steps * dt
 };
 
+/// Wall-clock seconds this thread has spent inside b2World::Step, over every PhysicsWorld (from
+/// Box2D's own b2Profile; for benchmarks: what share of a run is the physics engine's).
+double step_seconds_this_thread();
+
 /// A Box2D world of one scenario and its robots.
 class PhysicsWorld {
  public:

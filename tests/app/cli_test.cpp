@@ -30,19 +30,10 @@ using testing::kPaper;
 using testing::quote;
 using testing::Result;
 using testing::run;
+using testing::lines;
 using testing::slurp;
+using testing::spit;
 
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
 
 fs::path test_dir() { return testing::test_dir("fieldcov-cli"); }
 
@@ -279,12 +270,6 @@ TEST(CliErrors, UnknownFlag) {
 TEST(CliErrors, UnknownWorld) {
   const fs::path dir = test_dir();
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --world bogus"), {"--world", "bogus"});
-}
-
-TEST(CliErrors, PhysicsWorldNotAvailableYet) {
-  const fs::path dir = test_dir();
-  expect_bad_input(run(dir, "train " + quote(kPaper) + " --world physics"),
-                   {"--world", "physics", "not available"});
 }
 
 TEST(CliErrors, NegativeSeed) {
