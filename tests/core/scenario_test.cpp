@@ -654,6 +654,72 @@ count = 5
               HasSubstr("test.toml:2:7: robots.count: expected at most 0 (free cells"));
 }
 
+// ---- circles, robot size ----
+
+TEST(Scenario, CircleObstacleIsARegularPolygon) {
+  const Scenario s = load_scenario_string(R"([field]
+boundary = [[0,0],[10,0],[10,10],[0,10]]
+[[field.obstacle]]
+circle = {center = [5, 5], radius = 2}
+[[field.obstacle]]
+circle = {center = [2, 2], radius = 1, sides = 6}
+)",
+                                          "c.toml");
+  ASSERT_EQ(s.field.obstacles.size(), 2u);
+  const Polygon& c = s.field.obstacles[0];
+  ASSERT_EQ(c.size(), static_cast<std::size_t>(limits::kCircleSides));
+  for (const Point& p : c) EXPECT_NEAR((p - Point(5, 5)).norm(), 2.0, 1e-12);
+  EXPECT_NEAR(c[0].x(), 7.0, 1e-12);  // first vertex at angle 0
+  EXPECT_EQ(s.field.obstacles[1].size(), 6u);
+}
+
+TEST(ScenarioError, CircleObstacles) {
+  const std::string field =
+      "[field]\nboundary = [[0,0],[10,0],[10,10],[0,10]]\n[[field.obstacle]]\n";
+  EXPECT_THAT(load_error(field + "circle = {center = [9, 5], radius = 2}\n"),
+              HasSubstr("test.toml:4:10: field.obstacle[0].circle: expected a polygon inside "
+                        "field.boundary"));
+  EXPECT_THAT(load_error(field + "circle = {center = [5, 5], radius = 0}\n"),
+              HasSubstr("test.toml:4:37: field.obstacle[0].circle.radius: expected > 0, got 0"));
+  EXPECT_THAT(load_error(field + "circle = {center = [5, 5]}\n"),
+              HasSubstr("test.toml:4:10: field.obstacle[0].circle.radius: expected a radius"));
+  EXPECT_THAT(load_error(field + "circle = {center = 5, radius = 1}\n"),
+              HasSubstr("test.toml:4:20: field.obstacle[0].circle.center: expected a pair [x, y] "
+                        "of numbers, got integer 5"));
+  EXPECT_THAT(load_error(field + "circle = {center = [5, 5], radius = 1, sides = 2}\n"),
+              HasSubstr("field.obstacle[0].circle.sides: expected an integer in [3, 1024], got 2"));
+  EXPECT_THAT(load_error(field + "circle = {center = [5, 5], radius = 1, side = 8}\n"),
+              HasSubstr("test.toml:4:40: field.obstacle[0].circle.side: unknown key; did you mean "
+                        "'field.obstacle[0].circle.sides'?"));
+  EXPECT_THAT(
+      load_error(field + "circle = {center = [5, 5], radius = 1}\npolygon = [[1,1],[2,1],[1,2]]\n"),
+      HasSubstr("test.toml:4:10: field.obstacle[0].circle: give either a polygon or a "
+                "circle, not both"));
+  EXPECT_THAT(load_error(field + "circle = 3\n"),
+              HasSubstr("test.toml:4:10: field.obstacle[0].circle: expected a table {center = [x, "
+                        "y], radius = r}, got integer 3"));
+  // A tiny radius gives repeated vertices: a degenerate polygon.
+  EXPECT_THAT(load_error(field + "circle = {center = [5, 5], radius = 1e-300}\n"),
+              HasSubstr("field.obstacle[0].circle"));
+}
+
+TEST(ScenarioError, RobotLargerThanACell) {
+  EXPECT_THAT(load_error(std::string(kMiniMap) + "[robots]\nradius = 0.6\n"),
+              HasSubstr("test.toml:8:10: robots.radius: expected a robot no larger than a cell: "
+                        "robots.radius at most field.cell_size / 2 (0.5 m), got radius 0.6 m"));
+  EXPECT_THAT(load_error("[field]\ncell_size = 0.5\nboundary = [[0,0],[4,0],[0,4]]\n"),
+              HasSubstr("test.toml:2:13: field.cell_size: expected a robot no larger than a cell: "
+                        "robots.radius at most field.cell_size / 2 (0.25 m), got radius 0.3 m"));
+  // Exactly half a cell fits.
+  EXPECT_NO_THROW(load_scenario_string(std::string(kMiniMap) + "[robots]\nradius = 0.5\n", "t"));
+}
+
+TEST(ScenarioError, ZeroFreeCellsInAMetricFieldIsFoundByStartCells) {
+  // (Map fields: ScenarioError.TooManyRobots.) A metric field too narrow for any robot loads; the
+  // grid of robots' starts (discretizer::start_cells) reports it; see tests/discretizer.
+  EXPECT_NO_THROW(load_scenario_string("[field]\nboundary = [[0,0],[3,0],[3,0.4],[0,0.4]]\n", "t"));
+}
+
 // ---- errors: files and syntax ----
 
 TEST(ScenarioError, TomlSyntaxError) {
