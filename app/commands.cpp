@@ -14,6 +14,7 @@
 #include "app/format.h"
 #include "app/progress.h"
 #include "app/replay.h"
+#include "baselines/baseline.h"
 #include "core/io.h"
 #include "core/version.h"
 #include "env/grid_world.h"
@@ -83,6 +84,14 @@ learner::EpisodeStats greedy_on(const env::GridWorld& w, learner::AnyQTable& t,
 learner::EpisodeStats greedy_on(const env::PhysicsCoverageWorld& w, learner::AnyQTable& t,
                                 std::int64_t cap) {
   return learner::greedy_episode_physics(w, t, cap);
+}
+learner::EpisodeStats baseline_on(const env::GridWorld& w, baselines::BaselineKind kind,
+                                  std::int64_t cap) {
+  return baselines::baseline_episode_grid(w, kind, cap);
+}
+learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w,
+                                  baselines::BaselineKind kind, std::int64_t cap) {
+  return baselines::baseline_episode_physics(w, kind, cap);
 }
 learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
   return learner::random_episode_grid(w, rng, cap);
@@ -331,6 +340,13 @@ template <class World>
 int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& scenario,
             const World& world, std::optional<learner::AnyQTable>& table,
             const learner::QTableInfo& info, bool builtin) {
+  const std::optional<baselines::BaselineKind> baseline = baselines::parse_baseline(e.policy);
+  // One episode of the policy: the table greedily, a baseline, or random moves.
+  auto episode = [&](core::Rng& rng, std::int64_t cap) {
+    if (table) return greedy_on(world, *table, cap);
+    if (baseline) return baseline_on(world, *baseline, cap);
+    return random_on(world, rng, cap);
+  };
   if (table) {
     if (info.delta != world.delta()) {
       throw core::InputError({e.policy, 0, 0}, "qtable.header.delta",
@@ -360,8 +376,7 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
     // The automatic playback speed needs the episode's length: run it once unrecorded (it is
     // deterministic; a copy of the random stream gives the same draws).
     core::Rng probe = rng;
-    record.episode_sim_seconds =
-        (table ? greedy_on(world, *table, cap) : random_on(world, probe, cap)).sim_time_s;
+    record.episode_sim_seconds = episode(probe, cap).sim_time_s;
   }
   int frames = 0;
   std::vector<learner::EpisodeStats> eps;
@@ -369,11 +384,10 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
   for (int k = 1; k <= episodes; ++k) {
     learner::EpisodeStats s =
         recording && k == 1
-            ? record_episode(scenario, world, table ? &*table : nullptr, rng, cap,
-                             builtin ? e.policy : std::string("qtable"), record, frame_size,
+            ? record_episode(scenario, world, PolicyRef{table ? &*table : nullptr, baseline}, rng,
+                             cap, builtin ? e.policy : std::string("qtable"), record, frame_size,
                              &frames)
-        : table ? greedy_on(world, *table, cap)
-                : random_on(world, rng, cap);
+            : episode(rng, cap);
     s.episode = k;
     eps.push_back(s);
     progress.update(k, "steps " + std::to_string(s.steps));
@@ -468,12 +482,6 @@ int cmd_eval(const RunOptions& o, const EvalOptions& e) {
   flags.episodes.reset();  // eval's --episodes counts evaluation episodes, not learner.episodes
   std::optional<learner::AnyQTable> table;
   const bool builtin = e.policy == "random" || e.policy == "frontier" || e.policy == "planner";
-  if (e.policy == "frontier" || e.policy == "planner") {
-    throw core::InputError::message({"--policy", 0, 0}, "policy",
-                                    "the '" + e.policy +
-                                        "' baseline is not available in this version; use a "
-                                        "qtable.bin or 'random'");
-  }
   learner::QTableInfo info;
   if (!builtin) {
     table = learner::load_qtable(e.policy, &info);

@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
   auto* eval = app.add_subcommand("eval", "evaluate a policy greedily");
   add_scenario_options(eval, eval_o, true);
   eval->add_option("--policy", eval_e.policy,
-                   "qtable.bin (trained in either world), or random")
+                   "qtable.bin (trained in either world), or a baseline: random, frontier "
+                   "(nearest known uncovered cell), planner (offline balanced regions and routes)")
       ->required();
   eval->add_option("--episodes", eval_o.episodes, "evaluation episodes (default 10)");
   eval->add_option("--max-steps", eval_e.max_steps,

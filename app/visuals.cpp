@@ -201,7 +201,7 @@ namespace {
 
 template <class World>
 learner::EpisodeStats record_any(const core::Scenario& scenario, const World& world,
-                                 learner::AnyQTable* table, core::Rng& rng, std::int64_t max_steps,
+                                 const PolicyRef& policy, core::Rng& rng, std::int64_t max_steps,
                                  const std::string& policy_name, const RecordOptions& options,
                                  PixelSize size, int* frames_out) {
   constexpr bool kPhysics = std::is_same_v<World, env::PhysicsCoverageWorld>;
@@ -262,17 +262,34 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
     if (++physics_steps % every == 0) draw(s, false);
   };
   learner::EpisodeStats stats;
-  // Random: epsilon 1 on an empty table, the same draws as learner::random_episode_*.
-  std::optional<learner::AnyQTable> empty;
-  if (!table) empty.emplace(learner::make_qtable(world.delta(), world.actions()));
-  learner::AnyQTable* policy = table ? table : &*empty;
-  const double epsilon = table ? 0.0 : 1.0;
-  core::Rng unused(0, "greedy");
-  core::Rng* draws = table ? &unused : &rng;
-  if constexpr (kPhysics) {
-    stats = observed_episode(world, *policy, *draws, epsilon, max_steps, on_state, &on_physics);
+  if (policy.baseline) {
+    // The baseline's own loop, with the physics steps observed for the frames.
+    baselines::Baseline b(*policy.baseline);
+    State state;
+    auto step = [&](State& s, std::span<const env::Action> a, std::span<double> r) {
+      if (s.steps == 0) on_state(s);  // the reset state, before the first joint step
+      if constexpr (kPhysics) {
+        return world.step(s, a, r, [&](const State& st) { on_physics(st); });
+      } else {
+        return world.step(s, a, r);
+      }
+    };
+    stats = baselines::run_episode(world, b, state, max_steps,
+                                   std::function<void(const State&)>(on_state), step);
+    if (stats.steps == 0) on_state(state);
   } else {
-    stats = observed_episode(world, *policy, *draws, epsilon, max_steps, on_state);
+    // Random: epsilon 1 on an empty table, the same draws as learner::random_episode_*.
+    std::optional<learner::AnyQTable> empty;
+    if (!policy.table) empty.emplace(learner::make_qtable(world.delta(), world.actions()));
+    learner::AnyQTable* table = policy.table ? policy.table : &*empty;
+    const double epsilon = policy.table ? 0.0 : 1.0;
+    core::Rng unused(0, "greedy");
+    core::Rng* draws = policy.table ? &unused : &rng;
+    if constexpr (kPhysics) {
+      stats = observed_episode(world, *table, *draws, epsilon, max_steps, on_state, &on_physics);
+    } else {
+      stats = observed_episode(world, *table, *draws, epsilon, max_steps, on_state);
+    }
   }
   if (video) video->close();
   if (frames_out) *frames_out = index;
@@ -282,20 +299,20 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
 }  // namespace
 
 learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::GridWorld& world,
-                                     learner::AnyQTable* table, core::Rng& rng,
+                                     const PolicyRef& policy, core::Rng& rng,
                                      std::int64_t max_steps, const std::string& policy_name,
                                      const RecordOptions& options, PixelSize size,
                                      int* frames) {
-  return record_any(scenario, world, table, rng, max_steps, policy_name, options, size, frames);
+  return record_any(scenario, world, policy, rng, max_steps, policy_name, options, size, frames);
 }
 
 learner::EpisodeStats record_episode(const core::Scenario& scenario,
                                      const env::PhysicsCoverageWorld& world,
-                                     learner::AnyQTable* table, core::Rng& rng,
+                                     const PolicyRef& policy, core::Rng& rng,
                                      std::int64_t max_steps, const std::string& policy_name,
                                      const RecordOptions& options, PixelSize size,
                                      int* frames) {
-  return record_any(scenario, world, table, rng, max_steps, policy_name, options, size, frames);
+  return record_any(scenario, world, policy, rng, max_steps, policy_name, options, size, frames);
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "baselines/baseline.h"
 #include "core/scenario.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
@@ -54,18 +55,24 @@ double playback_speed(const RecordOptions& r);
 /// Validates `r`'s flags (sizes, fps, writable paths) before any work; throws InputError.
 PixelSize check_record_options(const RecordOptions& r);
 
-/// Runs one episode of `table` (greedy, no learning; nullptr = uniformly random moves as in
-/// learner::random_episode_*) and writes its frames: in the grid world one for the reset state
+/// What an eval runs: a Q-table greedily, a baseline, or (neither) uniformly random moves.
+struct PolicyRef {
+  learner::AnyQTable* table = nullptr;
+  std::optional<baselines::BaselineKind> baseline;
+};
+
+/// Runs one episode of `policy` (a table greedily, no learning; a baseline; or uniformly random
+/// moves as in learner::random_episode_*) and writes its frames: in the grid world one for the reset state
 /// and each joint step; in the physics world one per 1/fps simulated seconds (real-time
 /// playback), plus the first and the last state. `frames` (optional) gets the number written.
 learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::GridWorld& world,
-                                     learner::AnyQTable* table, core::Rng& rng,
+                                     const PolicyRef& policy, core::Rng& rng,
                                      std::int64_t max_steps, const std::string& policy_name,
                                      const RecordOptions& options, PixelSize size,
                                      int* frames = nullptr);
 learner::EpisodeStats record_episode(const core::Scenario& scenario,
                                      const env::PhysicsCoverageWorld& world,
-                                     learner::AnyQTable* table, core::Rng& rng,
+                                     const PolicyRef& policy, core::Rng& rng,
                                      std::int64_t max_steps, const std::string& policy_name,
                                      const RecordOptions& options, PixelSize size,
                                      int* frames = nullptr);

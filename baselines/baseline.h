@@ -68,10 +68,14 @@ using StepCallback = std::function<void(const State&)>;
 /// are filled as learner::run_episode fills them (steps, reward summed over robots and steps,
 /// covered, target, completed, and the physics metrics for worlds with a metrics hook); episode
 /// is 1, epsilon 0 and q_states 0. `Policy` is Baseline, FrontierPolicy or PlannerPolicy.
+/// `step` (optional) replaces world.step(state, actions, rewards), e.g. to observe the physics
+/// steps inside a joint step for a video; it must do the same joint step.
 template <class World, class Policy>
-learner::EpisodeStats run_episode(const World& world, Policy& policy, typename World::State& state,
-                                  std::int64_t max_steps,
-                                  const StepCallback<typename World::State>& on_step = {}) {
+learner::EpisodeStats run_episode(
+    const World& world, Policy& policy, typename World::State& state, std::int64_t max_steps,
+    const StepCallback<typename World::State>& on_step = {},
+    const std::function<bool(typename World::State&, std::span<const env::Action>,
+                             std::span<double>)>& step = {}) {
   const int n = world.robots();
   std::vector<env::Action> act(static_cast<std::size_t>(n));
   std::vector<double> reward(static_cast<std::size_t>(n));
@@ -82,7 +86,7 @@ learner::EpisodeStats run_episode(const World& world, Policy& policy, typename W
   bool done = world.is_done(state);
   while (!done && state.steps < max_steps) {
     policy.act(world, state, act);
-    done = world.step(state, act, reward);
+    done = step ? step(state, act, reward) : world.step(state, act, reward);
     for (double r : reward) stats.reward += r;
     if (on_step) on_step(state);
   }

@@ -1,0 +1,68 @@
+// `eval --policy frontier|planner` through the built binary, in both worlds: summaries, the
+// ordering planner <= frontier <= random, and recordings that show the same episode.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.h"
+
+namespace fieldcov::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::kPaper;
+using testing::quote;
+using testing::Result;
+using testing::run;
+using testing::slurp;
+
+fs::path test_dir() { return testing::test_dir("fieldcov-baseline-cli"); }
+
+json eval_summary(const fs::path& dir, const std::string& name, const std::string& args) {
+  const Result r = run(dir, "eval " + quote(kPaper) + " " + args + " --out " + quote(dir / name));
+  EXPECT_EQ(r.status, 0) << r.err;
+  return json::parse(slurp(dir / name / "summary.json"));
+}
+
+TEST(BaselineCli, GridWorldBaselinesCompleteAndBeatRandom) {
+  const fs::path dir = test_dir();
+  const json random = eval_summary(dir, "random", "--policy random --episodes 5");
+  const json frontier = eval_summary(dir, "frontier", "--policy frontier --episodes 2");
+  const json planner = eval_summary(dir, "planner", "--policy planner --episodes 2");
+  EXPECT_EQ(frontier["policy"], "frontier");
+  EXPECT_EQ(planner["policy"], "planner");
+  for (const json* j : {&frontier, &planner}) {
+    EXPECT_EQ((*j)["completed_fraction"], 1.0);
+    EXPECT_EQ((*j)["steps_std"], 0.0) << "baselines are deterministic";
+    EXPECT_GE((*j)["steps_mean"].get<double>(), 29.0) << "never below the parity bound";
+  }
+  EXPECT_LE(planner["steps_mean"].get<double>(), frontier["steps_mean"].get<double>());
+  EXPECT_LT(frontier["steps_mean"].get<double>(), random["steps_mean"].get<double>());
+  EXPECT_LE(planner["ratio_parity"].get<double>(), 1.2);
+}
+
+TEST(BaselineCli, PhysicsWorldPlannerCompletesAndRecordsTheSameEpisode) {
+  const fs::path dir = test_dir();
+  const std::string args = "--world physics --policy planner --episodes 1";
+  const json plain = eval_summary(dir, "plain", args);
+  EXPECT_EQ(plain["world"], "physics");
+  EXPECT_EQ(plain["completed_fraction"], 1.0);
+  EXPECT_GT(plain["sim_time_s_mean"].get<double>(), 0.0);
+  const json rec = eval_summary(dir, "rec", args + " --size 64x64 --frames " + quote(dir / "f"));
+  EXPECT_EQ(slurp(dir / "plain/episodes.csv"), slurp(dir / "rec/episodes.csv"));
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir / "f")) pngs += e.path().extension() == ".png";
+  EXPECT_GT(pngs, plain["steps_mean"].get<double>()) << "several frames per primitive";
+}
+
+TEST(BaselineCli, UnknownPolicyIsAMissingFile) {
+  const fs::path dir = test_dir();
+  testing::expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy frontir"),
+                            {"frontir"});
+}
+
+}  // namespace
+}  // namespace fieldcov::app
