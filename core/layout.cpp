@@ -14,6 +14,9 @@ namespace fieldcov::core {
 namespace {
 
 constexpr int kPlacementTries = 16;
+// Cell visits the exact connectivity searches of one layout may make in all; once spent, a cell
+// the 3x3 ring test cannot clear is passed over (so a huge, crowded layout cannot take hours).
+constexpr std::int64_t kSearchBudget = std::int64_t{1} << 26;
 
 // Draws the elements of `pool` in a uniformly random order, one at a time (a lazy Fisher-Yates
 // shuffle: only what is drawn is shuffled).
@@ -110,12 +113,14 @@ class LayoutGrid {
     for (int k = 0; k < 8; k += 2) {
       if (ring[k]) targets.push_back(index(c.col + kDc[k], c.row + kDr[k]));
     }
+    if (m_budget <= 0) return false;
     m_seen.assign(m_cells.size(), 0);
     m_seen[i] = 1;
     std::deque<int> queue{targets.front()};
     m_seen[targets.front()] = 1;
     std::size_t found = 1;
     while (!queue.empty() && found < targets.size()) {
+      if (--m_budget <= 0) return false;
       const Cell q = cell(queue.front());
       queue.pop_front();
       for (int k = 0; k < 8; k += 2) {
@@ -140,6 +145,7 @@ class LayoutGrid {
   const RandomLayoutSpec& m_spec;
   std::vector<std::uint8_t> m_keep;
   std::vector<std::uint8_t> m_seen;
+  std::int64_t m_budget = kSearchBudget;
 };
 
 std::string cell_text(Cell c) {

@@ -40,89 +40,99 @@ struct KeySpec {
 };
 
 const KeySpec& schema() {
-  static const KeySpec root{"",
-                            Kind::Table,
-                            {
-                                {"name", Kind::Value, {}},
-                                {"description", Kind::Value, {}},
-                                {"seed", Kind::Value, {}},
-                                {"field",
-                                 Kind::Table,
-                                 {
-                                     {"cell_size", Kind::Value, {}},
-                                     {"map", Kind::Value, {}},
-                                     {"map_file", Kind::Value, {}},
-                                     {"boundary", Kind::Value, {}},
-                                     {"holes", Kind::Value, {}},
-                                     {"obstacle",
-                                      Kind::TableArray,
-                                      {
-                                          {"polygon", Kind::Value, {}},
-                                          {"circle",
-                                           Kind::Table,
-                                           {
-                                               {"center", Kind::Value, {}},
-                                               {"radius", Kind::Value, {}},
-                                               {"sides", Kind::Value, {}},
-                                           }},
-                                      }},
-                                     {"random",
-                                      Kind::Table,
-                                      {
-                                          {"obstacles", Kind::Value, {}},
-                                          {"blobs", Kind::Value, {}},
-                                          {"blob_size", Kind::Value, {}},
-                                          {"margin", Kind::Value, {}},
-                                          {"connected", Kind::Value, {}},
-                                          {"cols", Kind::Value, {}},
-                                          {"rows", Kind::Value, {}},
-                                      }},
-                                 }},
-                                {"robots",
-                                 Kind::Table,
-                                 {
-                                     {"count", Kind::Value, {}},
-                                     {"actions", Kind::Value, {}},
-                                     {"radius", Kind::Value, {}},
-                                     {"max_speed", Kind::Value, {}},
-                                     {"max_accel", Kind::Value, {}},
-                                     {"placement", Kind::Value, {}},
-                                     {"starts", Kind::Value, {}},
-                                     {"starts_unit", Kind::Value, {}},
-                                     {"min_separation", Kind::Value, {}},
-                                 }},
-                                {"sensing",
-                                 Kind::Table,
-                                 {
-                                     {"radius", Kind::Value, {}},
-                                     {"shape", Kind::Value, {}},
-                                     {"occlusion", Kind::Value, {}},
-                                     {"memory", Kind::Value, {}},
-                                 }},
-                                {"reward",
-                                 Kind::Table,
-                                 {
-                                     {"new_cell", Kind::Value, {}},
-                                     {"revisit", Kind::Value, {}},
-                                 }},
-                                {"learner",
-                                 Kind::Table,
-                                 {
-                                     {"alpha", Kind::Value, {}},
-                                     {"gamma", Kind::Value, {}},
-                                     {"epsilon", Kind::Value, {}},
-                                     {"decay", Kind::Value, {}},
-                                     {"episodes", Kind::Value, {}},
-                                     {"max_steps", Kind::Value, {}},
-                                 }},
-                                {"physics",
-                                 Kind::Table,
-                                 {
-                                     {"dt", Kind::Value, {}},
-                                     {"velocity_iterations", Kind::Value, {}},
-                                     {"position_iterations", Kind::Value, {}},
-                                 }},
-                            }};
+  static const KeySpec root{
+      "",
+      Kind::Table,
+      {
+          {"name", Kind::Value, {}},
+          {"description", Kind::Value, {}},
+          {"seed", Kind::Value, {}},
+          {"field",
+           Kind::Table,
+           {
+               {"cell_size", Kind::Value, {}},
+               {"map", Kind::Value, {}},
+               {"map_file", Kind::Value, {}},
+               {"boundary", Kind::Value, {}},
+               {"holes", Kind::Value, {}},
+               {"obstacle",
+                Kind::TableArray,
+                {
+                    {"polygon", Kind::Value, {}},
+                    // {center = [x, y], radius = r, sides = n}: a regular polygon,
+                    // limits::kCircleSides sides by default
+                    {"circle",
+                     Kind::Table,
+                     {
+                         {"center", Kind::Value, {}},
+                         {"radius", Kind::Value, {}},
+                         {"sides", Kind::Value, {}},
+                     }},
+                }},
+               // Generated obstacles (RandomLayoutSpec): on a map, or alone with cols/rows
+               // as a walled empty field
+               {"random",
+                Kind::Table,
+                {
+                    {"obstacles", Kind::Value, {}},
+                    {"blobs", Kind::Value, {}},
+                    {"blob_size", Kind::Value, {}},
+                    {"margin", Kind::Value, {}},
+                    {"connected", Kind::Value, {}},
+                    {"cols", Kind::Value, {}},
+                    {"rows", Kind::Value, {}},
+                }},
+           }},
+          {"robots",
+           Kind::Table,
+           {
+               {"count", Kind::Value, {}},
+               {"actions", Kind::Value, {}},
+               {"radius", Kind::Value, {}},
+               {"max_speed", Kind::Value, {}},
+               {"max_accel", Kind::Value, {}},
+               // "map" | "given" | "random"; default "given" when starts is set, else "map"
+               // when the map has start digits, else "random"
+               {"placement", Kind::Value, {}},
+               // [[col, row], ...] integer cells (row 0 at the top), or [[x, y], ...] metres
+               // (y up) with starts_unit = "metre"
+               {"starts", Kind::Value, {}},
+               {"starts_unit", Kind::Value, {}},  // "cell" (default) or "metre"
+               // random placement: Chebyshev distance in cells, 1..64
+               {"min_separation", Kind::Value, {}},
+           }},
+          {"sensing",
+           Kind::Table,
+           {
+               {"radius", Kind::Value, {}},
+               {"shape", Kind::Value, {}},
+               {"occlusion", Kind::Value, {}},
+               {"memory", Kind::Value, {}},
+           }},
+          {"reward",
+           Kind::Table,
+           {
+               {"new_cell", Kind::Value, {}},
+               {"revisit", Kind::Value, {}},
+           }},
+          {"learner",
+           Kind::Table,
+           {
+               {"alpha", Kind::Value, {}},
+               {"gamma", Kind::Value, {}},
+               {"epsilon", Kind::Value, {}},
+               {"decay", Kind::Value, {}},
+               {"episodes", Kind::Value, {}},
+               {"max_steps", Kind::Value, {}},
+           }},
+          {"physics",
+           Kind::Table,
+           {
+               {"dt", Kind::Value, {}},
+               {"velocity_iterations", Kind::Value, {}},
+               {"position_iterations", Kind::Value, {}},
+           }},
+      }};
   return root;
 }
 

@@ -47,7 +47,9 @@ inline constexpr std::size_t kMaxStarts = 1024;  ///< entries of robots.starts
 /// edge (margin 1 keeps the wall ring of the paper's field clear) that are not start cells; before
 /// them, `blobs` clusters of up to `blob_size` 4-connected cells grown cell by cell from a random
 /// free cell. With `connected` (the default) an obstacle is only put where it does not split the
-/// free cells around it into parts, so a connected field stays connected.
+/// free cells around it into parts, so a connected field stays connected. Each candidate cell is
+/// tried once, in random order; the exact (whole-field) part of that test has a budget of 2^26
+/// cell visits per layout, after which cells needing it are passed over.
 struct RandomLayoutSpec {
   int obstacles = 0;            ///< single-cell obstacles
   int blobs = 0;                ///< clustered blobs
