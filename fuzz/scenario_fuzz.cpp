@@ -1,0 +1,45 @@
+// libFuzzer entry: the input is a scenario (TOML or MovingAI) and, on its own, a MovingAI map.
+// Every input must end in a loaded scenario or a core::InputError; any other exception, a crash,
+// a sanitizer report or a hang is a finding.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/error.h"
+#include "core/layout.h"
+#include "core/movingai.h"
+#include "core/scenario.h"
+#include "discretizer/grid_map.h"
+
+namespace {
+
+// Resolves the starts of a loaded scenario when its raster is small enough to be quick.
+void exercise(const fieldcov::core::Scenario& s) {
+  if (!s.field.has_map() || static_cast<long>(s.field.cols) * s.field.rows <= 4096) {
+    if (s.field.has_map() || s.field.boundary.size() + s.field.obstacles.size() < 64) {
+      const auto starts = fieldcov::discretizer::start_cells(s, s.robots.count);
+      FIELDCOV_ASSERT(static_cast<int>(starts.size()) == s.robots.count);
+    }
+  }
+  if (s.field.has_random_layout()) {
+    const auto other = fieldcov::core::with_layout_seed(s, s.layout_seed + 1);
+    FIELDCOV_ASSERT(other.field.cells.size() == s.field.cells.size());
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    exercise(fieldcov::core::load_scenario_string(text, "fuzz.toml"));
+  } catch (const fieldcov::core::InputError&) {
+  }
+  try {
+    const auto map = fieldcov::core::parse_movingai(text, "fuzz.map");
+    FIELDCOV_ASSERT(map.cells.size() == static_cast<std::size_t>(map.cols) * map.rows);
+  } catch (const fieldcov::core::InputError&) {
+  }
+  return 0;
+}
