@@ -1,3 +1,3 @@
 fieldcov_module(learner
-  SOURCES qtable.cpp runner.cpp
+  SOURCES options.cpp qtable.cpp runner.cpp
   DEPS fieldcov_env absl::flat_hash_map ZLIB::ZLIB)

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "core/scenario.h"
 #include "env/actions.h"
 #include "learner/qtable.h"
+#include "learner/state_keys.h"
 
 namespace fieldcov::learner {
 
@@ -27,6 +29,7 @@ struct EpisodeParams {
   std::int64_t max_steps = 100000;  ///< safety cap on joint steps
   double alpha = 0.01;
   double gamma = 0.6;
+  double q_init = 0.0;  ///< value of a new row (run_episode_with<Keys, true> only)
 };
 
 /// What one episode did.
@@ -61,11 +64,13 @@ inline int greedy_action(const double* q, int actions) {
   return best;
 }
 
-/// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`.
-/// `Cells` > 0 fixes the observation size at compile time (see GridWorld::observe).
-template <int Cells, int W, int A, class World>
-EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World::State& state,
-                         core::Rng& rng, const EpisodeParams& p) {
+/// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`, with
+/// the state of each robot made by `keys` (learner/state_keys.h). With kInit, new rows start at
+/// p.q_init instead of 0. run_episode is this loop with the paper's keys and zero rows.
+template <class Keys, bool kInit, int W, int A, class World>
+EpisodeStats run_episode_with(const World& world, QTable<W, A>& table,
+                              typename World::State& state, core::Rng& rng,
+                              const EpisodeParams& p, Keys& keys) {
   using Table = QTable<W, A>;
   using Row = typename Table::Row;
   using Key = typename Table::Key;
@@ -79,9 +84,15 @@ EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World
   std::vector<env::Action> act(n);
   std::vector<double> reward(n);
   auto row_of = [&](const Key& k) -> Row* {
-    return p.learn ? table.find_or_insert(k) : const_cast<Row*>(std::as_const(table).find(k));
+    if constexpr (kInit) {
+      return p.learn ? table.find_or_insert(k, p.q_init)
+                     : const_cast<Row*>(std::as_const(table).find(k));
+    } else {
+      return p.learn ? table.find_or_insert(k) : const_cast<Row*>(std::as_const(table).find(k));
+    }
   };
-  for (int i = 0; i < n; ++i) cur_key[i] = world.template observe<W, Cells>(state, i);
+  keys.prepare(world, state);
+  for (int i = 0; i < n; ++i) cur_key[i] = keys.template key<W>(world, state, i);
   for (int i = 0; i < n; ++i) cur[i] = row_of(cur_key[i]);
   if (p.learn) {  // inserting a later robot's row may have moved an earlier one
     for (int i = 0; i < n; ++i) cur[i] = table.find_or_insert(cur_key[i]);
@@ -101,8 +112,9 @@ EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World
     }
     done = world.step(state, act, reward);
     // All robots' keys first, then their lookups: the table misses of the robots overlap.
+    keys.prepare(world, state);
     for (int i = 0; i < n; ++i) {
-      next_key[i] = world.template observe<W, Cells>(state, i);
+      next_key[i] = keys.template key<W>(world, state, i);
       table.prefetch(next_key[i]);
     }
     const std::size_t capacity = table.capacity();
@@ -144,6 +156,58 @@ EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World
   return stats;
 }
 
+/// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`.
+/// `Cells` > 0 fixes the observation size at compile time (see GridWorld::observe).
+template <int Cells, int W, int A, class World>
+EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World::State& state,
+                         core::Rng& rng, const EpisodeParams& p) {
+  ObservationKeys<Cells> keys;
+  return run_episode_with<ObservationKeys<Cells>, false>(world, table, state, rng, p, keys);
+}
+
+/// The learner's variations beyond the paper (the paper's configuration: all defaults). Every
+/// field is a documented option of docs/tuned-learner.md; tuned_options() is the measured best.
+struct LearnerOptions {
+  /// What a robot's state is: the paper's observation window, the authors' location-based
+  /// variant (the robot's cell), or the window plus a coarse direction to uncovered cells.
+  StateDesign state = StateDesign::Observation;
+  /// ObservationDirection only: the direction digit is 0 while an uncovered cell is within
+  /// delta moves (the window already shows it); false: always give the direction.
+  bool direction_beyond_window = true;
+  /// Value of every action of a state seen for the first time (0: the paper's defaultdict).
+  /// Above the values tried actions settle at, it makes untried actions preferred.
+  double q_init = 0.0;
+  /// Floor of the decayed epsilon during training (0: none, the paper).
+  double epsilon_min = 0.0;
+  /// Exploration probability of the evaluation episode after training (0: greedy). A greedy
+  /// policy can cycle forever; a small epsilon breaks deterministic deadlocks.
+  double eval_epsilon = 0.0;
+  /// Hyperparameters replacing the scenario's [learner] values when set.
+  std::optional<double> alpha, gamma, epsilon, decay;
+  std::optional<int> episodes;
+
+  /// True when nothing differs from the paper's loop (run_episode / train<Cells>).
+  bool paper_loop() const {
+    return state == StateDesign::Observation && q_init == 0.0 && epsilon_min == 0.0 &&
+           eval_epsilon == 0.0;
+  }
+  /// `spec` with the set hyperparameters replaced.
+  core::LearnerSpec apply(core::LearnerSpec spec) const {
+    if (alpha) spec.alpha = *alpha;
+    if (gamma) spec.gamma = *gamma;
+    if (epsilon) spec.epsilon = *epsilon;
+    if (decay) spec.decay = *decay;
+    if (episodes) spec.episodes = *episodes;
+    return spec;
+  }
+};
+
+/// The paper's configuration (all defaults), named for symmetry with tuned_options().
+inline LearnerOptions paper_options() { return {}; }
+
+/// The `tuned` configuration: the measured best of docs/tuned-learner.md.
+LearnerOptions tuned_options();
+
 /// Training settings (the scenario's [learner] section plus the run seed).
 struct TrainOptions {
   core::LearnerSpec learner;
@@ -151,6 +215,9 @@ struct TrainOptions {
   /// Step cap of the greedy episode after training; 0: learner.max_steps. (A greedy policy can
   /// cycle forever; in the physics world every joint step costs real simulation time.)
   std::int64_t greedy_max_steps = 0;
+  /// Variations beyond the paper (default: none). train_grid / train_physics honour them; the
+  /// template train<Cells> is the paper's loop and ignores them.
+  LearnerOptions variant;
 };
 
 /// The outcome of a training run.
@@ -185,25 +252,31 @@ decltype(auto) with_delta(int delta, F&& f) {
 /// Called after each training episode (progress bars, streaming output).
 using EpisodeCallback = std::function<void(const EpisodeStats&)>;
 
-/// Trains `table` on `world` for options.learner.episodes episodes.
-template <int Cells, int W, int A, class World>
-TrainResult train(const World& world, QTable<W, A>& table, const TrainOptions& options,
-                  const EpisodeCallback& on_episode = {}) {
+/// Trains `table` on `world` with the states of `keys`: options.learner, with the set
+/// hyperparameters of options.variant applied, for its episodes; then one evaluation episode
+/// (epsilon options.variant.eval_epsilon, drawn from its own "evaluation" stream, no updates).
+/// With kInit, new rows start at options.variant.q_init.
+template <class Keys, bool kInit, int W, int A, class World>
+TrainResult train_with(const World& world, QTable<W, A>& table, const TrainOptions& options,
+                       Keys& keys, const EpisodeCallback& on_episode = {}) {
   TrainResult result;
+  const core::LearnerSpec spec = options.variant.apply(options.learner);
   core::Rng rng(options.seed, "exploration");
   typename World::State state;
   EpisodeParams p;
-  p.alpha = options.learner.alpha;
-  p.gamma = options.learner.gamma;
-  p.max_steps = options.learner.max_steps;
+  p.alpha = spec.alpha;
+  p.gamma = spec.gamma;
+  p.max_steps = spec.max_steps;
+  p.q_init = options.variant.q_init;
   p.learn = true;
-  double epsilon = options.learner.epsilon;
-  result.episodes.reserve(static_cast<std::size_t>(options.learner.episodes));
+  double epsilon = spec.epsilon;
+  result.episodes.reserve(static_cast<std::size_t>(spec.episodes));
   const auto t0 = std::chrono::steady_clock::now();
-  for (int e = 1; e <= options.learner.episodes; ++e) {
-    epsilon *= options.learner.decay;  // decayed before the episode: episode 1 uses 0.792
+  for (int e = 1; e <= spec.episodes; ++e) {
+    epsilon *= spec.decay;  // decayed before the episode: episode 1 uses 0.792
+    if (epsilon < options.variant.epsilon_min) epsilon = options.variant.epsilon_min;
     p.epsilon = epsilon;
-    EpisodeStats s = run_episode<Cells>(world, table, state, rng, p);
+    EpisodeStats s = run_episode_with<Keys, kInit>(world, table, state, rng, p, keys);
     s.episode = e;
     result.moves += s.steps * world.robots();
     result.episodes.push_back(s);
@@ -212,12 +285,28 @@ TrainResult train(const World& world, QTable<W, A>& table, const TrainOptions& o
   result.train_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EpisodeParams greedy = p;
-  greedy.epsilon = 0.0;
+  greedy.epsilon = options.variant.eval_epsilon;
   greedy.learn = false;
   if (options.greedy_max_steps > 0) greedy.max_steps = options.greedy_max_steps;
-  result.greedy = run_episode<Cells>(world, table, state, rng, greedy);
-  result.greedy.episode = options.learner.episodes + 1;
+  if (greedy.epsilon > 0.0) {
+    core::Rng eval_rng(options.seed, "evaluation");
+    result.greedy = run_episode_with<Keys, kInit>(world, table, state, eval_rng, greedy, keys);
+  } else {
+    result.greedy = run_episode_with<Keys, kInit>(world, table, state, rng, greedy, keys);
+  }
+  result.greedy.episode = spec.episodes + 1;
   return result;
+}
+
+/// Trains `table` on `world` for options.learner.episodes episodes: the paper's loop
+/// (options.variant is not consulted; train_grid / train_physics dispatch the variants).
+template <int Cells, int W, int A, class World>
+TrainResult train(const World& world, QTable<W, A>& table, const TrainOptions& options,
+                  const EpisodeCallback& on_episode = {}) {
+  ObservationKeys<Cells> keys;
+  TrainOptions paper = options;
+  paper.variant = {};
+  return train_with<ObservationKeys<Cells>, false>(world, table, paper, keys, on_episode);
 }
 
 }  // namespace fieldcov::learner

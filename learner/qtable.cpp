@@ -18,7 +18,8 @@ constexpr char kMagic[8] = {'F', 'C', 'Q', 'T', 'A', 'B', 'L', 'E'};
 constexpr std::uint32_t kFormatVersion = 1;
 // magic, version, delta, window side, cell types, actions, key words, state design, entries
 constexpr std::size_t kHeaderBytes = 8 + 7 * 4 + 8;
-constexpr std::uint32_t kStateObservation = 0;
+// The "state design" field (StateDesign); files of the paper's design (0) are unchanged.
+constexpr std::uint32_t kStateObservationDirection = 2;
 
 template <typename T>
 void put(std::string& out, T v) {
@@ -59,10 +60,22 @@ std::uint64_t word_limit(int n) {
   return v;
 }
 
+// Exclusive upper limit of key word j of a table of `info`.
+std::uint64_t key_word_limit(const QTableInfo& info, int j) {
+  const int cells = discretizer::key_cells(info.delta);
+  if (info.design == StateDesign::Location) return j == 0 ? (std::uint64_t{1} << 32) : 1;
+  if (info.design == StateDesign::ObservationDirection && j >= window_words(info.delta)) {
+    return j == window_words(info.delta) ? kDirections : 1;
+  }
+  const int in_word =
+      std::max(0, std::min(discretizer::kCellsPerWord, cells - j * discretizer::kCellsPerWord));
+  return word_limit(in_word);
+}
+
 template <int W, int A>
 AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInfo& info,
                        const std::string& name) {
-  QTable<W, A> table(info.delta);
+  QTable<W, A> table(info.delta, info.design);
   table.reserve(static_cast<std::size_t>(info.entries));
   const int cells = discretizer::key_cells(info.delta);
   typename QTable<W, A>::Key prev{};
@@ -70,11 +83,11 @@ AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInf
     typename QTable<W, A>::Key key;
     for (int j = 0; j < W; ++j) {
       key.w[j] = get<std::uint64_t>(bytes, at);
-      const int in_word =
-          std::max(0, std::min(discretizer::kCellsPerWord, cells - j * discretizer::kCellsPerWord));
-      if (key.w[j] >= word_limit(in_word)) {
+      if (key.w[j] >= key_word_limit(info, j)) {
         throw corrupt(name, "entry[" + std::to_string(e) + "].key",
-                      "a packed window of " + std::to_string(cells) + " cells",
+                      info.design == StateDesign::Location
+                          ? std::string("a cell index")
+                          : "a packed window of " + std::to_string(cells) + " cells",
                       "an out-of-range key word");
       }
     }
@@ -111,28 +124,31 @@ AnyQTable read_entries_words(const std::string& bytes, std::size_t at, const QTa
 }
 
 template <int A>
-AnyQTable make_for_words(int delta) {
-  switch (discretizer::key_words(delta)) {
+AnyQTable make_for_words(int delta, StateDesign design) {
+  switch (state_key_words(delta, design)) {
     case 1:
-      return QTable<1, A>(delta);
+      return QTable<1, A>(delta, design);
     case 2:
-      return QTable<2, A>(delta);
+      return QTable<2, A>(delta, design);
     case 4:
-      return QTable<4, A>(delta);
+      return QTable<4, A>(delta, design);
     default:
-      return QTable<8, A>(delta);
+      return QTable<8, A>(delta, design);
   }
 }
 
 }  // namespace
 
-AnyQTable make_qtable(int delta, int actions) {
+AnyQTable make_qtable(int delta, int actions, StateDesign design) {
   FIELDCOV_ASSERT(actions == 4 || actions == 8);
-  return actions == 4 ? make_for_words<4>(delta) : make_for_words<8>(delta);
+  return actions == 4 ? make_for_words<4>(delta, design) : make_for_words<8>(delta, design);
 }
 
 int table_delta(const AnyQTable& t) {
   return std::visit([](const auto& q) { return q.delta(); }, t);
+}
+StateDesign table_design(const AnyQTable& t) {
+  return std::visit([](const auto& q) { return q.design(); }, t);
 }
 int table_actions(const AnyQTable& t) {
   return std::visit([](const auto& q) { return q.actions(); }, t);
@@ -158,7 +174,7 @@ std::string serialize_qtable(const AnyQTable& any) {
         put<std::uint32_t>(out, discretizer::kCellTypes);
         put<std::uint32_t>(out, static_cast<std::uint32_t>(q.actions()));
         put<std::uint32_t>(out, W);
-        put<std::uint32_t>(out, kStateObservation);
+        put<std::uint32_t>(out, static_cast<std::uint32_t>(q.design()));
         put<std::uint64_t>(out, keys.size());
         for (const auto& k : keys) {
           for (int j = 0; j < W; ++j) put<std::uint64_t>(out, k.w[j]);
@@ -212,12 +228,15 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
   if (info.actions != 4 && info.actions != 8) {
     throw corrupt(name, "header.actions", "4 or 8", std::to_string(info.actions));
   }
-  if (info.key_words != discretizer::key_words(info.delta)) {
-    throw corrupt(name, "header.key_words", std::to_string(discretizer::key_words(info.delta)),
-                  std::to_string(info.key_words));
+  if (design > kStateObservationDirection) {
+    throw corrupt(name, "header.state",
+                  "0 (observation), 1 (location) or 2 (observation + direction)",
+                  std::to_string(design));
   }
-  if (design != kStateObservation) {
-    throw corrupt(name, "header.state", "0 (observation-based state)", std::to_string(design));
+  info.design = static_cast<StateDesign>(design);
+  const int words = state_key_words(info.delta, info.design);
+  if (info.key_words != words) {
+    throw corrupt(name, "header.key_words", std::to_string(words), std::to_string(info.key_words));
   }
   const std::uint64_t entry_bytes = 8ull * info.key_words + 8ull * info.actions;
   const std::uint64_t payload = bytes.size() - kHeaderBytes - 4;

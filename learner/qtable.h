@@ -18,6 +18,34 @@
 
 namespace fieldcov::learner {
 
+/// What a table's keys are (stored in qtable.bin's header field "state design").
+enum class StateDesign : std::uint32_t {
+  /// The paper's state: the packed observation window (discretizer::pack).
+  Observation = 0,
+  /// The authors' location-based variant: word 0 is the robot's map cell index (row * cols + col).
+  Location = 1,
+  /// The observation window plus a coarse direction to the nearest uncovered cell (0..4, see
+  /// learner/state_keys.h) in the word after the window's words.
+  ObservationDirection = 2,
+};
+
+/// Values of the direction word of StateDesign::ObservationDirection: 0 none, 1 + action.
+inline constexpr int kDirections = 5;
+
+/// Key words the window of radius delta fills (before rounding to a supported width).
+constexpr int window_words(int delta) {
+  return (discretizer::key_cells(delta) + discretizer::kCellsPerWord - 1) /
+         discretizer::kCellsPerWord;
+}
+
+/// Key width in 64-bit words of a table of `design` for radius `delta`: 1, 2, 4 or 8.
+constexpr int state_key_words(int delta, StateDesign design) {
+  if (design == StateDesign::Observation) return discretizer::key_words(delta);
+  if (design == StateDesign::Location) return 1;
+  const int need = window_words(delta) + 1;  // the direction word
+  return need <= 1 ? 1 : need <= 2 ? 2 : need <= 4 ? 4 : 8;
+}
+
 /// A Q-table for keys of W 64-bit words and A actions (4 or 8).
 template <int W, int A>
 class QTable {
@@ -30,12 +58,15 @@ class QTable {
   /// Number of actions.
   static constexpr int kActions = A;
 
-  /// An empty table for observation radius `delta` (cells).
-  explicit QTable(int delta) : m_delta(delta) {
-    FIELDCOV_ASSERT(discretizer::key_words(delta) == W);
+  /// An empty table for observation radius `delta` (cells) whose keys are of `design`.
+  explicit QTable(int delta, StateDesign design = StateDesign::Observation)
+      : m_delta(delta), m_design(design) {
+    FIELDCOV_ASSERT(state_key_words(delta, design) == W);
   }
 
   int delta() const { return m_delta; }
+  /// What the keys are.
+  StateDesign design() const { return m_design; }
   static constexpr int actions() { return A; }
   /// Number of states (rows).
   std::size_t states() const { return m_index.size(); }
@@ -45,6 +76,12 @@ class QTable {
   /// Row of `key`, inserted with zeros when unseen (the paper's defaultdict). The pointer stays
   /// valid until an insertion changes capacity().
   Row* find_or_insert(const Key& key) { return &m_index.try_emplace(key).first->second; }
+  /// Row of `key`, inserted with every action at `init` when unseen (optimistic initial values).
+  Row* find_or_insert(const Key& key, double init) {
+    const auto [it, inserted] = m_index.try_emplace(key);
+    if (inserted) it->second.fill(init);
+    return &it->second;
+  }
   /// Row of `key`, or the shared all-zero row when unseen.
   const Row* find(const Key& key) const {
     const auto it = m_index.find(key);
@@ -76,6 +113,7 @@ class QTable {
  private:
   static constexpr Row kZero{};
   int m_delta;
+  StateDesign m_design;
   absl::flat_hash_map<Key, Row, absl::Hash<Key>, std::equal_to<Key>,
                       HugePageAllocator<std::pair<const Key, Row>>>
       m_index;
@@ -85,8 +123,8 @@ class QTable {
 using AnyQTable = std::variant<QTable<1, 4>, QTable<2, 4>, QTable<4, 4>, QTable<8, 4>, QTable<1, 8>,
                                QTable<2, 8>, QTable<4, 8>, QTable<8, 8>>;
 
-/// An empty table of the right key width for `delta` (cells) and `actions` (4 or 8).
-AnyQTable make_qtable(int delta, int actions);
+/// An empty table of the right key width for `delta` (cells), `actions` (4 or 8) and `design`.
+AnyQTable make_qtable(int delta, int actions, StateDesign design = StateDesign::Observation);
 
 /// What a qtable.bin header says.
 struct QTableInfo {
@@ -96,6 +134,7 @@ struct QTableInfo {
   int cell_types = 0;
   int actions = 0;
   int key_words = 0;
+  StateDesign design = StateDesign::Observation;
   std::uint64_t entries = 0;
 };
 
@@ -111,6 +150,7 @@ std::string serialize_qtable(const AnyQTable& table);
 
 /// Radius, action count and state count of any table.
 int table_delta(const AnyQTable& t);
+StateDesign table_design(const AnyQTable& t);
 int table_actions(const AnyQTable& t);
 std::size_t table_states(const AnyQTable& t);
 /// Bytes per state of any table.

@@ -18,26 +18,95 @@ decltype(auto) dispatch(const World& world, AnyQTable& table, F&& f) {
   });
 }
 
+template <StateDesign D>
+using DesignConstant = std::integral_constant<StateDesign, D>;
+
+// Runs f(table of the width of `design`, constant key cells, constant design), with any design.
+template <class World, typename F>
+decltype(auto) dispatch_design(const World& world, AnyQTable& table, F&& f) {
+  FIELDCOV_ASSERT(table_delta(table) == world.delta());
+  FIELDCOV_ASSERT(table_actions(table) == world.actions());
+  const StateDesign design = table_design(table);
+  return with_delta(world.delta(), [&](auto delta) {
+    constexpr int kDelta = decltype(delta)::value;
+    constexpr auto cells = std::integral_constant<int, discretizer::key_cells(kDelta)>{};
+    auto with = [&](auto d) {
+      constexpr int W = state_key_words(kDelta, decltype(d)::value);
+      return world.actions() == 4 ? f(std::get<QTable<W, 4>>(table), cells, d)
+                                  : f(std::get<QTable<W, 8>>(table), cells, d);
+    };
+    switch (design) {
+      case StateDesign::Observation:
+        return with(DesignConstant<StateDesign::Observation>{});
+      case StateDesign::Location:
+        return with(DesignConstant<StateDesign::Location>{});
+      default:
+        FIELDCOV_ASSERT(design == StateDesign::ObservationDirection);
+        return with(DesignConstant<StateDesign::ObservationDirection>{});
+    }
+  });
+}
+
+// Calls f(keys) with the key maker of design D for `world`.
+template <int Cells, StateDesign D, class World, typename F>
+decltype(auto) with_keys(const World& world, const LearnerOptions& variant, F&& f) {
+  if constexpr (D == StateDesign::Observation) {
+    ObservationKeys<Cells> keys;
+    return f(keys);
+  } else if constexpr (D == StateDesign::Location) {
+    LocationKeys keys;
+    return f(keys);
+  } else {
+    DirectionKeys<Cells> keys(world, variant.direction_beyond_window);
+    return f(keys);
+  }
+}
+
 template <class World>
 TrainResult train_any(const World& world, const TrainOptions& options, AnyQTable& table,
                       const EpisodeCallback& on_episode) {
   FIELDCOV_ASSERT(table_actions(table) == world.actions());
-  return dispatch(world, table, [&](auto& q, auto cells) {
-    return train<decltype(cells)::value>(world, q, options, on_episode);
+  if (options.variant.paper_loop()) {
+    // The paper's loop, exactly as before the variants existed.
+    FIELDCOV_ASSERT(table_design(table) == StateDesign::Observation);
+    TrainOptions paper = options;
+    paper.learner = options.variant.apply(options.learner);  // hyperparameters only
+    return dispatch(world, table, [&](auto& q, auto cells) {
+      return train<decltype(cells)::value>(world, q, paper, on_episode);
+    });
+  }
+  if (table_design(table) != options.variant.state) {
+    FIELDCOV_ASSERT(table_states(table) == 0);  // a fresh table of the other design
+    table = make_qtable(world.delta(), world.actions(), options.variant.state);
+  }
+  return dispatch_design(world, table, [&](auto& q, auto cells, auto d) {
+    constexpr int kCells = decltype(cells)::value;
+    return with_keys<kCells, decltype(d)::value>(world, options.variant, [&](auto& keys) {
+      return train_with<std::decay_t<decltype(keys)>, true>(world, q, options, keys, on_episode);
+    });
   });
 }
 
-// One episode without learning at a fixed epsilon.
+// One episode without learning at a fixed epsilon, with the keys of the table's design.
 template <class World>
 EpisodeStats evaluate(const World& world, AnyQTable& table, core::Rng& rng, double epsilon,
-                      std::int64_t max_steps) {
-  return dispatch(world, table, [&](auto& q, auto cells) {
-    typename World::State state;
-    EpisodeParams p;
-    p.epsilon = epsilon;
-    p.learn = false;
-    p.max_steps = max_steps;
-    return run_episode<decltype(cells)::value>(world, q, state, rng, p);
+                      std::int64_t max_steps, const LearnerOptions& variant = {}) {
+  EpisodeParams p;
+  p.epsilon = epsilon;
+  p.learn = false;
+  p.max_steps = max_steps;
+  if (table_design(table) == StateDesign::Observation) {
+    return dispatch(world, table, [&](auto& q, auto cells) {
+      typename World::State state;
+      return run_episode<decltype(cells)::value>(world, q, state, rng, p);
+    });
+  }
+  return dispatch_design(world, table, [&](auto& q, auto cells, auto d) {
+    constexpr int kCells = decltype(cells)::value;
+    return with_keys<kCells, decltype(d)::value>(world, variant, [&](auto& keys) {
+      typename World::State state;
+      return run_episode_with<std::decay_t<decltype(keys)>, false>(world, q, state, rng, p, keys);
+    });
   });
 }
 
@@ -69,6 +138,17 @@ EpisodeStats greedy_episode_grid(const env::GridWorld& world, AnyQTable& table,
 EpisodeStats random_episode_grid(const env::GridWorld& world, core::Rng& rng,
                                  std::int64_t max_steps) {
   return random_any(world, rng, max_steps);
+}
+
+EpisodeStats evaluate_grid(const env::GridWorld& world, AnyQTable& table, core::Rng& rng,
+                           double epsilon, std::int64_t max_steps, const LearnerOptions& variant) {
+  return evaluate(world, table, rng, epsilon, max_steps, variant);
+}
+
+EpisodeStats evaluate_physics(const env::PhysicsCoverageWorld& world, AnyQTable& table,
+                              core::Rng& rng, double epsilon, std::int64_t max_steps,
+                              const LearnerOptions& variant) {
+  return evaluate(world, table, rng, epsilon, max_steps, variant);
 }
 
 TrainResult train_physics(const env::PhysicsCoverageWorld& world, const TrainOptions& options,

@@ -1,0 +1,145 @@
+#pragma once
+// How the learning loop turns a robot's situation into a Q-table key. run_episode_with is
+// templated on one of these, so the paper's loop (ObservationKeys) compiles to exactly the code
+// it had before the other designs existed.
+//
+// A key maker has
+//   void prepare(const World&, const State&)                  once before the robots' keys of a step
+//   ObsKey<W> key<W>(const World&, const State&, int robot)   the key of one robot
+// and works on either world: it uses only the interface both share (observe, cell_of, map,
+// target_mask, to_padded, stride, state.visits).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "discretizer/observation.h"
+#include "env/actions.h"
+#include "learner/qtable.h"
+
+namespace fieldcov::learner {
+
+/// The paper's state: the observation window (the world's own packing).
+template <int Cells>
+struct ObservationKeys {
+  static constexpr StateDesign kDesign = StateDesign::Observation;
+  template <class World>
+  void prepare(const World&, const typename World::State&) {}
+  template <int W, class World>
+  discretizer::ObsKey<W> key(const World& world, const typename World::State& state,
+                             int robot) const {
+    return world.template observe<W, Cells>(state, robot);
+  }
+};
+
+/// The authors' location-based state: the robot's map cell index (row * cols + col) in word 0.
+/// The table then holds at most one state per free cell, whatever the robot count.
+struct LocationKeys {
+  static constexpr StateDesign kDesign = StateDesign::Location;
+  template <class World>
+  void prepare(const World&, const typename World::State&) {}
+  template <int W, class World>
+  discretizer::ObsKey<W> key(const World& world, const typename World::State& state,
+                             int robot) const {
+    discretizer::ObsKey<W> k;
+    k.w[0] = static_cast<std::uint64_t>(world.map().index(world.cell_of(state, robot)));
+    return k;
+  }
+};
+
+/// The direction digit of a robot: 0 when no uncovered target cell is reachable (or, with
+/// `beyond_window`, when the nearest one is at most `delta` moves away, so the window shows it),
+/// else 1 + the first cardinal action (left, up, right, down; ties to the first) of a shortest
+/// path to the nearest uncovered target cell. `dist` holds, per padded cell, the BFS distance in
+/// cardinal moves over target cells to the nearest uncovered target cell (kFar: none);
+/// `centre` is the robot's padded cell.
+inline constexpr std::int32_t kFar = std::numeric_limits<std::int32_t>::max();
+inline int direction_digit(const std::vector<std::int32_t>& dist, std::int32_t centre,
+                           std::int32_t stride, int delta, bool beyond_window) {
+  int best = -1;
+  std::int32_t best_d = kFar;
+  for (int a = 0; a < 4; ++a) {
+    const std::int32_t d = dist[centre + env::kActionDRow[a] * stride + env::kActionDCol[a]];
+    if (d < best_d) {
+      best_d = d;
+      best = a;
+    }
+  }
+  if (best < 0) return 0;
+  if (beyond_window && best_d + 1 <= delta) return 0;
+  return best + 1;
+}
+
+/// Observation window plus the direction digit (direction_digit) in the word after the window's:
+/// a coarse pointer to uncovered cells beyond the window, computed from the shared coverage map
+/// (one multi-source BFS per joint step, from every uncovered target cell).
+template <int Cells>
+class DirectionKeys {
+ public:
+  static constexpr StateDesign kDesign = StateDesign::ObservationDirection;
+
+  template <class World>
+  DirectionKeys(const World& world, bool beyond_window)
+      : m_stride(world.stride()), m_delta(world.delta()), m_beyond(beyond_window) {
+    const auto& map = world.map();
+    const std::size_t padded =
+        static_cast<std::size_t>(m_stride) * static_cast<std::size_t>(map.rows + 2 * m_delta);
+    m_target.assign(padded, 0);
+    for (int r = 0; r < map.rows; ++r) {
+      for (int c = 0; c < map.cols; ++c) {
+        if (world.target_mask()[static_cast<std::size_t>(map.index({c, r}))]) {
+          const std::int32_t p = world.to_padded({c, r});
+          m_target[static_cast<std::size_t>(p)] = 1;
+          m_cells.push_back(p);
+        }
+      }
+    }
+    m_dist.assign(padded, kFar);
+    m_queue.reserve(m_cells.size());
+  }
+
+  template <class World>
+  void prepare(const World&, const typename World::State& state) {
+    m_queue.clear();
+    for (const std::int32_t p : m_cells) {
+      const bool uncovered = state.visits[static_cast<std::size_t>(p)] == 0;
+      m_dist[static_cast<std::size_t>(p)] = uncovered ? 0 : kFar;
+      if (uncovered) m_queue.push_back(p);
+    }
+    for (std::size_t head = 0; head < m_queue.size(); ++head) {
+      const std::int32_t p = m_queue[head];
+      const std::int32_t next = m_dist[static_cast<std::size_t>(p)] + 1;
+      for (int a = 0; a < 4; ++a) {
+        const std::int32_t q = p + env::kActionDRow[a] * m_stride + env::kActionDCol[a];
+        const auto qi = static_cast<std::size_t>(q);
+        if (m_target[qi] && m_dist[qi] == kFar) {
+          m_dist[qi] = next;
+          m_queue.push_back(q);
+        }
+      }
+    }
+  }
+
+  template <int W, class World>
+  discretizer::ObsKey<W> key(const World& world, const typename World::State& state,
+                             int robot) const {
+    discretizer::ObsKey<W> k = world.template observe<W, Cells>(state, robot);
+    const std::int32_t centre = world.to_padded(world.cell_of(state, robot));
+    k.w[window_words(m_delta)] = static_cast<std::uint64_t>(
+        direction_digit(m_dist, centre, m_stride, m_delta, m_beyond));
+    return k;
+  }
+
+  /// The BFS distances of the last prepare() (per padded cell; kFar: no uncovered cell).
+  const std::vector<std::int32_t>& distances() const { return m_dist; }
+
+ private:
+  std::int32_t m_stride;
+  int m_delta;
+  bool m_beyond;
+  std::vector<std::uint8_t> m_target;  ///< per padded cell: a target cell
+  std::vector<std::int32_t> m_cells;   ///< padded indices of the target cells
+  std::vector<std::int32_t> m_dist;    ///< per padded cell: moves to the nearest uncovered cell
+  std::vector<std::int32_t> m_queue;
+};
+
+}  // namespace fieldcov::learner

@@ -1,0 +1,170 @@
+// The learner's variations beyond the paper (LearnerOptions): each changes behaviour in the
+// expected direction on a small case, and the paper's loop is untouched.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "env/grid_world.h"
+#include "learner/runner.h"
+#include "learner/state_keys.h"
+#include "support/paper_field.h"
+
+namespace fieldcov::learner {
+namespace {
+
+TEST(LocationKeys, DifferPerCellAndIgnoreTheWindow) {
+  const core::Scenario s = testing::map_scenario("######\n#1..2#\n#....#\n######\n",
+                                                 "[robots]\ncount = 2\n[sensing]\nradius = 1\n");
+  const env::GridWorld world(s);
+  env::GridState state;
+  world.reset(state);
+  LocationKeys keys;
+  const auto k0 = keys.key<1>(world, state, 0);
+  const auto k1 = keys.key<1>(world, state, 1);
+  EXPECT_EQ(k0.w[0], static_cast<std::uint64_t>(world.map().index({1, 1})));
+  EXPECT_EQ(k1.w[0], static_cast<std::uint64_t>(world.map().index({4, 1})));
+  // Every free cell gets its own key.
+  std::set<std::uint64_t> seen;
+  for (int r = 1; r <= 2; ++r) {
+    for (int c = 1; c <= 4; ++c) {
+      state.pos[0] = world.to_padded({c, r});
+      seen.insert(keys.key<1>(world, state, 0).w[0]);
+    }
+  }
+  EXPECT_EQ(seen.size(), 8u);
+}
+
+TEST(DirectionKeys, PointAlongAShortestPathToTheNearestUncoveredCell) {
+  // A corridor longer than the window: the robot at the left end, everything but the far end
+  // covered.
+  const core::Scenario s =
+      testing::map_scenario("##########\n#1.......#\n##########\n", "[sensing]\nradius = 1\n");
+  const env::GridWorld world(s);
+  env::GridState state;
+  world.reset(state);
+  for (int c = 1; c <= 6; ++c) state.visits[world.to_padded({c, 1})] = 1;
+  DirectionKeys<8> beyond(world, true), always(world, false);
+  beyond.prepare(world, state);
+  always.prepare(world, state);
+  // Nearest uncovered cell (7, 1) is 6 moves to the right: digit 1 + Right (2) = 3.
+  EXPECT_EQ(beyond.key<2>(world, state, 0).w[1], 3u);
+  EXPECT_EQ(always.key<2>(world, state, 0).w[1], 3u);
+  // The window word is the plain observation.
+  EXPECT_EQ(beyond.key<2>(world, state, 0).w[0], (world.observe<2, 8>(state, 0).w[0]));
+  // Next to an uncovered cell: the window shows it, so "beyond" gives 0, "always" still points.
+  state.pos[0] = world.to_padded({6, 1});
+  EXPECT_EQ(beyond.key<2>(world, state, 0).w[1], 0u);
+  EXPECT_EQ(always.key<2>(world, state, 0).w[1], 3u);
+  // Uncovered cell to the left only: Left (0) -> 1.
+  for (int c = 1; c <= 8; ++c) state.visits[world.to_padded({c, 1})] = c == 1 ? 0 : 1;
+  state.pos[0] = world.to_padded({8, 1});
+  always.prepare(world, state);
+  EXPECT_EQ(always.key<2>(world, state, 0).w[1], 1u);
+  // Nothing uncovered: 0.
+  state.visits[world.to_padded({1, 1})] = 1;
+  always.prepare(world, state);
+  EXPECT_EQ(always.key<2>(world, state, 0).w[1], 0u);
+}
+
+TEST(DirectionKeys, DigitDecodesToTheActionOfTheSmallestNeighbourDistance) {
+  // dist on a 3 x 3 padded patch around centre 4 (stride 3): left 5, up 2, right 2, down 7.
+  std::vector<std::int32_t> dist = {kFar, 2, kFar, 5, 3, 2, kFar, 7, kFar};
+  EXPECT_EQ(direction_digit(dist, 4, 3, 1, false), 2);  // up (1) wins the tie with right
+  EXPECT_EQ(direction_digit(dist, 4, 3, 2, true), 2);   // 3 moves: beyond a delta-2 window
+  EXPECT_EQ(direction_digit(dist, 4, 3, 3, true), 0);   // within a delta-3 window
+  std::vector<std::int32_t> none(9, kFar);
+  EXPECT_EQ(direction_digit(none, 4, 3, 1, false), 0);
+}
+
+TEST(OptimisticInit, NewRowsStartAtTheInitialValueAndUntriedActionsArePreferred) {
+  const core::Scenario s =
+      testing::map_scenario("#####\n#1..#\n#####\n", "[sensing]\nradius = 1\n");
+  const env::GridWorld world(s);
+  env::GridState start;
+  world.reset(start);
+  const auto key = world.observe<1, 8>(start, 0);
+  QTable<1, 4> zero(1), optimistic(1);
+  env::GridState state;
+  core::Rng rng(1, "exploration");
+  EpisodeParams p;
+  p.max_steps = 2;
+  p.q_init = 5.0;
+  ObservationKeys<8> keys;
+  run_episode_with<ObservationKeys<8>, false>(world, zero, state, rng, p, keys);
+  run_episode_with<ObservationKeys<8>, true>(world, optimistic, state, rng, p, keys);
+  // Both bump the walls left, then up. Zero rows: the tried actions fall below 0, the untried
+  // stay at 0; optimistic rows: every new row starts at 5 and the tried actions fall below it.
+  const auto& z = *zero.find(key);
+  const auto& o = *optimistic.find(key);
+  EXPECT_LT(z[0], 0.0);
+  EXPECT_EQ(z[2], 0.0);
+  EXPECT_LT(o[0], 5.0);
+  EXPECT_LT(o[1], 5.0);
+  EXPECT_EQ(o[2], 5.0);
+  EXPECT_EQ(o[3], 5.0);
+  // The greedy choice of the start state is now an untried action (Right), not a tried one.
+  EXPECT_EQ(greedy_action(o.data(), 4), 2);
+  EXPECT_EQ(optimistic.states(), 1u);  // a wall bump returns to the same window
+}
+
+TEST(Variants, PaperOptionsTakeThePaperLoop) {
+  EXPECT_TRUE(paper_options().paper_loop());
+  EXPECT_FALSE(tuned_options().paper_loop());
+  core::Scenario s = testing::paper_scenario();
+  s.learner.episodes = 20;
+  const env::GridWorld world(s);
+  TrainOptions o;
+  o.learner = s.learner;
+  o.seed = 3;
+  AnyQTable a = make_qtable(2, 4), b = make_qtable(2, 4);
+  const TrainResult ra = train_grid(world, o, a);
+  // The variant loop with nothing changed but a zero initial value gives the same run.
+  QTable<1, 4>& qb = std::get<QTable<1, 4>>(b);
+  ObservationKeys<24> keys;
+  const TrainResult rb = train_with<ObservationKeys<24>, true>(world, qb, o, keys);
+  ASSERT_EQ(ra.episodes.size(), rb.episodes.size());
+  for (std::size_t i = 0; i < ra.episodes.size(); ++i)
+    EXPECT_EQ(ra.episodes[i].steps, rb.episodes[i].steps);
+  EXPECT_EQ(serialize_qtable(a), serialize_qtable(b));
+}
+
+TEST(Variants, DesignsRoundTripThroughQtableBin) {
+  for (const StateDesign d : {StateDesign::Location, StateDesign::ObservationDirection}) {
+    core::Scenario s = testing::paper_scenario();
+    s.learner.episodes = 5;
+    const env::GridWorld world(s);
+    TrainOptions o;
+    o.learner = s.learner;
+    o.variant.state = d;
+    AnyQTable t = make_qtable(2, 4);
+    train_grid(world, o, t);
+    EXPECT_EQ(table_design(t), d);
+    EXPECT_GT(table_states(t), 0u);
+    QTableInfo info;
+    const AnyQTable back = load_qtable_bytes(serialize_qtable(t), "mem", &info);
+    EXPECT_EQ(info.design, d);
+    EXPECT_EQ(info.format_version, 1u);
+    EXPECT_EQ(serialize_qtable(back), serialize_qtable(t));
+    AnyQTable copy = back;
+    const EpisodeStats g = greedy_episode_grid(world, copy, 200);
+    EXPECT_EQ(g.target, 85);
+  }
+}
+
+TEST(Variants, DirectionKeysOnThePaperFieldAtReset) {
+  const core::Scenario s = testing::paper_scenario();
+  const env::GridWorld world(s, {.robots = 3, .delta = 2});
+  env::GridState st;
+  world.reset(st);
+  DirectionKeys<24> always(world, false), beyond(world, true);
+  always.prepare(world, st);
+  beyond.prepare(world, st);
+  for (int i = 0; i < 3; ++i) {
+    // Everything around is uncovered: the nearest is a neighbour, to the left (ties: first).
+    EXPECT_EQ(always.key<2>(world, st, i).w[1], 1u);
+    EXPECT_EQ(beyond.key<2>(world, st, i).w[1], 0u);
+  }
+}
+
+}  // namespace
+}  // namespace fieldcov::learner
