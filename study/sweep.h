@@ -1,0 +1,65 @@
+#pragma once
+// `fieldcov sweep SWEEP.toml [--jobs J] [--out DIR]`: many trials, one table.
+//
+// The sweep file (study/sweep_file.h, study/README.md) names a scenario, lists of values for any
+// keys and a number of seeds. Every configuration (one value per varied key) x seed is a trial,
+// run in a world of its own with its own table and random streams, so its result does not depend
+// on the number of threads. Output folder (default sweeps/<sweep-file-stem>/):
+//   trials/<hash>.json  one file per finished trial, named by a hash of the trial's description
+//                       (scenario text digest, overrides, world, policy, seed, eval settings,
+//                       fieldcov version), written atomically
+//   results.csv         one row per trial, in trial order; no timing, so byte-identical whatever
+//                       --jobs is and after an interrupted sweep is resumed
+//   timings.csv         wall time per trial (and training time)
+//   table.md            per configuration statistics
+// Resume: a rerun into the same folder skips every trial whose file exists and holds the same
+// description; results.csv, timings.csv and table.md are assembled from the trial files of the
+// current sweep only. A changed sweep file therefore reuses exactly the trials it shares with
+// the old one and computes the rest; trial files of the old sweep that the new one does not
+// have are left alone, never read into the results (the summary line counts them).
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace fieldcov::study {
+
+/// Progress report: trials finished so far (of those to compute in this run), total to compute,
+/// and a short status text. Called from worker threads, one call at a time.
+using ProgressCallback =
+    std::function<void(std::int64_t done, std::int64_t total, const std::string& status)>;
+
+/// How to run a sweep.
+struct SweepOptions {
+  std::string path;       ///< the sweep file
+  int jobs = 1;           ///< worker threads (>= 1)
+  std::string out;        ///< output folder; "" = sweeps/<sweep-file-stem>
+  bool quiet = false;     ///< no summary and table on stdout
+  bool progress = false;  ///< draw a progress bar on stderr (the CLI: stderr is a terminal)
+  /// Replaces the built-in bar when set (the CLI may pass its own app::Progress).
+  ProgressCallback on_progress;
+  /// Stop after computing this many trials (tests: an interrupted sweep); nullopt: no limit.
+  std::optional<std::int64_t> max_trials;
+};
+
+/// What a sweep did.
+struct SweepReport {
+  std::string out_dir;
+  std::int64_t trials = 0;    ///< trials of the sweep
+  std::int64_t computed = 0;  ///< computed in this run
+  std::int64_t reused = 0;    ///< found finished in the output folder
+  std::int64_t stale = 0;     ///< trial files in the folder that belong to no trial of this sweep
+  bool complete = false;      ///< every trial finished; results.csv and table.md written
+  double seconds = 0.0;       ///< wall time of this run
+};
+
+/// Runs a sweep. Throws core::InputError for bad input (sweep file, scenario keys, jobs), before
+/// any trial runs; rethrows the first error of a trial after the other workers stopped (trials
+/// finished by then keep their files, so a rerun resumes).
+SweepReport sweep(const SweepOptions& options);
+
+/// Runs a sweep and prints a summary (unless quiet). Returns the exit status: 0 when complete,
+/// 1 when stopped early (max_trials). Throws as sweep() does.
+int run_sweep(const SweepOptions& options);
+
+}  // namespace fieldcov::study

@@ -1,0 +1,487 @@
+#include "study/sweep_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+#include <toml++/toml.h>
+
+#include "core/io.h"
+
+namespace fieldcov::study {
+
+namespace {
+
+constexpr std::array<const char*, 7> kTopKeys = {"scenario", "seeds", "name", "description",
+                                                 "vary",     "set",   "eval"};
+constexpr std::array<const char*, 2> kEvalKeys = {"episodes", "max_steps"};
+constexpr std::array<const char*, 2> kWorlds = {"grid", "physics"};
+constexpr std::array<const char*, 4> kPolicies = {"qlearning", "random", "frontier", "planner"};
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t change =
+          prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                                 std::tolower(static_cast<unsigned char>(b[j - 1]))
+                             ? 0
+                             : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, change});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// "; did you mean 'x'?" for the closest of `names` within two edits, else "".
+template <std::size_t N>
+std::string did_you_mean(std::string_view word, const std::array<const char*, N>& names) {
+  std::size_t best = 3;
+  const char* pick = nullptr;
+  for (const char* n : names) {
+    const std::size_t d = edit_distance(word, n);
+    if (d < best && d < std::max<std::size_t>(word.size(), 1)) {
+      best = d;
+      pick = n;
+    }
+  }
+  return pick ? std::string("; did you mean '") + pick + "'?" : std::string();
+}
+
+template <std::size_t N>
+std::string one_of(const std::array<const char*, N>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i > 0) out += i + 1 == N ? " or " : ", ";
+    out += std::string("\"") + names[i] + "\"";
+  }
+  return out;
+}
+
+std::string quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+// A TOML basic string holding `s`.
+std::string toml_string(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof(buffer), "\\u%04x", u);
+      out += buffer;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// Canonical TOML text of a value: shortest round-trip numbers, floats always with a point or
+// exponent (so they stay floats), inline tables with sorted, quoted keys.
+std::string toml_text(const toml::node& node) {
+  if (const auto* v = node.as_integer()) return std::to_string(v->get());
+  if (const auto* v = node.as_floating_point()) {
+    char buffer[40];
+    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v->get());
+    std::string text(buffer, r.ptr);
+    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // n: inf, nan
+    return text;
+  }
+  if (const auto* v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (const auto* v = node.as_string()) return toml_string(v->get());
+  if (const auto* a = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      if (i > 0) out += ", ";
+      out += toml_text(*a->get(i));
+    }
+    return out + "]";
+  }
+  if (const auto* t = node.as_table()) {
+    std::string out = "{";
+    bool first = true;
+    for (const auto& [k, v] : *t) {
+      if (!first) out += ", ";
+      first = false;
+      out += toml_string(k.str()) + " = " + toml_text(v);
+    }
+    return out + "}";
+  }
+  std::ostringstream os;  // dates and times
+  if (const auto* v = node.as_date()) os << v->get();
+  if (const auto* v = node.as_time()) os << v->get();
+  if (const auto* v = node.as_date_time()) os << v->get();
+  return os.str();
+}
+
+std::string type_text(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "a list";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date or time";
+  }
+}
+
+// What was found, for messages: the value itself when short, else its type.
+std::string found_text(const toml::node& node) {
+  if (node.is_table() || node.is_array()) return type_text(node);
+  const std::string text = toml_text(node);
+  return text.size() <= 40 ? text : type_text(node);
+}
+
+struct Reader {
+  std::string path;
+
+  core::SourceLocation where(const toml::source_region& region) const {
+    const auto& b = region.begin;
+    return {path, static_cast<int>(b.line), static_cast<int>(b.column)};
+  }
+  core::SourceLocation where(const toml::node& node) const { return where(node.source()); }
+  core::SourceLocation where(const toml::key& key) const { return where(key.source()); }
+
+  KeyValue value(const std::string& key, const toml::node& node) const {
+    KeyValue v;
+    v.key = key;
+    v.text = toml_text(node);
+    v.display = node.is_string() ? std::string(node.as_string()->get()) : v.text;
+    v.where = where(node);
+    return v;
+  }
+
+  // Checks a world / policy value.
+  template <std::size_t N>
+  void check_name(const std::string& key, const toml::node& node,
+                  const std::array<const char*, N>& names) const {
+    const auto* s = node.as_string();
+    if (s == nullptr) throw core::InputError(where(node), key, one_of(names), found_text(node));
+    for (const char* n : names) {
+      if (s->get() == n) return;
+    }
+    throw core::InputError::message(where(node), key,
+                                    "expected " + one_of(names) + ", got " + toml_string(s->get()) +
+                                        did_you_mean(s->get(), names));
+  }
+
+  void check_special(const std::string& key, const toml::node& node) const {
+    if (key == "world") check_name(key, node, kWorlds);
+    if (key == "policy") check_name(key, node, kPolicies);
+  }
+
+  // [vary]: every leaf a non-empty list of distinct values; tables nest dotted keys.
+  void read_vary(const toml::table& table, const std::string& prefix,
+                 std::vector<std::pair<const toml::node*, VariedKey>>& out) const {
+    for (const auto& [k, node] : table) {
+      const std::string key =
+          prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      if (const auto* sub = node.as_table()) {
+        read_vary(*sub, key, out);
+        continue;
+      }
+      const auto* list = node.as_array();
+      if (list == nullptr) {
+        throw core::InputError(where(node), "vary." + key,
+                               "a list of values, e.g. " + key + " = [" + found_text(node) + "]",
+                               found_text(node));
+      }
+      if (list->empty()) {
+        throw core::InputError(where(node), "vary." + key, "a non-empty list of values", "[]");
+      }
+      VariedKey vk;
+      vk.key = key;
+      vk.where = where(node);
+      std::set<std::string> seen;
+      for (const toml::node& element : *list) {
+        if (prefix.empty()) check_special(key, element);
+        KeyValue v = value(key, element);
+        if (!seen.insert(v.text).second) {
+          throw core::InputError::message(v.where, "vary." + key, "duplicate value " + v.text);
+        }
+        vk.values.push_back(std::move(v));
+      }
+      out.emplace_back(&node, std::move(vk));
+    }
+  }
+
+  // [set]: any value; tables nest dotted keys.
+  void read_set(const toml::table& table, const std::string& prefix,
+                std::vector<std::pair<const toml::node*, KeyValue>>& out) const {
+    for (const auto& [k, node] : table) {
+      const std::string key =
+          prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      if (const auto* sub = node.as_table()) {  // [set.robots] or robots = {count = 2}
+        read_set(*sub, key, out);
+        continue;
+      }
+      if (prefix.empty()) check_special(key, node);
+      out.emplace_back(&node, value(key, node));
+    }
+  }
+};
+
+// File order of nodes (toml++ tables iterate in key order).
+template <class T>
+void sort_by_source(std::vector<std::pair<const toml::node*, T>>& v) {
+  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
+    const auto& x = a.first->source().begin;
+    const auto& y = b.first->source().begin;
+    return std::pair(x.line, x.column) < std::pair(y.line, y.column);
+  });
+}
+
+}  // namespace
+
+const char* world_name(WorldKind w) { return w == WorldKind::Physics ? "physics" : "grid"; }
+
+const char* policy_name(PolicyKind p) {
+  switch (p) {
+    case PolicyKind::QLearning:
+      return "qlearning";
+    case PolicyKind::Random:
+      return "random";
+    case PolicyKind::Frontier:
+      return "frontier";
+    default:
+      return "planner";
+  }
+}
+
+SweepSpec parse_sweep(const std::string& path) {
+  return parse_sweep_string(core::read_file(path, "sweep"), path);
+}
+
+SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
+  const Reader r{path};
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw core::InputError::message({path, static_cast<int>(b.line), static_cast<int>(b.column)},
+                                    "", "invalid TOML: " + std::string(e.description()));
+  }
+
+  // Unknown keys first, the first in file order.
+  {
+    std::vector<const toml::key*> unknown;
+    for (const auto& [k, node] : root) {
+      const auto known = std::find_if(kTopKeys.begin(), kTopKeys.end(),
+                                      [&](const char* n) { return k.str() == n; });
+      if (known == kTopKeys.end()) unknown.push_back(&k);
+    }
+    std::sort(unknown.begin(), unknown.end(), [](const toml::key* a, const toml::key* b) {
+      return std::pair(a->source().begin.line, a->source().begin.column) <
+             std::pair(b->source().begin.line, b->source().begin.column);
+    });
+    if (!unknown.empty()) {
+      const std::string key(unknown.front()->str());
+      throw core::InputError::message(r.where(*unknown.front()), key,
+                                      "unknown key" + did_you_mean(key, kTopKeys) +
+                                          " (a sweep file has " + one_of(kTopKeys) + ")");
+    }
+  }
+
+  SweepSpec spec;
+  spec.path = path;
+  spec.name = std::filesystem::path(path).stem().string();
+
+  auto string_key = [&](const char* key, std::string& out) -> const toml::node* {
+    const toml::node* node = root.get(key);
+    if (node == nullptr) return nullptr;
+    const auto* s = node->as_string();
+    if (s == nullptr) throw core::InputError(r.where(*node), key, "a string", found_text(*node));
+    out = s->get();
+    return node;
+  };
+
+  // scenario
+  const toml::node* scenario = string_key("scenario", spec.scenario_written);
+  if (scenario == nullptr) {
+    throw core::InputError(
+        {path, 0, 0}, "scenario",
+        "the scenario file to run, e.g. scenario = \"../scenarios/paper-12x12.toml\"",
+        "no scenario key");
+  }
+  spec.scenario_where = r.where(*scenario);
+  {
+    namespace fs = std::filesystem;
+    const fs::path written(spec.scenario_written);
+    const fs::path resolved =
+        written.is_absolute() ? written : fs::path(path).parent_path() / written;
+    spec.scenario_path = resolved.lexically_normal().string();
+    std::error_code ec;
+    if (spec.scenario_written.empty() || !fs::is_regular_file(resolved, ec)) {
+      throw core::InputError(spec.scenario_where, "scenario",
+                             "an existing scenario file (relative to the sweep file's folder)",
+                             toml_string(spec.scenario_written) + ", which is " +
+                                 quote(spec.scenario_path) + ": no such file");
+    }
+  }
+  string_key("name", spec.name);
+  string_key("description", spec.description);
+
+  // seeds
+  if (const toml::node* node = root.get("seeds")) {
+    if (const auto* n = node->as_integer()) {
+      if (n->get() < 1 || n->get() > kMaxTrials) {
+        throw core::InputError(
+            r.where(*node), "seeds",
+            "a number of seeds from 1 to " + std::to_string(kMaxTrials) + " or a list of seeds",
+            std::to_string(n->get()));
+      }
+      for (std::int64_t s = 1; s <= n->get(); ++s)
+        spec.seeds.push_back(static_cast<std::uint64_t>(s));
+    } else if (const auto* list = node->as_array()) {
+      if (list->empty()) throw core::InputError(r.where(*node), "seeds", "at least one seed", "[]");
+      std::set<std::int64_t> seen;
+      for (const toml::node& e : *list) {
+        const auto* s = e.as_integer();
+        if (s == nullptr || s->get() < 0) {
+          throw core::InputError(r.where(e), "seeds", "a seed (an integer >= 0)", found_text(e));
+        }
+        if (!seen.insert(s->get()).second) {
+          throw core::InputError::message(r.where(e), "seeds",
+                                          "duplicate seed " + std::to_string(s->get()));
+        }
+        spec.seeds.push_back(static_cast<std::uint64_t>(s->get()));
+      }
+    } else {
+      throw core::InputError(r.where(*node), "seeds", "a number of seeds or a list of seeds",
+                             found_text(*node));
+    }
+  } else {
+    spec.seeds.push_back(1);
+  }
+
+  // vary
+  if (const toml::node* node = root.get("vary")) {
+    const auto* table = node->as_table();
+    if (table == nullptr)
+      throw core::InputError(r.where(*node), "vary", "a table ([vary])", found_text(*node));
+    std::vector<std::pair<const toml::node*, VariedKey>> keys;
+    r.read_vary(*table, "", keys);
+    sort_by_source(keys);
+    for (auto& [n, vk] : keys) spec.vary.push_back(std::move(vk));
+  }
+
+  // set
+  if (const toml::node* node = root.get("set")) {
+    const auto* table = node->as_table();
+    if (table == nullptr)
+      throw core::InputError(r.where(*node), "set", "a table ([set])", found_text(*node));
+    std::vector<std::pair<const toml::node*, KeyValue>> values;
+    r.read_set(*table, "", values);
+    sort_by_source(values);
+    for (auto& [n, v] : values) {
+      const auto dup = std::find_if(spec.vary.begin(), spec.vary.end(),
+                                    [&](const VariedKey& vk) { return vk.key == v.key; });
+      if (dup != spec.vary.end()) {
+        throw core::InputError::message(v.where, "set." + v.key,
+                                        "also varied at " + core::format_location(dup->where) +
+                                            "; give it in [vary] or in [set], not both");
+      }
+      spec.set.push_back(std::move(v));
+    }
+  }
+
+  // eval
+  if (const toml::node* node = root.get("eval")) {
+    const auto* table = node->as_table();
+    if (table == nullptr)
+      throw core::InputError(r.where(*node), "eval", "a table ([eval])", found_text(*node));
+    for (const auto& [k, v] : *table) {
+      const std::string key(k.str());
+      if (key == "episodes" || key == "max_steps") {
+        const auto* n = v.as_integer();
+        const std::int64_t limit = key == "episodes" ? 100000 : std::int64_t{1} << 40;
+        if (n == nullptr || n->get() < 1 || n->get() > limit) {
+          throw core::InputError(r.where(v), "eval." + key,
+                                 "an integer from 1 to " + std::to_string(limit), found_text(v));
+        }
+        if (key == "episodes") {
+          spec.eval_episodes = static_cast<int>(n->get());
+        } else {
+          spec.eval_max_steps = n->get();
+        }
+      } else {
+        throw core::InputError::message(r.where(k), "eval." + key,
+                                        "unknown key" + did_you_mean(key, kEvalKeys) +
+                                            " ([eval] has " + one_of(kEvalKeys) + ")");
+      }
+    }
+  }
+
+  std::int64_t trials = static_cast<std::int64_t>(spec.seeds.size());
+  for (const VariedKey& vk : spec.vary) {
+    trials *= static_cast<std::int64_t>(vk.values.size());
+    if (trials > kMaxTrials) {
+      throw core::InputError(vk.where, "vary." + vk.key,
+                             "at most " + std::to_string(kMaxTrials) + " trials in all",
+                             "more (configurations x seeds)");
+    }
+  }
+  return spec;
+}
+
+std::vector<Configuration> configurations(const SweepSpec& spec) {
+  std::size_t count = 1;
+  for (const VariedKey& vk : spec.vary) count *= vk.values.size();
+  std::vector<Configuration> out;
+  out.reserve(count);
+  for (std::size_t index = 0; index < count; ++index) {
+    Configuration c;
+    c.index = static_cast<int>(index);
+    // Mixed radix, the last varied key changing fastest.
+    std::size_t rest = index;
+    c.values.resize(spec.vary.size());
+    for (std::size_t k = spec.vary.size(); k-- > 0;) {
+      const auto& values = spec.vary[k].values;
+      c.values[k] = values[rest % values.size()];
+      rest /= values.size();
+    }
+    std::vector<const KeyValue*> all;
+    for (const KeyValue& v : spec.set) all.push_back(&v);
+    for (const KeyValue& v : c.values) all.push_back(&v);
+    for (const KeyValue* v : all) {
+      if (v->key == "world") {
+        c.world = v->display == "physics" ? WorldKind::Physics : WorldKind::Grid;
+      } else if (v->key == "policy") {
+        const auto p = std::find(kPolicies.begin(), kPolicies.end(), v->display);
+        c.policy = static_cast<PolicyKind>(p - kPolicies.begin());
+      } else {
+        c.overrides.push_back({v->key, v->text, core::format_location(v->where)});
+      }
+    }
+    std::stable_sort(
+        c.overrides.begin(), c.overrides.end(),
+        [](const core::Override& a, const core::Override& b) { return a.key < b.key; });
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace fieldcov::study

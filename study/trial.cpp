@@ -1,0 +1,295 @@
+#include "study/trial.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "baselines/baseline.h"
+#include "core/rng.h"
+#include "core/version.h"
+#include "env/grid_world.h"
+#include "env/physics_world.h"
+#include "learner/qtable.h"
+#include "learner/runner.h"
+
+namespace fieldcov::study {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+learner::TrainResult train_on(const env::GridWorld& w, const learner::TrainOptions& o,
+                              learner::AnyQTable& t) {
+  return learner::train_grid(w, o, t);
+}
+learner::TrainResult train_on(const env::PhysicsCoverageWorld& w, const learner::TrainOptions& o,
+                              learner::AnyQTable& t) {
+  return learner::train_physics(w, o, t);
+}
+learner::EpisodeStats greedy_on(const env::GridWorld& w, learner::AnyQTable& t, std::int64_t cap) {
+  return learner::greedy_episode_grid(w, t, cap);
+}
+learner::EpisodeStats greedy_on(const env::PhysicsCoverageWorld& w, learner::AnyQTable& t,
+                                std::int64_t cap) {
+  return learner::greedy_episode_physics(w, t, cap);
+}
+learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
+  return learner::random_episode_grid(w, rng, cap);
+}
+learner::EpisodeStats random_on(const env::PhysicsCoverageWorld& w, core::Rng& rng,
+                                std::int64_t cap) {
+  return learner::random_episode_physics(w, rng, cap);
+}
+learner::EpisodeStats baseline_on(const env::GridWorld& w, baselines::BaselineKind k,
+                                  std::int64_t cap) {
+  return baselines::baseline_episode_grid(w, k, cap);
+}
+learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w, baselines::BaselineKind k,
+                                  std::int64_t cap) {
+  return baselines::baseline_episode_physics(w, k, cap);
+}
+
+// The step cap `fieldcov eval` uses when none is given: learner.max_steps in the grid world; in
+// the physics world, where every joint step is simulated, at most 20 joint steps per target cell.
+template <class World>
+std::int64_t default_cap(const World& world, const core::Scenario& s) {
+  if constexpr (std::is_same_v<World, env::PhysicsCoverageWorld>) {
+    return std::min<std::int64_t>(s.learner.max_steps, 20LL * std::max(1, world.target_cells()));
+  } else {
+    return s.learner.max_steps;
+  }
+}
+
+EvalEpisode to_episode(const learner::EpisodeStats& s) {
+  return {s.steps, s.completed, s.covered, s.target, s.physics ? s.sim_time_s : 0.0};
+}
+
+template <class World>
+TrialResult run_in(const World& world, const core::Scenario& scenario, const Configuration& config,
+                   std::uint64_t seed, int eval_episodes,
+                   std::optional<std::int64_t> eval_max_steps) {
+  TrialResult r;
+  r.free_cells = world.target_cells();
+  r.bound_counting = world.bounds().counting;
+  r.bound_parity = world.bounds().parity;
+  r.physics = std::is_same_v<World, env::PhysicsCoverageWorld>;
+  const std::int64_t cap = eval_max_steps.value_or(default_cap(world, scenario));
+  r.eval_max_steps = cap;
+  switch (config.policy) {
+    case PolicyKind::QLearning: {
+      learner::TrainOptions options;
+      options.learner = scenario.learner;
+      options.seed = seed;
+      options.greedy_max_steps = cap;
+      learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
+      const learner::TrainResult t = train_on(world, options, table);
+      TrainFigures f;
+      f.episodes = static_cast<int>(t.episodes.size());
+      double after = 0.0;
+      int after_n = 0;
+      const bool long_run = t.episodes.size() > 500;
+      for (const auto& e : t.episodes) {
+        f.steps_max = std::max(f.steps_max, e.steps);
+        f.steps_min = f.steps_min == 0 ? e.steps : std::min(f.steps_min, e.steps);
+        if (!long_run || e.episode > 500) {
+          after += static_cast<double>(e.steps);
+          ++after_n;
+        }
+      }
+      f.steps_avg_after_500 = after_n > 0 ? after / after_n : 0.0;
+      f.moves = t.moves;
+      r.train = f;
+      r.train_seconds = t.train_seconds;
+      r.q_states = learner::table_states(table);
+      // The trainer's own greedy episode is the first evaluation episode (same cap).
+      r.episodes.push_back(to_episode(t.greedy));
+      for (int k = 1; k < eval_episodes; ++k)
+        r.episodes.push_back(to_episode(greedy_on(world, table, cap)));
+      break;
+    }
+    case PolicyKind::Random: {
+      core::Rng rng(seed, "evaluation");
+      for (int k = 0; k < eval_episodes; ++k)
+        r.episodes.push_back(to_episode(random_on(world, rng, cap)));
+      break;
+    }
+    case PolicyKind::Frontier:
+    case PolicyKind::Planner: {
+      const auto kind = config.policy == PolicyKind::Frontier ? baselines::BaselineKind::Frontier
+                                                              : baselines::BaselineKind::Planner;
+      for (int k = 0; k < eval_episodes; ++k)
+        r.episodes.push_back(to_episode(baseline_on(world, kind, cap)));
+      break;
+    }
+  }
+  return r;
+}
+
+template <class T>
+ordered_json optional_json(const std::optional<T>& v) {
+  return v ? ordered_json(*v) : ordered_json(nullptr);
+}
+
+}  // namespace
+
+std::optional<double> TrialResult::steps() const {
+  double sum = 0.0;
+  int n = 0;
+  for (const EvalEpisode& e : episodes) {
+    if (!e.completed) continue;
+    sum += static_cast<double>(e.steps);
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return sum / n;
+}
+
+double TrialResult::completed() const {
+  if (episodes.empty()) return 0.0;
+  const auto n = std::count_if(episodes.begin(), episodes.end(),
+                               [](const EvalEpisode& e) { return e.completed; });
+  return static_cast<double>(n) / static_cast<double>(episodes.size());
+}
+
+double TrialResult::coverage() const {
+  if (episodes.empty()) return 0.0;
+  double sum = 0.0;
+  for (const EvalEpisode& e : episodes) {
+    sum += e.target > 0 ? static_cast<double>(e.covered) / e.target : 1.0;
+  }
+  return sum / static_cast<double>(episodes.size());
+}
+
+std::optional<double> TrialResult::sim_time_s() const {
+  if (!physics || episodes.empty()) return std::nullopt;
+  double sum = 0.0;
+  for (const EvalEpisode& e : episodes) sum += e.sim_time_s;
+  return sum / static_cast<double>(episodes.size());
+}
+
+std::string digest(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  h = core::mix64(h);
+  char buffer[17];
+  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(h));
+  return buffer;
+}
+
+ordered_json trial_description(const SweepSpec& spec, const Configuration& config,
+                               std::uint64_t seed, const std::string& scenario_digest) {
+  ordered_json overrides = ordered_json::array();
+  for (const core::Override& o : config.overrides) overrides.push_back({o.key, o.value});
+  ordered_json d;
+  d["format"] = kTrialFormat;
+  d["version"] = kVersion;
+  d["scenario"] = spec.scenario_written;
+  d["scenario_digest"] = scenario_digest;
+  d["overrides"] = std::move(overrides);
+  d["world"] = world_name(config.world);
+  d["policy"] = policy_name(config.policy);
+  d["seed"] = seed;
+  d["eval_episodes"] = spec.eval_episodes;
+  d["eval_max_steps"] = optional_json(spec.eval_max_steps);
+  return d;
+}
+
+TrialResult run_trial(const core::Scenario& scenario, const Configuration& config,
+                      std::uint64_t seed, int eval_episodes,
+                      std::optional<std::int64_t> eval_max_steps) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TrialResult r;
+  if (config.world == WorldKind::Physics) {
+    const env::PhysicsCoverageWorld world(scenario);
+    r = run_in(world, scenario, config, seed, eval_episodes, eval_max_steps);
+  } else {
+    const env::GridWorld world(scenario);
+    r = run_in(world, scenario, config, seed, eval_episodes, eval_max_steps);
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+ordered_json trial_json(const TrialSpec& trial, const TrialResult& r) {
+  ordered_json episodes = ordered_json::array();
+  for (const EvalEpisode& e : r.episodes) {
+    ordered_json j;
+    j["steps"] = e.steps;
+    j["completed"] = e.completed;
+    j["covered"] = e.covered;
+    j["target"] = e.target;
+    if (r.physics) j["sim_time_s"] = e.sim_time_s;
+    episodes.push_back(std::move(j));
+  }
+  ordered_json result;
+  result["free_cells"] = r.free_cells;
+  result["bound_counting"] = r.bound_counting;
+  result["bound_parity"] = r.bound_parity;
+  result["eval_max_steps"] = r.eval_max_steps;
+  result["physics"] = r.physics;
+  result["episodes"] = std::move(episodes);
+  result["q_states"] = optional_json(r.q_states);
+  if (r.train) {
+    result["train"] = {{"episodes", r.train->episodes},
+                       {"steps_max", r.train->steps_max},
+                       {"steps_min", r.train->steps_min},
+                       {"steps_avg_after_500", r.train->steps_avg_after_500},
+                       {"moves", r.train->moves}};
+  } else {
+    result["train"] = nullptr;
+  }
+  ordered_json j;
+  j["format"] = kTrialFormat;
+  j["hash"] = trial.hash;
+  j["trial"] = trial.index;
+  j["description"] = trial.description;
+  j["result"] = std::move(result);
+  j["timing"] = {{"seconds", r.seconds}, {"train_seconds", r.train_seconds}};
+  return j;
+}
+
+std::optional<TrialResult> read_trial_json(const nlohmann::json& j, const TrialSpec& trial) {
+  try {
+    if (!j.is_object() || j.value("format", 0) != kTrialFormat) return std::nullopt;
+    // Compare descriptions key by key, whatever the order they were read in.
+    if (j.at("description") != nlohmann::json::parse(trial.description.dump())) return std::nullopt;
+    const auto& res = j.at("result");
+    TrialResult r;
+    r.free_cells = res.at("free_cells").get<int>();
+    r.bound_counting = res.at("bound_counting").get<std::int64_t>();
+    r.bound_parity = res.at("bound_parity").get<std::int64_t>();
+    r.eval_max_steps = res.at("eval_max_steps").get<std::int64_t>();
+    r.physics = res.at("physics").get<bool>();
+    for (const auto& e : res.at("episodes")) {
+      EvalEpisode ep;
+      ep.steps = e.at("steps").get<std::int64_t>();
+      ep.completed = e.at("completed").get<bool>();
+      ep.covered = e.at("covered").get<int>();
+      ep.target = e.at("target").get<int>();
+      if (r.physics) ep.sim_time_s = e.at("sim_time_s").get<double>();
+      r.episodes.push_back(ep);
+    }
+    if (r.episodes.empty()) return std::nullopt;
+    if (!res.at("q_states").is_null()) r.q_states = res.at("q_states").get<std::size_t>();
+    if (!res.at("train").is_null()) {
+      const auto& t = res.at("train");
+      TrainFigures f;
+      f.episodes = t.at("episodes").get<int>();
+      f.steps_max = t.at("steps_max").get<std::int64_t>();
+      f.steps_min = t.at("steps_min").get<std::int64_t>();
+      f.steps_avg_after_500 = t.at("steps_avg_after_500").get<double>();
+      f.moves = t.at("moves").get<std::int64_t>();
+      r.train = f;
+    }
+    r.seconds = j.at("timing").at("seconds").get<double>();
+    r.train_seconds = j.at("timing").at("train_seconds").get<double>();
+    return r;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace fieldcov::study

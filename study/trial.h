@@ -1,0 +1,99 @@
+#pragma once
+// One trial of a sweep: one configuration x one seed, run in a world of its own, and its
+// result as stored in the trial's file (trials/<hash>.json) in the sweep's output folder.
+//
+//   qlearning  learner::train_grid / train_physics with the trial seed, then greedy (epsilon 0)
+//              evaluation episodes; the training figures are recorded as summary.json has them
+//   random     learner::random_episode_* with core::Rng(seed, "evaluation"), one stream for all
+//              evaluation episodes of the trial (as `fieldcov eval`)
+//   frontier,  baselines::baseline_episode_grid / baseline_episode_physics (deterministic: every
+//   planner    seed gives the same episode)
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scenario.h"
+#include "study/sweep_file.h"
+
+namespace fieldcov::study {
+
+/// What one evaluation episode did.
+struct EvalEpisode {
+  std::int64_t steps = 0;   ///< joint steps
+  bool completed = false;   ///< every target cell covered within the cap
+  int covered = 0;          ///< target cells covered at the end
+  int target = 0;           ///< target (reachable free) cells
+  double sim_time_s = 0.0;  ///< simulated seconds (physics world), else 0
+  bool operator==(const EvalEpisode&) const = default;
+};
+
+/// Training figures of a qlearning trial (as `fieldcov train` writes them to summary.json).
+struct TrainFigures {
+  int episodes = 0;
+  std::int64_t steps_max = 0;
+  std::int64_t steps_min = 0;
+  double steps_avg_after_500 = 0.0;  ///< mean over episodes after the 500th (all if fewer)
+  std::int64_t moves = 0;            ///< robot-moves in training
+  bool operator==(const TrainFigures&) const = default;
+};
+
+/// The deterministic outcome of a trial, and its timing (the one part that varies between runs).
+struct TrialResult {
+  int free_cells = 0;  ///< target (reachable free) cells, as summary.json's free_cells
+  std::int64_t bound_counting = 0;
+  std::int64_t bound_parity = 0;
+  std::int64_t eval_max_steps = 0;  ///< the step cap the evaluation used
+  std::vector<EvalEpisode> episodes;
+  std::optional<std::size_t> q_states;  ///< qlearning: table states after training
+  std::optional<TrainFigures> train;    ///< qlearning only
+  bool physics = false;                 ///< ran in the physics world
+  // Timing (timings.csv, table.md; never results.csv).
+  double seconds = 0.0;        ///< wall time of the whole trial
+  double train_seconds = 0.0;  ///< wall time of the training loop (qlearning)
+
+  /// Mean steps of the completed evaluation episodes; nullopt when none completed.
+  std::optional<double> steps() const;
+  /// Completed share of the evaluation episodes (0 or 1 with one episode).
+  double completed() const;
+  /// Mean covered fraction of the evaluation episodes.
+  double coverage() const;
+  /// Mean simulated seconds of the evaluation episodes (physics world).
+  std::optional<double> sim_time_s() const;
+};
+
+/// A trial: what it runs and how its file is named.
+struct TrialSpec {
+  int index = 0;   ///< configuration * seeds + seed position
+  int config = 0;  ///< configuration index
+  std::uint64_t seed = 1;
+  nlohmann::ordered_json description;  ///< everything the result depends on
+  std::string hash;                    ///< 16 hex digits of a 64-bit hash of the description
+};
+
+/// Version of the trial file layout; part of every description, so a change recomputes.
+inline constexpr int kTrialFormat = 1;
+
+/// The description of a trial. `scenario_digest` is a digest of the scenario's text (and of its
+/// map file, if any), so an edited scenario recomputes.
+nlohmann::ordered_json trial_description(const SweepSpec& spec, const Configuration& config,
+                                         std::uint64_t seed, const std::string& scenario_digest);
+
+/// 16 hex digits of FNV-1a 64 of `bytes`, finished by core::mix64.
+std::string digest(const std::string& bytes);
+
+/// Runs a trial of `config` with `seed` on `scenario` (loaded with the configuration's
+/// overrides). `eval_episodes` >= 1; `eval_max_steps` nullopt: the CLI's default cap.
+TrialResult run_trial(const core::Scenario& scenario, const Configuration& config,
+                      std::uint64_t seed, int eval_episodes,
+                      std::optional<std::int64_t> eval_max_steps);
+
+/// The trial file: {"format", "hash", "description", "result", "timing"}.
+nlohmann::ordered_json trial_json(const TrialSpec& trial, const TrialResult& result);
+/// Reads a trial file's result; nullopt when the file is not a trial file of `trial` (another
+/// description, another format, or unreadable).
+std::optional<TrialResult> read_trial_json(const nlohmann::json& j, const TrialSpec& trial);
+
+}  // namespace fieldcov::study
