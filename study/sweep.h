@@ -25,7 +25,9 @@
 namespace fieldcov::study {
 
 /// Progress report: trials finished so far (of those to compute in this run), total to compute,
-/// and a short status text. Called from worker threads, one call at a time.
+/// and a short status text. Called once with done 0 before the first trial starts (so a bar
+/// that needs its total up front can be made then), then after every trial from the worker
+/// threads, one call at a time. Not called when nothing is left to compute.
 using ProgressCallback =
     std::function<void(std::int64_t done, std::int64_t total, const std::string& status)>;
 

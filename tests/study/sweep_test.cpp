@@ -168,6 +168,14 @@ TEST(SweepFile, SeedsCountMeansOneToN) {
   EXPECT_EQ(configurations(spec).size(), 1u);
   EXPECT_EQ(configurations(spec)[0].policy, PolicyKind::QLearning);
   EXPECT_EQ(configurations(spec)[0].world, WorldKind::Grid);
+
+  // world and policy may be fixed in [set].
+  const SweepSpec fixed = parse_sweep(
+      write(dir / "f.toml",
+            "scenario = \"paper.toml\"\n[set]\nworld = \"physics\"\npolicy = \"planner\"\n"));
+  EXPECT_EQ(configurations(fixed)[0].world, WorldKind::Physics);
+  EXPECT_EQ(configurations(fixed)[0].policy, PolicyKind::Planner);
+  EXPECT_TRUE(configurations(fixed)[0].overrides.empty());
 }
 
 TEST(SweepFile, TheExampleLoadsEveryConfiguration) {
