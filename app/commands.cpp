@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/format.h"
+#include "app/layouts.h"
 #include "app/progress.h"
 #include "app/replay.h"
 #include "baselines/baseline.h"
@@ -19,8 +20,8 @@
 #include "core/version.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
-#include "physics/world.h"
 #include "learner/runner.h"
+#include "physics/world.h"
 #include "render/gl_context.h"
 
 namespace fieldcov::app {
@@ -77,8 +78,7 @@ learner::TrainResult train_on(const env::PhysicsCoverageWorld& w, const learner:
                               learner::AnyQTable& t, const learner::EpisodeCallback& cb) {
   return learner::train_physics(w, o, t, cb);
 }
-learner::EpisodeStats greedy_on(const env::GridWorld& w, learner::AnyQTable& t,
-                                std::int64_t cap) {
+learner::EpisodeStats greedy_on(const env::GridWorld& w, learner::AnyQTable& t, std::int64_t cap) {
   return learner::greedy_episode_grid(w, t, cap);
 }
 learner::EpisodeStats greedy_on(const env::PhysicsCoverageWorld& w, learner::AnyQTable& t,
@@ -89,8 +89,8 @@ learner::EpisodeStats baseline_on(const env::GridWorld& w, baselines::BaselineKi
                                   std::int64_t cap) {
   return baselines::baseline_episode_grid(w, kind, cap);
 }
-learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w,
-                                  baselines::BaselineKind kind, std::int64_t cap) {
+learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w, baselines::BaselineKind kind,
+                                  std::int64_t cap) {
   return baselines::baseline_episode_physics(w, kind, cap);
 }
 learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
@@ -176,23 +176,35 @@ struct PhysicsTotals {
 };
 
 template <class World>
-int train_in(const RunOptions& o, const core::Scenario& scenario, const World& world) {
-  const std::string dir = o.out.empty() ? default_run_dir(o, world) : o.out;
+int train_in(const RunOptions& o, const core::Scenario& scenario, const World& base) {
+  const std::string dir = o.out.empty() ? default_run_dir(o, base) : o.out;
+  const int layouts = o.layouts.value_or(1);
+  check_layouts(scenario, layouts, "--layouts");
 
   learner::TrainOptions options;
   options.learner = scenario.learner;
   options.seed = o.seed;
-  options.greedy_max_steps = default_greedy_cap(world, scenario);
-  learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
+  options.greedy_max_steps = default_greedy_cap(base, scenario);
+  learner::AnyQTable table = learner::make_qtable(base.delta(), base.actions());
   Progress progress(scenario.learner.episodes, !o.quiet && Progress::stderr_is_terminal(), "train");
-  const learner::TrainResult r =
-      train_on(world, options, table, [&](const learner::EpisodeStats& e) {
-        std::string line = "eps " + fmt_fixed(e.epsilon, 3) + "  steps " +
-                           std::to_string(e.steps) + "  states " + std::to_string(e.q_states);
-        if (e.physics) line += "  sim " + fmt_fixed(e.sim_time_s, 0) + " s";
-        progress.update(e.episode, line);
-      });
+  auto on_episode = [&](const learner::EpisodeStats& e) {
+    std::string line = "eps " + fmt_fixed(e.epsilon, 3) + "  steps " + std::to_string(e.steps) +
+                       "  states " + std::to_string(e.q_states);
+    if (e.physics) line += "  sim " + fmt_fixed(e.sim_time_s, 0) + " s";
+    progress.update(e.episode, line);
+  };
+  // --layouts K: one table across K generated layouts, a new one each episode.
+  std::optional<LayoutCycle<World>> cycle;
+  if (layouts > 1) cycle.emplace(scenario, scenario.layout_seed, layouts);
+  const learner::TrainResult r = cycle ? train_table(*cycle, options, table, on_episode)
+                                       : train_on(base, options, table, on_episode);
   progress.finish();
+  // The world the final greedy episode ran on (the layout after the last training episode);
+  // bounds and figures are that layout's.
+  const World& world = cycle ? cycle->world(scenario.learner.episodes % layouts) : base;
+  const std::uint64_t greedy_layout_seed =
+      cycle ? scenario.layout_seed + static_cast<std::uint64_t>(scenario.learner.episodes % layouts)
+            : scenario.layout_seed;
 
   // Table I figures.
   std::int64_t smax = 0, smin = 0;
@@ -220,7 +232,9 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& w
   j["actions"] = world.actions();
   j["episodes"] = scenario.learner.episodes;
   j["seed"] = o.seed;
-  j["layout_seed"] = scenario.seed;
+  j["layout_seed"] = scenario.layout_seed;
+  j["layouts"] = layouts;
+  j["final_greedy_layout_seed"] = greedy_layout_seed;
   j["free_cells"] = world.target_cells();
   j["bound_counting"] = world.bounds().counting;
   j["bound_parity"] = world.bounds().parity;
@@ -251,18 +265,16 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& w
     j["final_greedy_collisions"] = r.greedy.collisions;
     j["final_greedy_energy_j"] = r.greedy.energy_j;
     j["final_greedy_failed_primitives"] = r.greedy.failed_primitives;
-    j["physics"] = {{"dt", scenario.physics.dt},
-                    {"velocity_iterations", scenario.physics.velocity_iterations},
-                    {"position_iterations", scenario.physics.position_iterations},
-                    {"robot_radius", scenario.robots.radius},
-                    {"max_speed", scenario.robots.max_speed},
-                    {"max_accel", scenario.robots.max_accel},
-                    {"sensing_shape", scenario.sensing.shape == core::SensingShape::Disc
-                                          ? "disc"
-                                          : "square"},
-                    {"occlusion", scenario.sensing.occlusion},
-                    {"memory", scenario.sensing.memory == core::SensingMemory::Shared ? "shared"
-                                                                                      : "none"}};
+    j["physics"] = {
+        {"dt", scenario.physics.dt},
+        {"velocity_iterations", scenario.physics.velocity_iterations},
+        {"position_iterations", scenario.physics.position_iterations},
+        {"robot_radius", scenario.robots.radius},
+        {"max_speed", scenario.robots.max_speed},
+        {"max_accel", scenario.robots.max_accel},
+        {"sensing_shape", scenario.sensing.shape == core::SensingShape::Disc ? "disc" : "square"},
+        {"occlusion", scenario.sensing.occlusion},
+        {"memory", scenario.sensing.memory == core::SensingMemory::Shared ? "shared" : "none"}};
   }
   j["learner"] = {{"alpha", scenario.learner.alpha},
                   {"gamma", scenario.learner.gamma},
@@ -275,16 +287,17 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& w
   std::printf(
       "%s  %s  N=%d delta=%d seed=%llu  episodes %d: max %lld  min %lld  %s %.1f"
       "  greedy %s  (bounds %lld counting, %lld parity)\n",
-      scenario.name.c_str(), o.world.c_str(), world.robots(), world.delta(), static_cast<unsigned long long>(o.seed),
-      scenario.learner.episodes, static_cast<long long>(smax), static_cast<long long>(smin),
+      scenario.name.c_str(), o.world.c_str(), world.robots(), world.delta(),
+      static_cast<unsigned long long>(o.seed), scenario.learner.episodes,
+      static_cast<long long>(smax), static_cast<long long>(smin),
       long_run ? "avg after ep. 500" : "avg", avg_after,
       r.greedy.completed ? std::to_string(r.greedy.steps).c_str() : "did not finish",
       static_cast<long long>(world.bounds().counting),
       static_cast<long long>(world.bounds().parity));
   if (const PaperRow* p = paper_row(scenario, world.robots(), world.delta())) {
     std::printf("%*s  paper (Table %s, grid):  max %.0f  min %.0f  avg after ep. 500 %.1f\n",
-                static_cast<int>(scenario.name.size() + o.world.size() + 2), "", p->delta == 2 ? "I" : "II", p->max,
-                p->min, p->avg);
+                static_cast<int>(scenario.name.size() + o.world.size() + 2), "",
+                p->delta == 2 ? "I" : "II", p->max, p->min, p->avg);
   }
   if (is_physics<World>()) {
     std::printf("%.0f joint steps/s, %zu Q-table states; results in %s/\n",
@@ -338,14 +351,33 @@ namespace {
 
 template <class World>
 int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& scenario,
-            const World& world, std::optional<learner::AnyQTable>& table,
+            const World& base, std::optional<learner::AnyQTable>& table,
             const learner::QTableInfo& info, bool builtin) {
   const std::optional<baselines::BaselineKind> baseline = baselines::parse_baseline(e.policy);
+  // --layout-seed S / --layouts K: episode k runs on layout S + (k - 1) mod K.
+  const bool on_layouts = o.layouts || o.layout_seed;
+  const int layouts = o.layouts.value_or(1);
+  check_layouts(scenario, layouts, "--layouts");
+  std::optional<LayoutCycle<World>> cycle;
+  if (on_layouts) cycle.emplace(scenario, o.layout_seed.value_or(scenario.layout_seed), layouts);
+  auto world_of = [&](int k) -> const World& {
+    return cycle ? cycle->world((k - 1) % layouts) : base;
+  };
+  const World& world = world_of(1);
   // One episode of the policy: the table greedily, a baseline, or random moves.
-  auto episode = [&](core::Rng& rng, std::int64_t cap) {
-    if (table) return greedy_on(world, *table, cap);
-    if (baseline) return baseline_on(world, *baseline, cap);
-    return random_on(world, rng, cap);
+  if (!(e.epsilon >= 0.0 && e.epsilon <= 1.0))
+    throw core::InputError({"--epsilon", 0, 0}, "epsilon", "a rate in [0, 1]",
+                           fmt_double(e.epsilon));
+  if (e.epsilon > 0.0 && !table) {
+    throw core::InputError::message({"--epsilon", 0, 0}, "epsilon",
+                                    "only a qtable policy explores; the baselines and random "
+                                    "take no --epsilon");
+  }
+  auto episode = [&](const World& w, core::Rng& rng, std::int64_t cap) {
+    if (table && e.epsilon > 0.0) return epsilon_episode(w, *table, rng, e.epsilon, cap);
+    if (table) return greedy_on(w, *table, cap);
+    if (baseline) return baseline_on(w, *baseline, cap);
+    return random_on(w, rng, cap);
   };
   if (table) {
     if (info.delta != world.delta()) {
@@ -360,7 +392,7 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
           std::to_string(info.actions));
     }
   }
-  const int episodes = o.episodes.value_or(10);
+  const int episodes = o.episodes.value_or(on_layouts ? layouts : 10);
   const std::int64_t cap = e.max_steps.value_or(default_greedy_cap(world, scenario));
   if (episodes < 1)
     throw core::InputError({"--episodes", 0, 0}, "episodes", ">= 1", std::to_string(episodes));
@@ -376,7 +408,7 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
     // The automatic playback speed needs the episode's length: run it once unrecorded (it is
     // deterministic; a copy of the random stream gives the same draws).
     core::Rng probe = rng;
-    record.episode_sim_seconds = episode(probe, cap).sim_time_s;
+    record.episode_sim_seconds = episode(world, probe, cap).sim_time_s;
   }
   int frames = 0;
   std::vector<learner::EpisodeStats> eps;
@@ -384,10 +416,10 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
   for (int k = 1; k <= episodes; ++k) {
     learner::EpisodeStats s =
         recording && k == 1
-            ? record_episode(scenario, world, PolicyRef{table ? &*table : nullptr, baseline}, rng,
-                             cap, builtin ? e.policy : std::string("qtable"), record, frame_size,
-                             &frames)
-            : episode(rng, cap);
+            ? record_episode(
+                  scenario, world, PolicyRef{table ? &*table : nullptr, baseline, e.epsilon}, rng,
+                  cap, builtin ? e.policy : std::string("qtable"), record, frame_size, &frames)
+            : episode(world_of(k), rng, cap);
     s.episode = k;
     eps.push_back(s);
     progress.update(k, "steps " + std::to_string(s.steps));
@@ -395,15 +427,21 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
   progress.finish();
 
   std::vector<double> done_steps;
-  double coverage = 0.0;
+  double coverage = 0.0, ratio = 0.0;
   for (const auto& s : eps) {
-    if (s.completed) done_steps.push_back(static_cast<double>(s.steps));
+    if (s.completed) {
+      done_steps.push_back(static_cast<double>(s.steps));
+      // Each episode against its own layout's bound.
+      const double parity = static_cast<double>(world_of(s.episode).bounds().parity);
+      ratio += parity > 0 ? static_cast<double>(s.steps) / parity : 0.0;
+    }
     coverage += static_cast<double>(s.covered) / s.target;
   }
   coverage /= episodes;
   ordered_json j;
   j["policy"] = builtin ? e.policy : std::string("qtable");
   j["policy_file"] = builtin ? ordered_json(nullptr) : ordered_json(e.policy);
+  j["epsilon"] = e.epsilon;
   j["scenario"] = scenario.name;
   j["world"] = o.world;
   j["robots"] = world.robots();
@@ -412,7 +450,6 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
   j["seed"] = o.seed;
   j["max_steps"] = cap;
   j["free_cells"] = world.target_cells();
-  const double parity = static_cast<double>(world.bounds().parity);
   if (done_steps.empty()) {
     for (const char* k : {"steps_mean", "steps_std", "steps_min", "steps_max", "ratio_parity"})
       j[k] = nullptr;
@@ -427,12 +464,17 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
         static_cast<std::int64_t>(*std::min_element(done_steps.begin(), done_steps.end()));
     j["steps_max"] =
         static_cast<std::int64_t>(*std::max_element(done_steps.begin(), done_steps.end()));
-    j["ratio_parity"] = parity > 0 ? mean / parity : 0.0;
+    j["ratio_parity"] = ratio / static_cast<double>(done_steps.size());
   }
   j["completed_fraction"] = static_cast<double>(done_steps.size()) / episodes;
   j["coverage_mean"] = coverage;
   j["bound_counting"] = world.bounds().counting;
   j["bound_parity"] = world.bounds().parity;
+  if (on_layouts) {
+    // Bounds above are the first layout's; ratio_parity is per episode against its own layout.
+    j["layouts"] = layouts;
+    j["layout_seed"] = o.layout_seed.value_or(scenario.layout_seed);
+  }
   if constexpr (is_physics<World>()) {
     PhysicsTotals t;
     for (const auto& s : eps) t.add(s);
@@ -449,21 +491,21 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
   }
   std::printf("%s on %s (%s)  N=%d delta=%d: %zu/%d episodes completed",
               j["policy"].get<std::string>().c_str(), scenario.name.c_str(), o.world.c_str(),
-              world.robots(),
-              world.delta(), done_steps.size(), episodes);
+              world.robots(), world.delta(), done_steps.size(), episodes);
   if (!done_steps.empty()) {
-    std::printf(", steps mean %.1f (min %.0f, max %.0f), %.2fx the parity bound %lld",
+    std::printf(", steps mean %.1f (min %.0f, max %.0f), %.2fx the parity bound",
                 j["steps_mean"].get<double>(), j["steps_min"].get<std::int64_t>() * 1.0,
-                j["steps_max"].get<std::int64_t>() * 1.0, j["ratio_parity"].get<double>(),
-                static_cast<long long>(world.bounds().parity));
+                j["steps_max"].get<std::int64_t>() * 1.0, j["ratio_parity"].get<double>());
+    if (!on_layouts) std::printf(" %lld", static_cast<long long>(world.bounds().parity));
   }
   std::printf(", mean coverage %.1f%%\n", 100.0 * coverage);
   if constexpr (is_physics<World>()) {
-    std::printf("physics: %.1f simulated s, %.1f contact begins, %.1f J per episode; %lld failed "
-                "primitives\n",
-                j["sim_time_s_mean"].get<double>(), j["collisions_mean"].get<double>(),
-                j["energy_j_mean"].get<double>(),
-                static_cast<long long>(j["failed_primitives"].get<std::int64_t>()));
+    std::printf(
+        "physics: %.1f simulated s, %.1f contact begins, %.1f J per episode; %lld failed "
+        "primitives\n",
+        j["sim_time_s_mean"].get<double>(), j["collisions_mean"].get<double>(),
+        j["energy_j_mean"].get<double>(),
+        static_cast<long long>(j["failed_primitives"].get<std::int64_t>()));
   }
   if (!o.out.empty()) std::printf("results in %s/\n", o.out.c_str());
   if (!e.record.video.empty())
@@ -538,10 +580,11 @@ int validate_in(const RunOptions& o, const core::Scenario& s, const World& world
   std::printf("learner      alpha %g gamma %g epsilon %g decay %g, %d episodes\n", s.learner.alpha,
               s.learner.gamma, s.learner.epsilon, s.learner.decay, s.learner.episodes);
   if constexpr (is_physics<World>()) {
-    std::printf("physics      robot radius %g m, max speed %g m/s, max accel %g m/s^2, dt %g s, "
-                "%d/%d iterations\n",
-                s.robots.radius, s.robots.max_speed, s.robots.max_accel, s.physics.dt,
-                s.physics.velocity_iterations, s.physics.position_iterations);
+    std::printf(
+        "physics      robot radius %g m, max speed %g m/s, max accel %g m/s^2, dt %g s, "
+        "%d/%d iterations\n",
+        s.robots.radius, s.robots.max_speed, s.robots.max_accel, s.physics.dt,
+        s.physics.velocity_iterations, s.physics.position_iterations);
     std::printf("sensing      %s, occlusion %s, memory %s\n",
                 s.sensing.shape == core::SensingShape::Disc ? "disc" : "square",
                 s.sensing.occlusion ? "on" : "off",
@@ -563,12 +606,12 @@ int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::s
   check_world(o);
   const core::Scenario s = load_with_flags(o);
   return with_world(o, s, [&](const auto& world) {
-  const ActionScript script = parse_action_csv(core::read_file(actions_csv, "actions"), actions_csv,
-                                               world.robots(), world.actions());
-  core::write_file_atomic(trace_out, replay_trace(world, script));
-  std::printf("replayed %zu steps of %d robots; trace in %s\n", script.size(), world.robots(),
-              trace_out.c_str());
-  return 0;
+    const ActionScript script = parse_action_csv(core::read_file(actions_csv, "actions"),
+                                                 actions_csv, world.robots(), world.actions());
+    core::write_file_atomic(trace_out, replay_trace(world, script));
+    std::printf("replayed %zu steps of %d robots; trace in %s\n", script.size(), world.robots(),
+                trace_out.c_str());
+    return 0;
   });
 }
 

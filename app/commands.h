@@ -22,6 +22,10 @@ struct RunOptions {
   std::vector<std::string> sets;  ///< --set KEY=VALUE
   std::string out;                ///< --out DIR ("" = default run directory)
   bool quiet = false;             ///< --quiet: no progress bar
+  /// --layouts K: train: one table across K generated layouts (layout seeds from the scenario's
+  /// seed on); eval: cycle through K layouts from --layout-seed.
+  std::optional<int> layouts;
+  std::optional<std::uint64_t> layout_seed;  ///< --layout-seed S (eval): the first layout's seed
 };
 
 /// Loads the scenario of `o` with its flags applied as overrides.
@@ -35,6 +39,7 @@ struct EvalOptions {
   std::string policy;                     ///< qtable.bin path, or "random" / "frontier" / "planner"
   std::optional<std::int64_t> max_steps;  ///< step cap per episode (default learner.max_steps)
   RecordOptions record;                   ///< --video / --frames of the first episode
+  double epsilon = 0.0;  ///< --epsilon: a qtable's exploration rate in evaluation (0 = greedy)
 };
 /// `fieldcov eval`.
 int cmd_eval(const RunOptions& o, const EvalOptions& e);

@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   auto* train = app.add_subcommand("train", "train a Q-table on a scenario");
   add_scenario_options(train, train_o, true);
   train->add_option("--episodes", train_o.episodes, "training episodes (learner.episodes)");
+  train->add_option("--layouts", train_o.layouts,
+                    "train one table across K generated layouts ([field.random]), a new one "
+                    "each episode: layout seeds from the scenario's seed on");
   train->add_option("--out", train_o.out,
                     "run directory (default runs/<scenario>-<world>-N<n>-d<delta>-s<seed>)");
 
@@ -65,7 +68,17 @@ int main(int argc, char** argv) {
                    "qtable.bin (trained in either world), or a baseline: random, frontier "
                    "(nearest known uncovered cell), planner (offline balanced regions and routes)")
       ->required();
-  eval->add_option("--episodes", eval_o.episodes, "evaluation episodes (default 10)");
+  eval->add_option("--episodes", eval_o.episodes,
+                   "evaluation episodes (default 10, or one per layout with --layouts)");
+  eval->add_option("--epsilon", eval_e.epsilon,
+                   "a qtable's exploration rate during evaluation (default 0: greedy; a small "
+                   "rate breaks the cycles a greedy policy can fall into)");
+  eval->add_option("--layout-seed", eval_o.layout_seed,
+                   "evaluate on the layout generated from this seed ([field.random]), e.g. one "
+                   "the policy never saw")
+      ->check(kSeedCheck);
+  eval->add_option("--layouts", eval_o.layouts,
+                   "with --layout-seed S: cycle through layouts S .. S+K-1, one per episode");
   eval->add_option("--max-steps", eval_e.max_steps,
                    "step cap per episode (default learner.max_steps; physics world: at most 20 "
                    "per cell to cover)");
@@ -76,8 +89,7 @@ int main(int argc, char** argv) {
                    "the first episode's video frames as PNGs in this folder (grid: one per joint "
                    "step; physics: one per 1/fps simulated seconds)")
       ->type_name("DIR");
-  eval->add_option("--fps", eval_e.record.fps,
-                   "video frames per second (default 10)");
+  eval->add_option("--fps", eval_e.record.fps, "video frames per second (default 10)");
   eval->add_option("--speed", eval_e.record.speed,
                    "physics videos: simulated seconds per video second (default: real time, "
                    "sped up to last at most 2 minutes)");

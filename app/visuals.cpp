@@ -39,11 +39,8 @@ struct RecordingWorld {
   int target_cells() const { return world.target_cells(); }
   int covered(const State& s) const { return world.covered(s); }
   bool is_done(const State& s) const { return world.is_done(s); }
-  auto metrics(const State& s) const
-    requires requires { world.metrics(s); }
-  {
-    return world.metrics(s);
-  }
+  auto metrics(const State& s) const requires requires { world.metrics(s); }
+  { return world.metrics(s); }
   void reset(State& s) const {
     world.reset(s);
     on_state(s);
@@ -227,7 +224,8 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
     std::string line = "episode 1   step " + std::to_string(s.steps);
     if (kPhysics) {
       line += "   t " + fmt_fixed(sim_time(s), 1) + " s";
-      if (playback_speed(options) > 1.0) line += " (" + fmt_fixed(playback_speed(options), 0) + "x)";
+      if (playback_speed(options) > 1.0)
+        line += " (" + fmt_fixed(playback_speed(options), 0) + "x)";
     }
     line += "   coverage " + fmt_pct(static_cast<double>(world.covered(s)) / world.target_cells()) +
             (done ? "   done" : "");
@@ -282,9 +280,9 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
     std::optional<learner::AnyQTable> empty;
     if (!policy.table) empty.emplace(learner::make_qtable(world.delta(), world.actions()));
     learner::AnyQTable* table = policy.table ? policy.table : &*empty;
-    const double epsilon = policy.table ? 0.0 : 1.0;
+    const double epsilon = policy.table ? policy.epsilon : 1.0;
     core::Rng unused(0, "greedy");
-    core::Rng* draws = policy.table ? &unused : &rng;
+    core::Rng* draws = policy.table && policy.epsilon == 0.0 ? &unused : &rng;
     if constexpr (kPhysics) {
       stats = observed_episode(world, *table, *draws, epsilon, max_steps, on_state, &on_physics);
     } else {
@@ -298,11 +296,20 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
 
 }  // namespace
 
+learner::EpisodeStats epsilon_episode(const env::GridWorld& world, learner::AnyQTable& table,
+                                      core::Rng& rng, double epsilon, std::int64_t max_steps) {
+  return observed_episode(world, table, rng, epsilon, max_steps, NoHook{});
+}
+learner::EpisodeStats epsilon_episode(const env::PhysicsCoverageWorld& world,
+                                      learner::AnyQTable& table, core::Rng& rng, double epsilon,
+                                      std::int64_t max_steps) {
+  return observed_episode(world, table, rng, epsilon, max_steps, NoHook{});
+}
+
 learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::GridWorld& world,
                                      const PolicyRef& policy, core::Rng& rng,
                                      std::int64_t max_steps, const std::string& policy_name,
-                                     const RecordOptions& options, PixelSize size,
-                                     int* frames) {
+                                     const RecordOptions& options, PixelSize size, int* frames) {
   return record_any(scenario, world, policy, rng, max_steps, policy_name, options, size, frames);
 }
 
@@ -310,8 +317,7 @@ learner::EpisodeStats record_episode(const core::Scenario& scenario,
                                      const env::PhysicsCoverageWorld& world,
                                      const PolicyRef& policy, core::Rng& rng,
                                      std::int64_t max_steps, const std::string& policy_name,
-                                     const RecordOptions& options, PixelSize size,
-                                     int* frames) {
+                                     const RecordOptions& options, PixelSize size, int* frames) {
   return record_any(scenario, world, policy, rng, max_steps, policy_name, options, size, frames);
 }
 
@@ -381,7 +387,8 @@ void figures_any(const std::string& dir, const core::Scenario& scenario, const W
   const learner::EpisodeStats& g = result.greedy;
   const double coverage = static_cast<double>(g.covered) / g.target;
   // summary.md: a Table-I style row, and the paper's row when there is one.
-  std::string md = "# " + scenario.name + ", " + world_name<World>() + ", N = " + std::to_string(world.robots()) +
+  std::string md = "# " + scenario.name + ", " + world_name<World>() +
+                   ", N = " + std::to_string(world.robots()) +
                    ", δ = " + std::to_string(world.delta()) + ", seed " + std::to_string(tf.seed) +
                    "\n\n";
   md += "| | N | δ | episodes | max steps | min steps | " +
@@ -406,8 +413,8 @@ void figures_any(const std::string& dir, const core::Scenario& scenario, const W
   if (kPhysics && g.physics) {
     md += "Final greedy episode in the physics world: " + fmt_fixed(g.sim_time_s, 1) +
           " simulated seconds, " + std::to_string(g.collisions) + " contact begins, " +
-          fmt_fixed(g.energy_j, 1) + " J of actuator work, " +
-          std::to_string(g.failed_primitives) + " failed primitives.\n\n";
+          fmt_fixed(g.energy_j, 1) + " J of actuator work, " + std::to_string(g.failed_primitives) +
+          " failed primitives.\n\n";
   }
   md +=
       "![learning curve](learning-curve.png)\n\n![coverage of the final greedy episode]"
@@ -451,9 +458,8 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
   figures_any(dir, scenario, world, result, table, figures);
 }
 void write_train_figures(const std::string& dir, const core::Scenario& scenario,
-                         const env::PhysicsCoverageWorld& world,
-                         const learner::TrainResult& result, learner::AnyQTable& table,
-                         const TrainFigures& figures) {
+                         const env::PhysicsCoverageWorld& world, const learner::TrainResult& result,
+                         learner::AnyQTable& table, const TrainFigures& figures) {
   figures_any(dir, scenario, world, result, table, figures);
 }
 

@@ -59,11 +59,12 @@ PixelSize check_record_options(const RecordOptions& r);
 struct PolicyRef {
   learner::AnyQTable* table = nullptr;
   std::optional<baselines::BaselineKind> baseline;
+  double epsilon = 0.0;  ///< with a table: exploration rate of the evaluation (0 = greedy)
 };
 
 /// Runs one episode of `policy` (a table greedily, no learning; a baseline; or uniformly random
-/// moves as in learner::random_episode_*) and writes its frames: in the grid world one for the reset state
-/// and each joint step; in the physics world one per 1/fps simulated seconds (real-time
+/// moves as in learner::random_episode_*) and writes its frames: in the grid world one for the
+/// reset state and each joint step; in the physics world one per 1/fps simulated seconds (real-time
 /// playback), plus the first and the last state. `frames` (optional) gets the number written.
 learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::GridWorld& world,
                                      const PolicyRef& policy, core::Rng& rng,
@@ -76,6 +77,14 @@ learner::EpisodeStats record_episode(const core::Scenario& scenario,
                                      std::int64_t max_steps, const std::string& policy_name,
                                      const RecordOptions& options, PixelSize size,
                                      int* frames = nullptr);
+
+/// One episode of `table` at exploration rate `epsilon` without learning (0: greedy), drawing
+/// from `rng` (the same episode as learner::greedy_episode_* at epsilon 0).
+learner::EpisodeStats epsilon_episode(const env::GridWorld& world, learner::AnyQTable& table,
+                                      core::Rng& rng, double epsilon, std::int64_t max_steps);
+learner::EpisodeStats epsilon_episode(const env::PhysicsCoverageWorld& world,
+                                      learner::AnyQTable& table, core::Rng& rng, double epsilon,
+                                      std::int64_t max_steps);
 
 /// Table I figures of a training run.
 struct TrainFigures {
@@ -100,9 +109,8 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
                          const env::GridWorld& world, const learner::TrainResult& result,
                          learner::AnyQTable& table, const TrainFigures& figures);
 void write_train_figures(const std::string& dir, const core::Scenario& scenario,
-                         const env::PhysicsCoverageWorld& world,
-                         const learner::TrainResult& result, learner::AnyQTable& table,
-                         const TrainFigures& figures);
+                         const env::PhysicsCoverageWorld& world, const learner::TrainResult& result,
+                         learner::AnyQTable& table, const TrainFigures& figures);
 
 /// `fieldcov render`: the scenario as loaded, with its raster, starts and windows.
 int cmd_render(const core::Scenario& scenario, const env::GridWorld& world, const std::string& out,

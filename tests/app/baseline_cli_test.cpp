@@ -60,8 +60,7 @@ TEST(BaselineCli, PhysicsWorldPlannerCompletesAndRecordsTheSameEpisode) {
 
 TEST(BaselineCli, UnknownPolicyIsAMissingFile) {
   const fs::path dir = test_dir();
-  testing::expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy frontir"),
-                            {"frontir"});
+  testing::expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy frontir"), {"frontir"});
 }
 
 }  // namespace

@@ -147,8 +147,7 @@ TEST(PhysicsCli, VideoFramesFollowSimulatedTime) {
   EXPECT_GE(pngs, static_cast<int>(sim * 10.0) - 4);
   EXPECT_LE(pngs, static_cast<int>(sim * 10.0) + 6);
   EXPECT_GT(pngs, 5) << "more than one frame per joint step: the motion is shown";
-  EXPECT_EQ(testing::ffprobe_summary(dir / "v.mp4"),
-            "h264,96,96,yuv420p," + std::to_string(pngs));
+  EXPECT_EQ(testing::ffprobe_summary(dir / "v.mp4"), "h264,96,96,yuv420p," + std::to_string(pngs));
   EXPECT_NE(r.out.find(std::to_string(pngs) + " frames"), std::string::npos) << r.out;
 }
 
@@ -183,10 +182,10 @@ TEST(PhysicsCli, ValidateAndRenderInThePhysicsWorld) {
 
 TEST(PhysicsCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = test_dir();
-  expect_bad_input(run(dir, "eval " + quote(kPaper) +
-                                " --world physics --policy random --speed -2 --frames " +
-                                quote(dir / "f")),
-                   {"--speed", "-2"});
+  expect_bad_input(
+      run(dir, "eval " + quote(kPaper) + " --world physics --policy random --speed -2 --frames " +
+                   quote(dir / "f")),
+      {"--speed", "-2"});
   // A robot wider than a cell cannot run in the physics world.
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --world physics --set robots.radius=0.7"),
                    {"robots.radius"});
