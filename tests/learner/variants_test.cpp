@@ -166,5 +166,75 @@ TEST(Variants, DirectionKeysOnThePaperFieldAtReset) {
   }
 }
 
+// An empty walled field of side m with robots 1..3 in the top row.
+core::Scenario empty_field(int m) {
+  std::string map;
+  for (int r = 0; r < m; ++r) {
+    for (int c = 0; c < m; ++c) {
+      const bool wall = r == 0 || c == 0 || r == m - 1 || c == m - 1;
+      map += wall ? '#' : (r == 1 && c >= 1 && c <= 3) ? static_cast<char>('0' + c) : '.';
+    }
+    map += '\n';
+  }
+  return testing::map_scenario(map, "[robots]\ncount = 3\n[sensing]\nradius = 2\n");
+}
+
+// The paper's Section V argument, measured (docs/tuned-learner.md): the location table is one
+// state per visited cell, so it grows with the field; the observation table grows far slower
+// than the field (on these sizes it is still larger in absolute terms).
+TEST(LocationState, TableGrowsWithTheFieldObservationTableSublinearly) {
+  std::size_t loc[2], obs[2];
+  int cells[2];
+  const int sides[2] = {12, 24};
+  for (int i = 0; i < 2; ++i) {
+    core::Scenario s = empty_field(sides[i]);
+    s.learner.episodes = 20;
+    s.learner.max_steps = 20000;
+    const env::GridWorld world(s);
+    cells[i] = world.target_cells();
+    for (const StateDesign d : {StateDesign::Location, StateDesign::Observation}) {
+      TrainOptions o;
+      o.learner = s.learner;
+      o.greedy_max_steps = 10;
+      o.variant.state = d;
+      AnyQTable t = make_qtable(2, 4);
+      train_grid(world, o, t);
+      (d == StateDesign::Location ? loc : obs)[i] = table_states(t);
+    }
+  }
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(loc[i], static_cast<std::size_t>(cells[i]));
+  const double cell_growth = static_cast<double>(cells[1]) / cells[0];
+  const double obs_growth = static_cast<double>(obs[1]) / static_cast<double>(obs[0]);
+  std::printf("location %zu -> %zu, observation %zu -> %zu (cells x%.2f)\n", loc[0], loc[1],
+              obs[0], obs[1], cell_growth);
+  EXPECT_LT(obs_growth, 0.75 * cell_growth);
+}
+
+// The tuned configuration covers the paper field greedily with three robots. Measured over
+// seeds 1..5 (docs/tuned-learner.md): all complete, mean 37.4 joint steps (parity bound 29); the
+// bound here leaves a margin for compiler and library differences.
+TEST(Tuned, CoversThePaperFieldGreedilyWithThreeRobots) {
+  const core::Scenario s = testing::paper_scenario();
+  const env::GridWorld world(s, {.robots = 3, .delta = 2});
+  int completed = 0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    TrainOptions o;
+    o.learner = s.learner;
+    o.seed = seed;
+    o.greedy_max_steps = 1000;
+    o.variant = tuned_options();
+    AnyQTable t = make_qtable(2, 4);
+    const TrainResult r = train_grid(world, o, t);
+    std::printf("seed %llu: greedy %lld steps, completed %d\n",
+                static_cast<unsigned long long>(seed), static_cast<long long>(r.greedy.steps),
+                r.greedy.completed ? 1 : 0);
+    if (r.greedy.completed && r.greedy.steps <= 50) ++completed;
+    // The table's greedy policy replays the same from a loaded copy.
+    AnyQTable back = load_qtable_bytes(serialize_qtable(t), "mem");
+    EXPECT_EQ(greedy_episode_grid(world, back, 1000).steps, r.greedy.steps);
+  }
+  EXPECT_GE(completed, 2);
+}
+
 }  // namespace
 }  // namespace fieldcov::learner
