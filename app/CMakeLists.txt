@@ -3,5 +3,5 @@ target_include_directories(fieldcov_app_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_B
 target_link_libraries(fieldcov_app_lib PUBLIC fieldcov_learner fieldcov_baselines fieldcov_render nlohmann_json::nlohmann_json)
 
 add_executable(fieldcov main.cpp)
-target_link_libraries(fieldcov PRIVATE fieldcov_app_lib CLI11::CLI11)
+target_link_libraries(fieldcov PRIVATE fieldcov_app_lib fieldcov_study CLI11::CLI11)
 set_target_properties(fieldcov PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -10,8 +10,10 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/progress.h"
 #include "core/error.h"
 #include "core/version.h"
+#include "study/sweep.h"
 
 namespace {
 
@@ -116,6 +118,15 @@ int main(int argc, char** argv) {
   replay->add_option("--actions", actions_csv, "CSV with header step,robot,action")->required();
   replay->add_option("--out", trace_out, "trace CSV to write")->required();
 
+  fieldcov::study::SweepOptions sweep_o;
+  auto* sweep = app.add_subcommand("sweep", "many trials (configurations x seeds), one table");
+  sweep->add_option("sweep_file", sweep_o.path, "sweep file (.toml, see study/README.md)")
+      ->required();
+  sweep->add_option("--jobs", sweep_o.jobs, "worker threads (results do not depend on it)");
+  sweep->add_option("--out", sweep_o.out,
+                    "output folder (default sweeps/<sweep-file-stem>/); a rerun into it resumes");
+  sweep->add_flag("--quiet", sweep_o.quiet, "no progress bar, no table on stdout");
+
   bool quick = false;
   std::string bench_scenario = "scenarios/paper-12x12.toml";
   auto* bench = app.add_subcommand("bench", "training throughput figures, printed as a table");
@@ -141,6 +152,10 @@ int main(int argc, char** argv) {
     if (*render) return fieldcov::app::cmd_render(render_o, render_out, render_size);
     if (*validate) return fieldcov::app::cmd_validate(validate_o);
     if (*replay) return fieldcov::app::cmd_replay(replay_o, actions_csv, trace_out);
+    if (*sweep) {
+      sweep_o.progress = !sweep_o.quiet && fieldcov::app::Progress::stderr_is_terminal();
+      return fieldcov::study::run_sweep(sweep_o);
+    }
     if (*bench) return fieldcov::app::cmd_bench(bench_scenario, quick);
   } catch (const fieldcov::core::InputError& e) {
     std::fprintf(stderr, "fieldcov: %s\n", e.what());
