@@ -76,6 +76,7 @@ TEST(TunedStudy, DISABLED_PaperFieldGreedyStepsPerRobotCount) {
       int done = 0;
       double secs = 0.0;
       double states = 0.0;
+      double moves = 0.0;
       for (int seed = 1; seed <= seeds; ++seed) {
         TrainOptions o;
         o.learner = s.learner;
@@ -85,6 +86,7 @@ TEST(TunedStudy, DISABLED_PaperFieldGreedyStepsPerRobotCount) {
         AnyQTable t = make_qtable(2, 4);
         const TrainResult r = train_grid(world, o, t);
         secs += r.train_seconds;
+        moves += static_cast<double>(r.moves);
         states += static_cast<double>(table_states(t)) / seeds;
         if (r.greedy.completed) {
           ++done;
@@ -94,6 +96,7 @@ TEST(TunedStudy, DISABLED_PaperFieldGreedyStepsPerRobotCount) {
       const double mean = done ? sum / done : NAN;
       std::printf(" %.1f (%d/%d, %.2fx, %.0f st) |", mean, done, seeds,
                   mean / world.bounds().parity, states);
+      if (std::getenv("FIELDCOV_RATE")) std::printf(" %.1f M moves/s |", moves / secs / 1e6);
       std::fflush(stdout);
     }
     std::printf("\n");
