@@ -93,6 +93,14 @@ learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w, baselines:
                                   std::int64_t cap) {
   return baselines::baseline_episode_physics(w, kind, cap);
 }
+learner::EpisodeStats evaluate_on(const env::GridWorld& w, learner::AnyQTable& t, core::Rng& rng,
+                                  double epsilon, std::int64_t cap) {
+  return learner::evaluate_grid(w, t, rng, epsilon, cap);
+}
+learner::EpisodeStats evaluate_on(const env::PhysicsCoverageWorld& w, learner::AnyQTable& t,
+                                  core::Rng& rng, double epsilon, std::int64_t cap) {
+  return learner::evaluate_physics(w, t, rng, epsilon, cap);
+}
 learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
   return learner::random_episode_grid(w, rng, cap);
 }
@@ -182,11 +190,32 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   check_layouts(scenario, layouts, "--layouts");
 
   learner::TrainOptions options;
-  options.learner = scenario.learner;
+  // --learner: the paper's loop, or a named variant (learner/qlearning.h, LearnerOptions).
+  options.variant = o.learner == "tuned" ? learner::tuned_options() : learner::paper_options();
+  // What the user sets explicitly (--episodes, --set learner.KEY=...) wins over the variant.
+  auto user_set = [&](const std::string& key) {
+    if (key == "learner.episodes" && o.episodes) return true;
+    for (const std::string& text : o.sets)
+      if (core::parse_override(text).key == key) return true;
+    return false;
+  };
+  if (user_set("learner.alpha")) options.variant.alpha.reset();
+  if (user_set("learner.gamma")) options.variant.gamma.reset();
+  if (user_set("learner.epsilon")) options.variant.epsilon.reset();
+  if (user_set("learner.decay")) options.variant.decay.reset();
+  if (user_set("learner.episodes")) options.variant.episodes.reset();
+  options.learner = options.variant.apply(scenario.learner);
+  const core::LearnerSpec& spec = options.learner;
+  if (layouts > 1 && !options.variant.paper_loop()) {
+    throw core::InputError::message({"--layouts", 0, 0}, "layouts",
+                                    "--layouts trains with the paper's learner only; drop "
+                                    "--learner " +
+                                        o.learner);
+  }
   options.seed = o.seed;
   options.greedy_max_steps = default_greedy_cap(base, scenario);
   learner::AnyQTable table = learner::make_qtable(base.delta(), base.actions());
-  Progress progress(scenario.learner.episodes, !o.quiet && Progress::stderr_is_terminal(), "train");
+  Progress progress(spec.episodes, !o.quiet && Progress::stderr_is_terminal(), "train");
   auto on_episode = [&](const learner::EpisodeStats& e) {
     std::string line = "eps " + fmt_fixed(e.epsilon, 3) + "  steps " + std::to_string(e.steps) +
                        "  states " + std::to_string(e.q_states);
@@ -201,9 +230,9 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   progress.finish();
   // The world the final greedy episode ran on (the layout after the last training episode);
   // bounds and figures are that layout's.
-  const World& world = cycle ? cycle->world(scenario.learner.episodes % layouts) : base;
+  const World& world = cycle ? cycle->world(spec.episodes % layouts) : base;
   const std::uint64_t greedy_layout_seed =
-      cycle ? scenario.layout_seed + static_cast<std::uint64_t>(scenario.learner.episodes % layouts)
+      cycle ? scenario.layout_seed + static_cast<std::uint64_t>(spec.episodes % layouts)
             : scenario.layout_seed;
 
   // Table I figures.
@@ -230,7 +259,7 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   j["robots"] = world.robots();
   j["delta"] = world.delta();
   j["actions"] = world.actions();
-  j["episodes"] = scenario.learner.episodes;
+  j["episodes"] = spec.episodes;
   j["seed"] = o.seed;
   j["layout_seed"] = scenario.layout_seed;
   j["layouts"] = layouts;
@@ -276,11 +305,17 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
         {"occlusion", scenario.sensing.occlusion},
         {"memory", scenario.sensing.memory == core::SensingMemory::Shared ? "shared" : "none"}};
   }
-  j["learner"] = {{"alpha", scenario.learner.alpha},
-                  {"gamma", scenario.learner.gamma},
-                  {"epsilon", scenario.learner.epsilon},
-                  {"decay", scenario.learner.decay},
-                  {"max_steps", scenario.learner.max_steps}};
+  j["learner"] = {
+      {"name", o.learner},
+      {"state", options.variant.state == learner::StateDesign::Observation ? "observation"
+                : options.variant.state == learner::StateDesign::Location
+                    ? "location"
+                    : "observation+direction"},
+      {"alpha", spec.alpha},
+      {"gamma", spec.gamma},
+      {"epsilon", spec.epsilon},
+      {"decay", spec.decay},
+      {"max_steps", spec.max_steps}};
   j["version"] = kVersion;
   write_json(dir + "/summary.json", j);
 
@@ -288,9 +323,8 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
       "%s  %s  N=%d delta=%d seed=%llu  episodes %d: max %lld  min %lld  %s %.1f"
       "  greedy %s  (bounds %lld counting, %lld parity)\n",
       scenario.name.c_str(), o.world.c_str(), world.robots(), world.delta(),
-      static_cast<unsigned long long>(o.seed), scenario.learner.episodes,
-      static_cast<long long>(smax), static_cast<long long>(smin),
-      long_run ? "avg after ep. 500" : "avg", avg_after,
+      static_cast<unsigned long long>(o.seed), spec.episodes, static_cast<long long>(smax),
+      static_cast<long long>(smin), long_run ? "avg after ep. 500" : "avg", avg_after,
       r.greedy.completed ? std::to_string(r.greedy.steps).c_str() : "did not finish",
       static_cast<long long>(world.bounds().counting),
       static_cast<long long>(world.bounds().parity));
@@ -374,7 +408,7 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
                                     "take no --epsilon");
   }
   auto episode = [&](const World& w, core::Rng& rng, std::int64_t cap) {
-    if (table && e.epsilon > 0.0) return epsilon_episode(w, *table, rng, e.epsilon, cap);
+    if (table && e.epsilon > 0.0) return evaluate_on(w, *table, rng, e.epsilon, cap);
     if (table) return greedy_on(w, *table, cap);
     if (baseline) return baseline_on(w, *baseline, cap);
     return random_on(w, rng, cap);
@@ -401,6 +435,11 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
 
   const bool recording = !e.record.video.empty() || !e.record.frames.empty();
   const PixelSize frame_size = recording ? check_record_options(e.record) : PixelSize{};
+  if (recording && table && learner::table_design(*table) != learner::StateDesign::Observation) {
+    throw core::InputError::message({e.policy, 0, 0}, "qtable.header.state",
+                                    "videos and frames are drawn for observation-state tables "
+                                    "only (this one was trained with another state design)");
+  }
 
   core::Rng rng(o.seed, "evaluation");
   RecordOptions record = e.record;

@@ -22,6 +22,7 @@ struct RunOptions {
   std::vector<std::string> sets;  ///< --set KEY=VALUE
   std::string out;                ///< --out DIR ("" = default run directory)
   bool quiet = false;             ///< --quiet: no progress bar
+  std::string learner = "paper";  ///< --learner paper|tuned (train)
   /// --layouts K: train: one table across K generated layouts (layout seeds from the scenario's
   /// seed on); eval: cycle through K layouts from --layout-seed.
   std::optional<int> layouts;

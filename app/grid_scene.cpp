@@ -49,12 +49,12 @@ render::Scene raster_scene(const discretizer::GridMap& map, double cell_size, bo
 render::Scene grid_scene(const env::GridWorld& world, const env::GridState& state, double cell_size,
                          const GridSceneOptions& options) {
   const bool coverage = options.coverage && !state.first_robot.empty();
-  render::Scene s = raster_scene(
-      world.map(), cell_size, true,
-      coverage ? std::function<std::uint8_t(core::Cell)>([&](core::Cell c) {
-        return state.first_robot[static_cast<std::size_t>(world.to_padded(c))];
-      })
-               : nullptr);
+  render::Scene s =
+      raster_scene(world.map(), cell_size, true,
+                   coverage ? std::function<std::uint8_t(core::Cell)>([&](core::Cell c) {
+                     return state.first_robot[static_cast<std::size_t>(world.to_padded(c))];
+                   })
+                            : nullptr);
   for (int r = 0; r < static_cast<int>(state.pos.size()); ++r) {
     const core::Point p = cell_centre(world, cell_size, world.cell_of(state, r));
     s.robots.push_back({p.x(), p.y(), options.robot_radius * cell_size, r + 1});

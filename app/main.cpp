@@ -56,6 +56,12 @@ int main(int argc, char** argv) {
   auto* train = app.add_subcommand("train", "train a Q-table on a scenario");
   add_scenario_options(train, train_o, true);
   train->add_option("--episodes", train_o.episodes, "training episodes (learner.episodes)");
+  train
+      ->add_option("--learner", train_o.learner,
+                   "paper (the authors' learner, default) or tuned (observation + direction to "
+                   "the nearest uncovered cell, alpha 0.05, gamma 0.8, 2000 episodes; "
+                   "docs/tuned-learner.md)")
+      ->check(CLI::IsMember({"paper", "tuned"}));
   train->add_option("--layouts", train_o.layouts,
                     "train one table across K generated layouts ([field.random]), a new one "
                     "each episode: layout seeds from the scenario's seed on");

@@ -296,16 +296,6 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
 
 }  // namespace
 
-learner::EpisodeStats epsilon_episode(const env::GridWorld& world, learner::AnyQTable& table,
-                                      core::Rng& rng, double epsilon, std::int64_t max_steps) {
-  return observed_episode(world, table, rng, epsilon, max_steps, NoHook{});
-}
-learner::EpisodeStats epsilon_episode(const env::PhysicsCoverageWorld& world,
-                                      learner::AnyQTable& table, core::Rng& rng, double epsilon,
-                                      std::int64_t max_steps) {
-  return observed_episode(world, table, rng, epsilon, max_steps, NoHook{});
-}
-
 learner::EpisodeStats record_episode(const core::Scenario& scenario, const env::GridWorld& world,
                                      const PolicyRef& policy, core::Rng& rng,
                                      std::int64_t max_steps, const std::string& policy_name,
@@ -378,12 +368,38 @@ render::Figure learning_curve(const core::Scenario& scenario,
 
 namespace {
 
+// The last state of a greedy episode, drawn with `so`; `steps` gets the episode's length.
+template <class World>
+render::Scene coverage_scene_any(const World& world, double cell_size, learner::AnyQTable& table,
+                                 std::int64_t max_steps, const GridSceneOptions& so,
+                                 std::int64_t* steps) {
+  using State = typename World::State;
+  render::Scene scene;
+  core::Rng unused(0, "greedy");
+  const learner::EpisodeStats e =
+      observed_episode(world, table, unused, 0.0, max_steps, [&](const State& s) {
+        if (s.done || s.steps >= max_steps) scene = scene_of(world, s, cell_size, so);
+      });
+  if (steps) *steps = e.steps;
+  return scene;
+}
+
+template <class World>
+render::Scene coverage_scene_public(const World& world, double cell_size, learner::AnyQTable& table,
+                                    std::int64_t max_steps,
+                                    const std::vector<std::string>& overlay) {
+  GridSceneOptions so;
+  so.sensing = false;
+  so.legend = true;
+  so.overlay = overlay;
+  return coverage_scene_any(world, cell_size, table, max_steps, so, nullptr);
+}
+
 template <class World>
 void figures_any(const std::string& dir, const core::Scenario& scenario, const World& world,
                  const learner::TrainResult& result, learner::AnyQTable& table,
                  const TrainFigures& tf) {
   constexpr bool kPhysics = std::is_same_v<World, env::PhysicsCoverageWorld>;
-  using State = typename World::State;
   const learner::EpisodeStats& g = result.greedy;
   const double coverage = static_cast<double>(g.covered) / g.target;
   // summary.md: a Table-I style row, and the paper's row when there is one.
@@ -439,18 +455,30 @@ void figures_any(const std::string& dir, const core::Scenario& scenario, const W
                     : "did NOT complete: " + fmt_pct(coverage) + " covered when the cap of " +
                           std::to_string(g.steps) + " joint steps was hit"};
   if (kPhysics) so.overlay.back() += " · " + fmt_fixed(g.sim_time_s, 1) + " s simulated";
-  render::Scene scene;
-  core::Rng unused(0, "greedy");
-  const learner::EpisodeStats again =
-      observed_episode(world, table, unused, 0.0, tf.greedy_max_steps, [&](const State& s) {
-        if (s.done || s.steps >= tf.greedy_max_steps)
-          scene = scene_of(world, s, scenario.field.cell_size, so);
-      });
-  FIELDCOV_ASSERT(again.steps == g.steps);
+  if (learner::table_design(table) != learner::StateDesign::Observation) {
+    // The drawing loop replays observation-state tables only.
+    std::fprintf(stderr, "fieldcov: coverage.png is drawn for observation-state tables only\n");
+    return;
+  }
+  std::int64_t steps = -1;
+  const render::Scene scene =
+      coverage_scene_any(world, scenario.field.cell_size, table, tf.greedy_max_steps, so, &steps);
+  FIELDCOV_ASSERT(steps == g.steps);
   render::write_png(dir + "/coverage.png", renderer.render(scene, 800, 880));
 }
 
 }  // namespace
+
+render::Scene greedy_coverage_scene(const env::GridWorld& world, double cell_size,
+                                    learner::AnyQTable& table, std::int64_t max_steps,
+                                    const std::vector<std::string>& overlay) {
+  return coverage_scene_public(world, cell_size, table, max_steps, overlay);
+}
+render::Scene greedy_coverage_scene(const env::PhysicsCoverageWorld& world, double cell_size,
+                                    learner::AnyQTable& table, std::int64_t max_steps,
+                                    const std::vector<std::string>& overlay) {
+  return coverage_scene_public(world, cell_size, table, max_steps, overlay);
+}
 
 void write_train_figures(const std::string& dir, const core::Scenario& scenario,
                          const env::GridWorld& world, const learner::TrainResult& result,

@@ -13,6 +13,7 @@
 #include "learner/qlearning.h"
 #include "learner/qtable.h"
 #include "render/figure.h"
+#include "render/scene.h"
 
 namespace fieldcov::app {
 
@@ -78,13 +79,14 @@ learner::EpisodeStats record_episode(const core::Scenario& scenario,
                                      const RecordOptions& options, PixelSize size,
                                      int* frames = nullptr);
 
-/// One episode of `table` at exploration rate `epsilon` without learning (0: greedy), drawing
-/// from `rng` (the same episode as learner::greedy_episode_* at epsilon 0).
-learner::EpisodeStats epsilon_episode(const env::GridWorld& world, learner::AnyQTable& table,
-                                      core::Rng& rng, double epsilon, std::int64_t max_steps);
-learner::EpisodeStats epsilon_episode(const env::PhysicsCoverageWorld& world,
-                                      learner::AnyQTable& table, core::Rng& rng, double epsilon,
-                                      std::int64_t max_steps);
+/// The last state of one greedy episode of `table` (at most `max_steps` joint steps) as a
+/// coverage map: cells coloured by the robot that covered them first, a robot legend, `overlay`.
+render::Scene greedy_coverage_scene(const env::GridWorld& world, double cell_size,
+                                    learner::AnyQTable& table, std::int64_t max_steps,
+                                    const std::vector<std::string>& overlay);
+render::Scene greedy_coverage_scene(const env::PhysicsCoverageWorld& world, double cell_size,
+                                    learner::AnyQTable& table, std::int64_t max_steps,
+                                    const std::vector<std::string>& overlay);
 
 /// Table I figures of a training run.
 struct TrainFigures {

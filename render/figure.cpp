@@ -61,6 +61,9 @@ void draw_figure(const Figure& f, Canvas& c) {
 
   // Data ranges.
   double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
+  auto has_band = [](const Series& s) {
+    return !s.band_lo.empty() && s.band_lo.size() == s.x.size() && s.band_hi.size() == s.x.size();
+  };
   for (const Series& s : f.series) {
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (f.log_y && s.y[i] <= 0) continue;
@@ -68,6 +71,10 @@ void draw_figure(const Figure& f, Canvas& c) {
       xhi = std::max(xhi, s.x[i]);
       ylo = std::min(ylo, s.y[i]);
       yhi = std::max(yhi, s.y[i]);
+      if (has_band(s)) {
+        if (!f.log_y || s.band_lo[i] > 0) ylo = std::min(ylo, s.band_lo[i]);
+        yhi = std::max(yhi, s.band_hi[i]);
+      }
     }
   }
   if (!std::isfinite(xlo)) xlo = 0, xhi = 1, ylo = 1, yhi = 10;
@@ -118,6 +125,20 @@ void draw_figure(const Figure& f, Canvas& c) {
       c.polyline({{left, Y(t.value)}, {right, Y(t.value)}}, g, 1.0, false);
     }
   for (const Tick& t : xt) c.polyline({{X(t.value), top}, {X(t.value), bottom}}, grid, 1.0, false);
+  // Bands first, under every line: one trapezoid per segment (each convex, so any canvas fills it).
+  for (const Series& s : f.series) {
+    if (!has_band(s)) continue;
+    Rgba fill = s.color;
+    fill.a = s.band_alpha;
+    auto at = [&](std::size_t i, double y) {
+      return Px{X(s.x[i]), Y(std::clamp(f.log_y ? std::max(y, ylo) : y, ylo, yhi))};
+    };
+    for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+      c.fill_polygon({at(i, s.band_lo[i]), at(i + 1, s.band_lo[i + 1]), at(i + 1, s.band_hi[i + 1]),
+                      at(i, s.band_hi[i])},
+                     fill);
+    }
+  }
   for (const Series& s : f.series) {
     std::vector<Px> pts;
     pts.reserve(s.x.size());

@@ -1,5 +1,6 @@
 #pragma once
 // Line plots described once and drawn to PNG (through the GL renderer) or SVG.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,10 @@ struct Series {
   Rgba color{31, 119, 180, 255};
   double width = 1.5;  ///< pixels
   double dash = 0.0;   ///< dash length in pixels, 0 = solid
+  /// Optional shaded band behind the line (e.g. the spread over seeds): lower and upper y at each
+  /// x, same length as x; empty = none. Drawn in the series colour at `band_alpha`.
+  std::vector<double> band_lo, band_hi;
+  std::uint8_t band_alpha = 48;
 };
 
 /// A line plot: axes with ticks and labels, series, legend.

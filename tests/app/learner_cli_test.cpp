@@ -1,0 +1,67 @@
+// `train --learner tuned` through the built binary: the run records the variant, its table
+// evaluates in both worlds, and what it cannot do is bad input with one line.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.h"
+
+namespace fieldcov::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::expect_bad_input;
+using testing::kPaper;
+using testing::quote;
+using testing::Result;
+using testing::run;
+using testing::slurp;
+
+fs::path test_dir() { return testing::test_dir("fieldcov-learner-cli"); }
+json read_json(const fs::path& p) { return json::parse(slurp(p)); }
+
+TEST(LearnerCli, TunedRunRecordsItsVariantAndEvaluatesInBothWorlds) {
+  const fs::path dir = test_dir();
+  Result r = run(dir, "train " + quote(kPaper) + " --learner tuned --episodes 40 --quiet --out " +
+                          quote(dir / "t"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = read_json(dir / "t/summary.json");
+  EXPECT_EQ(j["learner"]["name"], "tuned");
+  EXPECT_EQ(j["learner"]["state"], "observation+direction");
+  EXPECT_EQ(j["learner"]["alpha"], 0.05);
+  EXPECT_EQ(j["episodes"], 40) << "--episodes wins over the variant's 2000";
+  const json p = read_json([&] {
+    EXPECT_EQ(run(dir, "train " + quote(kPaper) + " --episodes 5 --quiet --out " + quote(dir / "p"))
+                  .status,
+              0);
+    return dir / "p/summary.json";
+  }());
+  EXPECT_EQ(p["learner"]["name"], "paper");
+  EXPECT_EQ(p["learner"]["state"], "observation");
+  for (const char* world : {"grid", "physics"}) {
+    r = run(dir, "eval " + quote(kPaper) + " --world " + world + " --policy " +
+                     quote(dir / "t/qtable.bin") + " --episodes 1 --max-steps 300");
+    EXPECT_EQ(r.status, 0) << world << ": " << r.err;
+  }
+}
+
+TEST(LearnerCli, BadInputExitsTwoWithOneLine) {
+  const fs::path dir = test_dir();
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --learner fancy"), {"--learner", "fancy"});
+  const std::string random = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/random-12x12.toml";
+  expect_bad_input(run(dir, "train " + quote(random) + " --learner tuned --layouts 2"),
+                   {"--layouts", "tuned"});
+  ASSERT_EQ(run(dir, "train " + quote(kPaper) + " --learner tuned --episodes 2 --quiet --out " +
+                         quote(dir / "t"))
+                .status,
+            0);
+  expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "t/qtable.bin") +
+                                " --frames " + quote(dir / "f")),
+                   {"qtable.header.state"});
+}
+
+}  // namespace
+}  // namespace fieldcov::app
