@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/paper.h"
 #include "app/progress.h"
 #include "core/error.h"
 #include "core/version.h"
@@ -133,6 +134,17 @@ int main(int argc, char** argv) {
                     "output folder (default sweeps/<sweep-file-stem>/); a rerun into it resumes");
   sweep->add_flag("--quiet", sweep_o.quiet, "no progress bar, no table on stdout");
 
+  fieldcov::app::PaperOptions paper_o;
+  auto* paper = app.add_subcommand(
+      "paper", "the paper's Table I/II experiments beside the authors' numbers, with figures");
+  paper->add_option("--seeds", paper_o.seeds, "exploration seeds per run (default 5)");
+  paper->add_option("--out", paper_o.out, "output folder (default paper/)");
+  paper->add_option("--world", paper_o.world, "grid (default) or physics")
+      ->check(CLI::IsMember({"grid", "physics"}));
+  paper->add_option("--jobs", paper_o.jobs, "worker threads (results do not depend on it)");
+  paper->add_option("--scenario", paper_o.scenario, "the field (default the paper's)");
+  paper->add_flag("--quiet", paper_o.quiet, "no progress bar");
+
   bool quick = false;
   std::string bench_scenario = "scenarios/paper-12x12.toml";
   auto* bench = app.add_subcommand("bench", "training throughput figures, printed as a table");
@@ -158,6 +170,7 @@ int main(int argc, char** argv) {
     if (*render) return fieldcov::app::cmd_render(render_o, render_out, render_size);
     if (*validate) return fieldcov::app::cmd_validate(validate_o);
     if (*replay) return fieldcov::app::cmd_replay(replay_o, actions_csv, trace_out);
+    if (*paper) return fieldcov::app::cmd_paper(paper_o);
     if (*sweep) {
       sweep_o.progress = !sweep_o.quiet && fieldcov::app::Progress::stderr_is_terminal();
       return fieldcov::study::run_sweep(sweep_o);

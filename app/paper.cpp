@@ -1,0 +1,380 @@
+#include "app/paper.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "app/format.h"
+#include "app/progress.h"
+#include "app/visuals.h"
+#include "baselines/baseline.h"
+#include "core/io.h"
+#include "env/grid_world.h"
+#include "env/physics_world.h"
+#include "learner/runner.h"
+#include "render/color.h"
+#include "render/renderer.h"
+#include "render/svg.h"
+
+namespace fieldcov::app {
+
+namespace {
+
+// One configuration of the paper's tables and the authors' own result for it
+// (shared/docs/paper-facts.md).
+struct RunSpec {
+  int robots, delta;
+  double paper_max, paper_min, paper_avg;
+};
+constexpr RunSpec kRuns[] = {
+    {1, 2, 3180, 124, 133.1}, {2, 2, 1644, 55, 72.6}, {3, 2, 1172, 37, 46.2},
+    {4, 2, 1364, 33, 79.6},   {5, 2, 1570, 30, 55.6}, {3, 1, 0, 0, 0},
+    {3, 3, 5134, 42, 95.2},
+};
+constexpr int kRunCount = static_cast<int>(std::size(kRuns));
+// Rows of Table I (delta 2, N = 1..5) and Table II (N = 3, delta = 1, 2, 3) in kRuns.
+constexpr int kTable1[] = {0, 1, 2, 3, 4};
+constexpr int kTable2[] = {5, 2, 6};
+
+struct TrialResult {
+  std::vector<std::int64_t> steps;  // per training episode
+  std::int64_t smax = 0, smin = 0;
+  double avg_after = 0.0;
+  bool greedy_done = false;
+  std::int64_t greedy_steps = 0;
+  double greedy_coverage = 0.0;
+  std::size_t q_states = 0;
+  double seconds = 0.0;
+  std::optional<learner::AnyQTable> table;  // kept for seed 1 (the coverage maps)
+};
+
+struct Baselines {
+  double random_mean = 0.0;  // over the seeds, completed episodes
+  int random_done = 0;
+  std::optional<std::int64_t> frontier, planner;  // steps, when completed
+  discretizer::LowerBounds bounds;
+};
+
+struct Stat {
+  double mean = 0.0, sd = 0.0;
+  int n = 0;
+};
+Stat stat(const std::vector<double>& v) {
+  Stat s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
+  s.sd = std::sqrt(s.sd / static_cast<double>(v.size()));
+  return s;
+}
+std::string pm(const Stat& s, int digits) {
+  if (s.n == 0) return "–";
+  return fmt_fixed(s.mean, digits) + " ± " + fmt_fixed(s.sd, digits);
+}
+
+core::Scenario run_scenario(const core::Scenario& base, const RunSpec& r) {
+  core::Scenario s = base;
+  s.robots.count = r.robots;
+  s.sensing.radius = r.delta;
+  return s;
+}
+
+learner::TrainResult train_on(const env::GridWorld& w, const learner::TrainOptions& o,
+                              learner::AnyQTable& t) {
+  return learner::train_grid(w, o, t);
+}
+learner::TrainResult train_on(const env::PhysicsCoverageWorld& w, const learner::TrainOptions& o,
+                              learner::AnyQTable& t) {
+  return learner::train_physics(w, o, t);
+}
+learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
+  return learner::random_episode_grid(w, rng, cap);
+}
+learner::EpisodeStats random_on(const env::PhysicsCoverageWorld& w, core::Rng& rng,
+                                std::int64_t cap) {
+  return learner::random_episode_physics(w, rng, cap);
+}
+learner::EpisodeStats baseline_on(const env::GridWorld& w, baselines::BaselineKind k,
+                                  std::int64_t cap) {
+  return baselines::baseline_episode_grid(w, k, cap);
+}
+learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w, baselines::BaselineKind k,
+                                  std::int64_t cap) {
+  return baselines::baseline_episode_physics(w, k, cap);
+}
+
+// Step cap of evaluation episodes: the scenario's in the grid world, 20 joint steps per cell to
+// cover in the physics world (as fieldcov eval).
+template <class World>
+std::int64_t eval_cap(const World& w, const core::Scenario& s) {
+  if (std::is_same_v<World, env::GridWorld>) return s.learner.max_steps;
+  return std::min<std::int64_t>(s.learner.max_steps, 20LL * std::max(1, w.target_cells()));
+}
+
+template <class World>
+TrialResult run_trial(const core::Scenario& base, const RunSpec& spec, int seed) {
+  const core::Scenario s = run_scenario(base, spec);
+  const World world(s);
+  learner::TrainOptions options;
+  options.learner = s.learner;
+  options.seed = static_cast<std::uint64_t>(seed);
+  options.greedy_max_steps = eval_cap(world, s);
+  learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
+  const learner::TrainResult r = train_on(world, options, table);
+  TrialResult t;
+  const bool long_run = r.episodes.size() > 500;
+  double after = 0.0;
+  int after_n = 0;
+  for (const auto& e : r.episodes) {
+    t.steps.push_back(e.steps);
+    t.smax = std::max(t.smax, e.steps);
+    t.smin = t.smin == 0 ? e.steps : std::min(t.smin, e.steps);
+    if (!long_run || e.episode > 500) {
+      after += static_cast<double>(e.steps);
+      ++after_n;
+    }
+  }
+  t.avg_after = after_n > 0 ? after / after_n : 0.0;
+  t.greedy_done = r.greedy.completed;
+  t.greedy_steps = r.greedy.steps;
+  t.greedy_coverage = static_cast<double>(r.greedy.covered) / r.greedy.target;
+  t.q_states = learner::table_states(table);
+  t.seconds = r.train_seconds;
+  if (seed == 1) t.table.emplace(std::move(table));
+  return t;
+}
+
+template <class World>
+Baselines run_baselines(const core::Scenario& base, const RunSpec& spec, int seeds) {
+  const core::Scenario s = run_scenario(base, spec);
+  const World world(s);
+  const std::int64_t cap = eval_cap(world, s);
+  Baselines b;
+  b.bounds = world.bounds();
+  double sum = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    core::Rng rng(static_cast<std::uint64_t>(seed), "evaluation");
+    const learner::EpisodeStats e = random_on(world, rng, cap);
+    if (e.completed) {
+      sum += static_cast<double>(e.steps);
+      ++b.random_done;
+    }
+  }
+  b.random_mean = b.random_done > 0 ? sum / b.random_done : 0.0;
+  const learner::EpisodeStats f = baseline_on(world, baselines::BaselineKind::Frontier, cap);
+  if (f.completed) b.frontier = f.steps;
+  const learner::EpisodeStats p = baseline_on(world, baselines::BaselineKind::Planner, cap);
+  if (p.completed) b.planner = p.steps;
+  return b;
+}
+
+// Learning curves of some runs: per run, the moving average (20 episodes) of the steps, mean
+// over seeds, with the min-max band over seeds.
+render::Figure curves(const std::string& title, const std::vector<int>& runs,
+                      const std::vector<std::vector<TrialResult>>& results,
+                      const std::vector<std::string>& labels) {
+  render::Figure f;
+  f.title = title;
+  f.x_label = "Episode";
+  f.y_label = "Joint steps to full coverage (20-episode moving average)";
+  f.log_y = true;
+  constexpr std::size_t kWindow = 20;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const std::vector<TrialResult>& seeds = results[static_cast<std::size_t>(runs[k])];
+    render::Series s;
+    s.label = labels[k];
+    s.color = render::robot_color(static_cast<int>(k) + 1);
+    s.width = 2.0;
+    const std::size_t n = seeds.front().steps.size();
+    std::vector<double> sums(seeds.size(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      double mean = 0.0, lo = INFINITY, hi = 0.0;
+      for (std::size_t j = 0; j < seeds.size(); ++j) {
+        sums[j] += static_cast<double>(seeds[j].steps[i]);
+        if (i >= kWindow) sums[j] -= static_cast<double>(seeds[j].steps[i - kWindow]);
+        const double avg = sums[j] / static_cast<double>(std::min(i + 1, kWindow));
+        mean += avg;
+        lo = std::min(lo, avg);
+        hi = std::max(hi, avg);
+      }
+      if (i + 1 < kWindow) continue;
+      s.x.push_back(static_cast<double>(i + 1));
+      s.y.push_back(mean / static_cast<double>(seeds.size()));
+      s.band_lo.push_back(lo);
+      s.band_hi.push_back(hi);
+    }
+    f.series.push_back(std::move(s));
+  }
+  return f;
+}
+
+template <class World>
+int paper_in(const PaperOptions& o, const core::Scenario& base) {
+  const int seeds = o.seeds;
+  const int total = kRunCount * seeds;
+  std::vector<std::vector<TrialResult>> results(kRunCount, std::vector<TrialResult>(seeds));
+  std::vector<Baselines> base_results(kRunCount);
+  Progress progress(total + kRunCount, !o.quiet && Progress::stderr_is_terminal(), "paper");
+  std::mutex lock;
+  std::atomic<int> next{0}, done{0};
+  const auto t0 = std::chrono::steady_clock::now();
+  // Work items: every (run, seed) trial, then one baseline item per run; each writes only its
+  // own slot, so the results do not depend on the number of threads.
+  auto worker = [&] {
+    for (int i = next++; i < total + kRunCount; i = next++) {
+      if (i < total) {
+        results[i / seeds][i % seeds] = run_trial<World>(base, kRuns[i / seeds], i % seeds + 1);
+      } else {
+        base_results[i - total] = run_baselines<World>(base, kRuns[i - total], seeds);
+      }
+      const std::lock_guard<std::mutex> g(lock);
+      const int d = ++done;
+      progress.update(d, std::to_string(d) + " of " + std::to_string(total + kRunCount));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < o.jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  progress.finish();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // runs.csv: every trial (no timing, so the file is identical run to run).
+  std::string csv =
+      "robots,delta,seed,steps_max,steps_min,steps_avg_after_500,final_greedy_steps,"
+      "final_greedy_coverage,q_states\n";
+  for (int r = 0; r < kRunCount; ++r) {
+    for (int k = 0; k < seeds; ++k) {
+      const TrialResult& t = results[r][k];
+      csv += std::to_string(kRuns[r].robots) + "," + std::to_string(kRuns[r].delta) + "," +
+             std::to_string(k + 1) + "," + std::to_string(t.smax) + "," + std::to_string(t.smin) +
+             "," + fmt_double(t.avg_after) + "," +
+             (t.greedy_done ? std::to_string(t.greedy_steps) : std::string()) + "," +
+             fmt_double(t.greedy_coverage) + "," + std::to_string(t.q_states) + "\n";
+    }
+  }
+  core::write_file_atomic(o.out + "/runs.csv", csv);
+
+  // tables.md
+  auto row = [&](int r) {
+    const RunSpec& spec = kRuns[r];
+    std::vector<double> mx, mn, av, greedy;
+    for (const TrialResult& t : results[r]) {
+      mx.push_back(static_cast<double>(t.smax));
+      mn.push_back(static_cast<double>(t.smin));
+      av.push_back(t.avg_after);
+      if (t.greedy_done) greedy.push_back(static_cast<double>(t.greedy_steps));
+    }
+    const Baselines& b = base_results[r];
+    const bool has_paper = spec.paper_max > 0 && base.name == "paper-12x12";
+    auto paper = [&](double v, int digits) { return has_paper ? fmt_fixed(v, digits) : "–"; };
+    const Stat g = stat(greedy);
+    return "| " + std::to_string(spec.robots) + " | " + std::to_string(spec.delta) + " | " +
+           pm(stat(mx), 0) + " | " + paper(spec.paper_max, 0) + " | " + pm(stat(mn), 1) + " | " +
+           paper(spec.paper_min, 0) + " | " + pm(stat(av), 1) + " | " + paper(spec.paper_avg, 1) +
+           " | " + (g.n > 0 ? fmt_fixed(g.mean, 1) : "–") + " (" + std::to_string(g.n) + "/" +
+           std::to_string(seeds) + ") | " + std::to_string(b.bounds.counting) + " | " +
+           std::to_string(b.bounds.parity) + " | " +
+           (b.random_done > 0 ? fmt_fixed(b.random_mean, 0) : "–") + " | " +
+           (b.frontier ? std::to_string(*b.frontier) : "–") + " | " +
+           (b.planner ? std::to_string(*b.planner) : "–") + " |\n";
+  };
+  const std::string header =
+      "| N | δ | max, ours | max, paper | min, ours | min, paper | avg after ep. 500, ours | "
+      "avg after ep. 500, paper | final greedy, ours (completed) | counting bound | parity "
+      "bound | random | frontier | planner |\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  const std::string world_name = o.world == "physics" ? "physics world" : "grid world";
+  std::string md = "# The paper's experiments, " + world_name + "\n\n" + base.name + ", " +
+                   std::to_string(base.learner.episodes) +
+                   " training episodes per run with the paper's hyperparameters (α " +
+                   fmt_double(base.learner.alpha) + ", γ " + fmt_double(base.learner.gamma) +
+                   ", ε " + fmt_double(base.learner.epsilon) + " decayed by " +
+                   fmt_double(base.learner.decay) + " before each episode), seeds 1–" +
+                   std::to_string(seeds) +
+                   ". Ours: mean ± standard deviation over the seeds. Paper: the authors' "
+                   "single unseeded run (their result files). Final greedy: one ε = 0 episode "
+                   "after training, mean over the seeds whose episode completed. Baselines: "
+                   "random (mean over the seeds), frontier and planner (deterministic), each "
+                   "one evaluation episode.\n\n";
+  md += "## Table I: robots (δ = 2)\n\n" + header;
+  for (int r : kTable1) md += row(r);
+  md += "\n## Table II: observation radius (N = 3)\n\n" + header;
+  for (int r : kTable2) md += row(r);
+  md +=
+      "\nThe authors ran δ = 1 only for 300 episodes and stopped it (the last 100 averaged 851 "
+      "steps): the paper's divergence. Figures: fig3-robots.png, fig5-delta.png (learning "
+      "curves, mean over seeds with the min–max band), fig4-coverage-N*.png and "
+      "fig6-coverage-d*.png (final greedy episode of seed 1, cells by the robot that covered "
+      "them first).\n";
+  core::write_file_atomic(o.out + "/tables.md", md);
+  std::printf("%s", md.c_str());
+
+  // Figures.
+  try {
+    render::Renderer renderer;
+    const std::vector<int> t1(std::begin(kTable1), std::end(kTable1));
+    const std::vector<int> t2(std::begin(kTable2), std::end(kTable2));
+    const render::Figure fig3 = curves(
+        base.name + ", " + world_name + ": robots (δ = 2), " + std::to_string(seeds) + " seeds", t1,
+        results, {"N = 1", "N = 2", "N = 3", "N = 4", "N = 5"});
+    const render::Figure fig5 =
+        curves(base.name + ", " + world_name + ": observation radius (N = 3), " +
+                   std::to_string(seeds) + " seeds",
+               t2, results, {"δ = 1", "δ = 2", "δ = 3"});
+    for (const auto& [name, fig] : {std::pair{"fig3-robots", &fig3}, {"fig5-delta", &fig5}}) {
+      core::write_file_atomic(o.out + "/" + name + ".svg",
+                              render::figure_svg(*fig, &renderer.font()));
+      render::write_png(o.out + "/" + name + ".png", renderer.render(*fig));
+    }
+    auto coverage = [&](int r, const std::string& file) {
+      const core::Scenario s = run_scenario(base, kRuns[r]);
+      const World world(s);
+      TrialResult& t = results[r][0];
+      const std::string how =
+          t.greedy_done ? "covered in " + std::to_string(t.greedy_steps) + " joint steps"
+                        : "did not complete (" + fmt_fixed(100.0 * t.greedy_coverage, 1) + " %)";
+      const render::Scene scene = greedy_coverage_scene(
+          world, s.field.cell_size, *t.table, eval_cap(world, s),
+          {s.name + " · N = " + std::to_string(kRuns[r].robots) +
+               ", δ = " + std::to_string(kRuns[r].delta) + " · seed 1 · " + world_name,
+           "final greedy episode " + how});
+      render::write_png(o.out + "/" + file, renderer.render(scene, 640, 720));
+    };
+    for (int r : kTable1) coverage(r, "fig4-coverage-N" + std::to_string(kRuns[r].robots) + ".png");
+    for (int r : kTable2) coverage(r, "fig6-coverage-d" + std::to_string(kRuns[r].delta) + ".png");
+  } catch (const render::RenderError& e) {
+    std::fprintf(stderr, "fieldcov: figures not drawn (tables.md and runs.csv are written): %s\n",
+                 e.what());
+    return 1;
+  }
+  std::printf("\n%d training runs and %d baseline sets in %.1f s on %d thread%s; results in %s/\n",
+              total, kRunCount, seconds, o.jobs, o.jobs == 1 ? "" : "s", o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int cmd_paper(const PaperOptions& o) {
+  if (o.seeds < 1 || o.seeds > 1000)
+    throw core::InputError({"--seeds", 0, 0}, "seeds", "1..1000", std::to_string(o.seeds));
+  if (o.jobs < 1 || o.jobs > 256)
+    throw core::InputError({"--jobs", 0, 0}, "jobs", "1..256 threads", std::to_string(o.jobs));
+  if (o.world != "grid" && o.world != "physics")
+    throw core::InputError({"--world", 0, 0}, "world", "grid or physics", "'" + o.world + "'");
+  check_writable_dir(o.out, "--out");
+  const core::Scenario base = core::load_scenario(o.scenario);
+  if (o.world == "physics") return paper_in<env::PhysicsCoverageWorld>(o, base);
+  return paper_in<env::GridWorld>(o, base);
+}
+
+}  // namespace fieldcov::app
