@@ -192,6 +192,19 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   learner::TrainOptions options;
   // --learner: the paper's loop, or a named variant (learner/qlearning.h, LearnerOptions).
   options.variant = o.learner == "tuned" ? learner::tuned_options() : learner::paper_options();
+  // learner.state of the scenario picks the paper learner's state design.
+  if (o.learner != "tuned") {
+    switch (scenario.learner.state) {
+      case core::LearnerState::Observation:
+        break;
+      case core::LearnerState::Location:
+        options.variant.state = learner::StateDesign::Location;
+        break;
+      case core::LearnerState::ObservationDirection:
+        options.variant.state = learner::StateDesign::ObservationDirection;
+        break;
+    }
+  }
   // What the user sets explicitly (--episodes, --set learner.KEY=...) wins over the variant.
   auto user_set = [&](const std::string& key) {
     if (key == "learner.episodes" && o.episodes) return true;

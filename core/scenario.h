@@ -143,6 +143,14 @@ struct RewardSpec {
   double revisit = 1.0;    ///< b
 };
 
+/// What a robot's Q-learning state is (`learner.state`).
+enum class LearnerState : std::uint8_t {
+  Observation,           ///< "observation": the (2 delta + 1)^2 window (the paper)
+  Location,              ///< "location": the robot's cell (the authors' location-based variant)
+  ObservationDirection,  ///< "observation+direction": the window plus a coarse direction to the
+                         ///< nearest uncovered cell beyond it (the tuned learner's state)
+};
+
 /// Q-learning hyperparameters (the paper's values by default).
 struct LearnerSpec {
   double alpha = 0.01;
@@ -151,6 +159,7 @@ struct LearnerSpec {
   double decay = 0.99;  ///< epsilon is multiplied by this before each episode
   int episodes = 1000;
   std::int64_t max_steps = 100000;  ///< safety cap on joint steps per episode
+  LearnerState state = LearnerState::Observation;
 };
 
 /// Box2D settings (physics world).

@@ -48,12 +48,29 @@ TEST(LearnerCli, TunedRunRecordsItsVariantAndEvaluatesInBothWorlds) {
   }
 }
 
+TEST(LearnerCli, LocationStateHasOneStatePerCell) {
+  // learner.state = "location": the authors' location-based variant; one shared table, so at most
+  // one state per free cell (85 on the paper field) whatever the robot count.
+  const fs::path dir = test_dir();
+  const Result r = run(dir, "train " + quote(kPaper) +
+                                " --set learner.state=location --set learner.max_steps=2000 "
+                                "--episodes 20 --quiet --out " +
+                                quote(dir / "l"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = read_json(dir / "l/summary.json");
+  EXPECT_EQ(j["learner"]["state"], "location");
+  EXPECT_GT(j["q_states"].get<int>(), 0);
+  EXPECT_LE(j["q_states"].get<int>(), 85);
+}
+
 TEST(LearnerCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = test_dir();
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --learner fancy"), {"--learner", "fancy"});
   const std::string random = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/random-12x12.toml";
   expect_bad_input(run(dir, "train " + quote(random) + " --learner tuned --layouts 2"),
                    {"--layouts", "tuned"});
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --set learner.state=locaton"),
+                   {"learner.state", "locaton", "observation+direction"});
   ASSERT_EQ(run(dir, "train " + quote(kPaper) + " --learner tuned --episodes 2 --quiet --out " +
                          quote(dir / "t"))
                 .status,

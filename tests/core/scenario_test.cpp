@@ -178,6 +178,7 @@ TEST(Scenario, DefaultsWhenKeysAreLeftOut) {
   EXPECT_DOUBLE_EQ(s.learner.epsilon, 0.8);
   EXPECT_DOUBLE_EQ(s.learner.decay, 0.99);
   EXPECT_EQ(s.learner.episodes, 1000);
+  EXPECT_EQ(s.learner.state, LearnerState::Observation);
   EXPECT_EQ(s.learner.max_steps, 100000);
   EXPECT_DOUBLE_EQ(s.physics.dt, 1.0 / 60.0);
   EXPECT_EQ(s.physics.velocity_iterations, 8);
@@ -332,12 +333,13 @@ TEST(Scenario, KnownKeysAreDottedAndComplete) {
                         "learner.decay",
                         "learner.episodes",
                         "learner.max_steps",
+                        "learner.state",
                         "physics.dt",
                         "physics.velocity_iterations",
                         "physics.position_iterations"}) {
     EXPECT_EQ(unique.count(k), 1u) << k;
   }
-  EXPECT_EQ(keys.size(), 43u);
+  EXPECT_EQ(keys.size(), 44u);
   // Every key outside an array of tables can be set; none is reported unknown.
   for (const std::string& key : keys) {
     if (key.starts_with("field.")) continue;  // a field override would change the field's form
@@ -458,6 +460,8 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"learner", "episodes = 0", ">= 1, got 0"},
         RangeCase{"learner", "episodes = 3000000000", "at most 2147483647"},
         RangeCase{"learner", "max_steps = 0", ">= 1, got 0"},
+        RangeCase{"learner", "state = \"cell\"",
+                  "\"observation\", \"location\" or \"observation+direction\", got \"cell\""},
         RangeCase{"reward", "new_cell = -1", ">= 0, got -1"},
         RangeCase{"reward", "revisit = -0.5", ">= 0, got -0.5"},
         RangeCase{"physics", "dt = 0", "> 0, got 0"},
