@@ -1,0 +1,64 @@
+// Field shapes through the built binary: a MovingAI .map file is a scenario for validate, train
+// and eval; a broken one is one line naming the file, line and column; validate reports free
+// cells no robot can reach.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.h"
+
+namespace fieldcov::app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::expect_bad_input;
+using testing::quote;
+using testing::Result;
+using testing::run;
+using testing::slurp;
+using testing::spit;
+
+fs::path test_dir() { return testing::test_dir("fieldcov-shapes"); }
+
+constexpr const char* kMap =
+    "type octile\r\nheight 4\r\nwidth 6\r\nmap\r\n@@@@@@\r\n@..T.@\r\n@.S..@  \r\n@@@@@@\r\n";
+
+TEST(ShapesCli, MovingAiMapIsAScenario) {
+  const fs::path dir = test_dir();
+  spit(dir / "tiny.map", kMap);  // CRLF and a trailing blank, both tolerated
+  Result r = run(dir, "validate " + quote(dir / "tiny.map") + " --robots 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("grid         6 x 4 cells"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("free cells   7 "), std::string::npos) << "S passable, T blocked: " << r.out;
+  r = run(dir, "train " + quote(dir / "tiny.map") + " --robots 2 --episodes 5 --quiet --out " +
+                   quote(dir / "t"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "t/summary.json"));
+  EXPECT_EQ(j["scenario"], "tiny");
+  EXPECT_EQ(j["free_cells"], 7);
+  r = run(dir, "eval " + quote(dir / "tiny.map") + " --robots 2 --policy planner --world physics");
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST(ShapesCli, BrokenMapNamesFileAndLine) {
+  const fs::path dir = test_dir();
+  spit(dir / "bad.map", "type octile\nheight 3\nwidth 4\nmap\n@@@@\n@..@@\n@@@@\n");
+  expect_bad_input(run(dir, "validate " + quote(dir / "bad.map")), {"bad.map:6"});
+  spit(dir / "hdr.map", "type hex\nheight 1\nwidth 1\nmap\n.\n");
+  expect_bad_input(run(dir, "train " + quote(dir / "hdr.map")), {"hdr.map:1", "octile"});
+}
+
+TEST(ShapesCli, ValidateReportsUnreachableFreeCells) {
+  const fs::path dir = test_dir();
+  spit(dir / "pocket.toml",
+       "name = \"pocket\"\n[field]\nmap = \"\"\"\n######\n#1.#.#\n#..#.#\n######\n\"\"\"\n");
+  const Result r = run(dir, "validate " + quote(dir / "pocket.toml"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("2 unreachable"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[4,1] [4,2]"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace fieldcov::app
