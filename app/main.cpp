@@ -34,7 +34,7 @@ const CLI::Validator kSeedCheck(
     "");
 
 void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_learning) {
-  cmd->add_option("scenario", o.scenario, "scenario file (.toml)")->required();
+  cmd->add_option("scenario", o.scenario, "scenario file (.toml, or a MovingAI .map)")->required();
   cmd->add_option("--world", o.world, "grid or physics")->check(CLI::IsMember({"grid", "physics"}));
   cmd->add_option("--robots", o.robots, "number of robots (robots.count)");
   cmd->add_option("--delta", o.delta, "observation radius delta in cells (sensing.radius)");
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
 
   RunOptions eval_o;
   fieldcov::app::EvalOptions eval_e;
-  auto* eval = app.add_subcommand("eval", "evaluate a policy greedily");
+  auto* eval = app.add_subcommand("eval", "evaluate a policy: a Q-table greedily, or a baseline");
   add_scenario_options(eval, eval_o, true);
   eval->add_option("--policy", eval_e.policy,
                    "qtable.bin (trained in either world), or a baseline: random, frontier "
@@ -147,7 +147,8 @@ int main(int argc, char** argv) {
 
   bool quick = false;
   std::string bench_scenario = "scenarios/paper-12x12.toml";
-  auto* bench = app.add_subcommand("bench", "training throughput figures, printed as a table");
+  auto* bench = app.add_subcommand(
+      "bench", "throughput of training (both worlds) and rendering, printed as tables");
   bench->add_flag("--quick", quick, "fewer episodes and repeats");
   bench->add_option("--scenario", bench_scenario, "scenario to measure on");
 

@@ -27,13 +27,12 @@ using nlohmann::json;
 using testing::expect_bad_input;
 using testing::kBinary;
 using testing::kPaper;
+using testing::lines;
 using testing::quote;
 using testing::Result;
 using testing::run;
-using testing::lines;
 using testing::slurp;
 using testing::spit;
-
 
 fs::path test_dir() { return testing::test_dir("fieldcov-cli"); }
 
@@ -346,7 +345,8 @@ TEST(CliValidate, PaperField) {
 
 TEST(CliHelp, EverySubcommand) {
   const fs::path dir = test_dir();
-  for (const char* cmd : {"", "train", "eval", "validate", "replay", "bench"}) {
+  for (const char* cmd :
+       {"", "train", "eval", "render", "validate", "replay", "sweep", "paper", "bench"}) {
     const Result r = run(dir, std::string(cmd) + " --help");
     EXPECT_EQ(r.status, 0) << cmd << ": " << r.err;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
