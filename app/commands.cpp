@@ -219,12 +219,6 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   if (user_set("learner.episodes")) options.variant.episodes.reset();
   options.learner = options.variant.apply(scenario.learner);
   const core::LearnerSpec& spec = options.learner;
-  if (layouts > 1 && !options.variant.paper_loop()) {
-    throw core::InputError::message({"--layouts", 0, 0}, "layouts",
-                                    "--layouts trains with the paper's learner only; drop "
-                                    "--learner " +
-                                        o.learner);
-  }
   options.seed = o.seed;
   options.greedy_max_steps = default_greedy_cap(base, scenario);
   learner::AnyQTable table = learner::make_qtable(base.delta(), base.actions());

@@ -10,10 +10,12 @@
 
 #include "core/layout.h"
 #include "core/scenario.h"
+#include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
 #include "learner/qlearning.h"
 #include "learner/qtable.h"
+#include "learner/state_keys.h"
 
 namespace fieldcov::app {
 
@@ -64,6 +66,14 @@ class LayoutCycle {
   discretizer::ObsKey<W> observe(const State& s, int robot) const {
     return current().template observe<W, Cells>(s, robot);
   }
+  // What the learner's key makers read (learner/state_keys.h), of the current layout.
+  const discretizer::GridMap& map() const { return current().map(); }
+  const std::vector<std::uint8_t>& target_mask() const { return current().target_mask(); }
+  int stride() const { return current().stride(); }
+  std::int32_t to_padded(core::Cell c) const { return current().to_padded(c); }
+  core::Cell cell_of(const State& s, int robot) const { return current().cell_of(s, robot); }
+  /// The layout the current episode runs on (key makers that keep per-layout data watch it).
+  int layout_index() const { return m_current; }
 
  private:
   const World& current() const { return m_worlds[static_cast<std::size_t>(m_current)]; }
@@ -72,21 +82,41 @@ class LayoutCycle {
   mutable int m_next = 0;
 };
 
-/// learner::train on any world-like type (a LayoutCycle), with the table's key width picked for
-/// the world's radius.
+/// learner::train (the paper's loop) or learner::train_with (a variant's state design) on any
+/// world-like type (a LayoutCycle), with the table's key width picked for the world's radius.
 template <class World>
 learner::TrainResult train_table(const World& world, const learner::TrainOptions& options,
                                  learner::AnyQTable& table,
                                  const learner::EpisodeCallback& on_episode) {
+  const learner::StateDesign design = options.variant.state;
+  if (!options.variant.paper_loop() && learner::table_design(table) != design)
+    table = learner::make_qtable(world.delta(), world.actions(), design);
   return learner::with_delta(world.delta(), [&](auto delta) {
     constexpr int kDelta = decltype(delta)::value;
-    constexpr int W = discretizer::key_words(kDelta);
     constexpr int kCells = discretizer::key_cells(kDelta);
-    if (world.actions() == 4)
-      return learner::train<kCells>(world, std::get<learner::QTable<W, 4>>(table), options,
-                                    on_episode);
-    return learner::train<kCells>(world, std::get<learner::QTable<W, 8>>(table), options,
-                                  on_episode);
+    auto run = [&]<learner::StateDesign D>(auto& keys) {
+      constexpr int W = learner::state_key_words(kDelta, D);
+      auto go = [&](auto& q) {
+        if constexpr (D == learner::StateDesign::Observation) {
+          if (options.variant.paper_loop())
+            return learner::train<kCells>(world, q, options, on_episode);
+        }
+        return learner::train_with<std::decay_t<decltype(keys)>, true>(world, q, options, keys,
+                                                                       on_episode);
+      };
+      if (world.actions() == 4) return go(std::get<learner::QTable<W, 4>>(table));
+      return go(std::get<learner::QTable<W, 8>>(table));
+    };
+    if (design == learner::StateDesign::Location) {
+      learner::LocationKeys keys;
+      return run.template operator()<learner::StateDesign::Location>(keys);
+    }
+    if (design == learner::StateDesign::ObservationDirection) {
+      learner::DirectionKeys<kCells> keys(world, options.variant.direction_beyond_window);
+      return run.template operator()<learner::StateDesign::ObservationDirection>(keys);
+    }
+    learner::ObservationKeys<kCells> keys;
+    return run.template operator()<learner::StateDesign::Observation>(keys);
   });
 }
 

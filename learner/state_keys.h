@@ -4,8 +4,8 @@
 // it had before the other designs existed.
 //
 // A key maker has
-//   void prepare(const World&, const State&)                  once before the robots' keys of a step
-//   ObsKey<W> key<W>(const World&, const State&, int robot)   the key of one robot
+//   void prepare(const World&, const State&)                  once before the robots' keys of a
+//   step ObsKey<W> key<W>(const World&, const State&, int robot)   the key of one robot
 // and works on either world: it uses only the interface both share (observe, cell_of, map,
 // target_mask, to_padded, stride, state.visits).
 #include <cstdint>
@@ -80,10 +80,18 @@ class DirectionKeys {
   template <class World>
   DirectionKeys(const World& world, bool beyond_window)
       : m_stride(world.stride()), m_delta(world.delta()), m_beyond(beyond_window) {
+    build(world);
+  }
+
+  /// The target cells of `world` (again when the world changes layout, see prepare()).
+  template <class World>
+  void build(const World& world) {
     const auto& map = world.map();
+    m_stride = world.stride();
     const std::size_t padded =
         static_cast<std::size_t>(m_stride) * static_cast<std::size_t>(map.rows + 2 * m_delta);
     m_target.assign(padded, 0);
+    m_cells.clear();
     for (int r = 0; r < map.rows; ++r) {
       for (int c = 0; c < map.cols; ++c) {
         if (world.target_mask()[static_cast<std::size_t>(map.index({c, r}))]) {
@@ -97,8 +105,16 @@ class DirectionKeys {
     m_queue.reserve(m_cells.size());
   }
 
+  /// A world that cycles through layouts (app::LayoutCycle) says which one runs; the target cells
+  /// are rebuilt when it changes.
   template <class World>
-  void prepare(const World&, const typename World::State& state) {
+  void prepare(const World& world, const typename World::State& state) {
+    if constexpr (requires { world.layout_index(); }) {
+      if (world.layout_index() != m_layout) {
+        build(world);
+        m_layout = world.layout_index();
+      }
+    }
     m_queue.clear();
     for (const std::int32_t p : m_cells) {
       const bool uncovered = state.visits[static_cast<std::size_t>(p)] == 0;
@@ -124,8 +140,8 @@ class DirectionKeys {
                              int robot) const {
     discretizer::ObsKey<W> k = world.template observe<W, Cells>(state, robot);
     const std::int32_t centre = world.to_padded(world.cell_of(state, robot));
-    k.w[window_words(m_delta)] = static_cast<std::uint64_t>(
-        direction_digit(m_dist, centre, m_stride, m_delta, m_beyond));
+    k.w[window_words(m_delta)] =
+        static_cast<std::uint64_t>(direction_digit(m_dist, centre, m_stride, m_delta, m_beyond));
     return k;
   }
 
@@ -140,6 +156,7 @@ class DirectionKeys {
   std::vector<std::int32_t> m_cells;   ///< padded indices of the target cells
   std::vector<std::int32_t> m_dist;    ///< per padded cell: moves to the nearest uncovered cell
   std::vector<std::int32_t> m_queue;
+  int m_layout = 0;  ///< layout the target cells are of (worlds with layout_index())
 };
 
 }  // namespace fieldcov::learner

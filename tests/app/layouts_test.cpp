@@ -11,6 +11,7 @@
 #include "app/layouts.h"
 #include "core/scenario.h"
 #include "env/grid_world.h"
+#include "learner/state_keys.h"
 #include "support/cli.h"
 
 namespace fieldcov::app {
@@ -51,6 +52,49 @@ TEST(LayoutCycle, EpisodeERunsOnLayoutEMinusOneModK) {
     for (int r = 0; r < w.robots(); ++r) EXPECT_EQ(w.cell_of(state, r), w.starts()[r]);
     EXPECT_EQ(cycle.target_cells(), w.target_cells());
   }
+}
+
+TEST(LayoutCycle, DirectionKeysFollowTheCurrentLayout) {
+  // The tuned learner's direction feature runs a BFS over the target cells: across layouts it
+  // must use the current layout's, never a cell that is an obstacle there.
+  const core::Scenario s = core::load_scenario(kRandom);
+  const LayoutCycle<env::GridWorld> cycle(s, s.layout_seed, 3);
+  learner::DirectionKeys<discretizer::key_cells(2)> keys(cycle, true);
+  env::GridState state;
+  for (int e = 1; e <= 6; ++e) {
+    cycle.reset(state);
+    keys.prepare(cycle, state);
+    const env::GridWorld& w = cycle.world((e - 1) % 3);
+    int reached = 0;
+    for (int r = 0; r < w.map().rows; ++r) {
+      for (int c = 0; c < w.map().cols; ++c) {
+        const std::int32_t d = keys.distances()[static_cast<std::size_t>(w.to_padded({c, r}))];
+        const bool target = w.target_mask()[static_cast<std::size_t>(w.map().index({c, r}))] != 0;
+        if (d != learner::kFar) {
+          EXPECT_TRUE(target) << "episode " << e << " cell " << c << "," << r;
+          ++reached;
+        }
+      }
+    }
+    EXPECT_EQ(reached, w.target_cells()) << "every target cell has a distance";
+  }
+}
+
+TEST(LayoutsCli, TunedLearnerTrainsAcrossLayouts) {
+  const fs::path dir = test_dir();
+  const std::string args =
+      "train " + quote(kRandom) + " --learner tuned --layouts 3 --episodes 6 --quiet --out ";
+  ASSERT_EQ(run(dir, args + quote(dir / "a")).status, 0);
+  ASSERT_EQ(run(dir, args + quote(dir / "b")).status, 0);
+  EXPECT_EQ(slurp(dir / "a/episodes.csv"), slurp(dir / "b/episodes.csv"));
+  const json j = read_json(dir / "a/summary.json");
+  EXPECT_EQ(j["layouts"], 3);
+  EXPECT_EQ(j["learner"]["state"], "observation+direction");
+  // Its table evaluates on unseen layouts.
+  EXPECT_EQ(run(dir, "eval " + quote(kRandom) + " --policy " + quote(dir / "a/qtable.bin") +
+                         " --layout-seed 900 --layouts 2 --max-steps 200 --quiet")
+                .status,
+            0);
 }
 
 TEST(LayoutsCli, TrainAcrossLayoutsIsDeterministicAndDiffersFromOneLayout) {

@@ -66,9 +66,6 @@ TEST(LearnerCli, LocationStateHasOneStatePerCell) {
 TEST(LearnerCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = test_dir();
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --learner fancy"), {"--learner", "fancy"});
-  const std::string random = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/random-12x12.toml";
-  expect_bad_input(run(dir, "train " + quote(random) + " --learner tuned --layouts 2"),
-                   {"--layouts", "tuned"});
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --set learner.state=locaton"),
                    {"learner.state", "locaton", "observation+direction"});
   ASSERT_EQ(run(dir, "train " + quote(kPaper) + " --learner tuned --episodes 2 --quiet --out " +
