@@ -45,6 +45,38 @@ TEST(SweepCli, WritesResultsIndependentOfJobsAndResumes) {
   EXPECT_EQ(slurp(dir / "a/results.csv"), results);
 }
 
+TEST(SweepCli, KilledHalfwayAndRerunGivesTheUninterruptedResults) {
+  const fs::path dir = test_dir();
+  spit(dir / "s.toml", "scenario = \"" + kPaper +
+                           "\"\nseeds = 3\n[vary]\n\"robots.count\" = [1, 2, 3]\n"
+                           "\"sensing.radius\" = [1, 2]\n[set]\n\"learner.episodes\" = 300\n");
+  ASSERT_EQ(
+      run(dir, "sweep " + quote(dir / "s.toml") + " --quiet --out " + quote(dir / "whole")).status,
+      0);
+  // SIGKILL once three trials are done: no chance to clean up, as when a machine goes down.
+  const std::string cut = quote(dir / "cut");
+  const std::string cmd = "cd " + quote(dir) + " && (" + quote(testing::kBinary) + " sweep " +
+                          quote(dir / "s.toml") + " --quiet --out " + cut +
+                          " >/dev/null 2>&1 & pid=$!; while kill -0 $pid 2>/dev/null; do "
+                          "n=$(ls " +
+                          cut +
+                          "/trials/*.json 2>/dev/null | wc -l); "
+                          "if [ \"$n\" -ge 3 ]; then kill -9 $pid; break; fi; sleep 0.02; done; "
+                          "wait $pid; true)";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::size_t finished = 0;
+  if (fs::exists(dir / "cut/trials"))
+    for (const auto& e : fs::directory_iterator(dir / "cut/trials"))
+      finished += e.path().extension() == ".json";
+  EXPECT_GE(finished, 3u);
+  EXPECT_LT(finished, 18u) << "killed before the end";
+  const Result r = run(dir, "sweep " + quote(dir / "s.toml") + " --out " + quote(dir / "cut"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(std::to_string(finished) + " reused"), std::string::npos)
+      << "finished trials are not computed again: " << r.out;
+  EXPECT_EQ(slurp(dir / "cut/results.csv"), slurp(dir / "whole/results.csv"));
+}
+
 TEST(SweepCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = test_dir();
   spit(dir / "s.toml",
