@@ -13,6 +13,7 @@
 
 #include "app/format.h"
 #include "app/layouts.h"
+#include "app/paper.h"
 #include "app/progress.h"
 #include "app/replay.h"
 #include "baselines/baseline.h"
@@ -29,24 +30,6 @@ namespace fieldcov::app {
 namespace {
 
 using nlohmann::ordered_json;
-
-// The authors' own result files (shared/docs/paper-facts.md): max, min, avg after episode 500.
-struct PaperRow {
-  int robots, delta;
-  double max, min, avg;
-};
-constexpr PaperRow kPaperRows[] = {
-    {1, 2, 3180, 124, 133.1}, {2, 2, 1644, 55, 72.6}, {3, 2, 1172, 37, 46.2},
-    {4, 2, 1364, 33, 79.6},   {5, 2, 1570, 30, 55.6}, {3, 3, 5134, 42, 95.2},
-};
-
-const PaperRow* paper_row(const core::Scenario& s, int robots, int delta) {
-  if (s.name != "paper-12x12") return nullptr;
-  for (const PaperRow& r : kPaperRows) {
-    if (r.robots == robots && r.delta == delta) return &r;
-  }
-  return nullptr;
-}
 
 void check_world(const RunOptions& o) {
   if (o.world == "grid" || o.world == "physics") return;
@@ -68,55 +51,6 @@ int with_world(const RunOptions& o, const core::Scenario& s, F&& f) {
 template <class World>
 constexpr bool is_physics() {
   return std::is_same_v<World, env::PhysicsCoverageWorld>;
-}
-
-learner::TrainResult train_on(const env::GridWorld& w, const learner::TrainOptions& o,
-                              learner::AnyQTable& t, const learner::EpisodeCallback& cb) {
-  return learner::train_grid(w, o, t, cb);
-}
-learner::TrainResult train_on(const env::PhysicsCoverageWorld& w, const learner::TrainOptions& o,
-                              learner::AnyQTable& t, const learner::EpisodeCallback& cb) {
-  return learner::train_physics(w, o, t, cb);
-}
-learner::EpisodeStats greedy_on(const env::GridWorld& w, learner::AnyQTable& t, std::int64_t cap) {
-  return learner::greedy_episode_grid(w, t, cap);
-}
-learner::EpisodeStats greedy_on(const env::PhysicsCoverageWorld& w, learner::AnyQTable& t,
-                                std::int64_t cap) {
-  return learner::greedy_episode_physics(w, t, cap);
-}
-learner::EpisodeStats baseline_on(const env::GridWorld& w, baselines::BaselineKind kind,
-                                  std::int64_t cap) {
-  return baselines::baseline_episode_grid(w, kind, cap);
-}
-learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w, baselines::BaselineKind kind,
-                                  std::int64_t cap) {
-  return baselines::baseline_episode_physics(w, kind, cap);
-}
-learner::EpisodeStats evaluate_on(const env::GridWorld& w, learner::AnyQTable& t, core::Rng& rng,
-                                  double epsilon, std::int64_t cap) {
-  return learner::evaluate_grid(w, t, rng, epsilon, cap);
-}
-learner::EpisodeStats evaluate_on(const env::PhysicsCoverageWorld& w, learner::AnyQTable& t,
-                                  core::Rng& rng, double epsilon, std::int64_t cap) {
-  return learner::evaluate_physics(w, t, rng, epsilon, cap);
-}
-learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
-  return learner::random_episode_grid(w, rng, cap);
-}
-learner::EpisodeStats random_on(const env::PhysicsCoverageWorld& w, core::Rng& rng,
-                                std::int64_t cap) {
-  return learner::random_episode_physics(w, rng, cap);
-}
-
-// Default cap of greedy episodes. A greedy policy may cycle without ever finishing; in the grid
-// world a cycle to learner.max_steps costs milliseconds, in the physics world every joint step is
-// a simulated primitive, so there the cap is 20 joint steps per cell to cover (far above any
-// finishing episode: the paper's worst random-start training episodes take ~15 per cell).
-template <class World>
-std::int64_t default_greedy_cap(const World& world, const core::Scenario& s) {
-  if (!is_physics<World>()) return s.learner.max_steps;
-  return std::min<std::int64_t>(s.learner.max_steps, 20LL * std::max(1, world.target_cells()));
 }
 
 std::string scenario_stem(const std::string& path) {
@@ -220,7 +154,7 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   options.learner = options.variant.apply(scenario.learner);
   const core::LearnerSpec& spec = options.learner;
   options.seed = o.seed;
-  options.greedy_max_steps = default_greedy_cap(base, scenario);
+  options.greedy_max_steps = learner::default_eval_cap(base, scenario.learner);
   learner::AnyQTable table = learner::make_qtable(base.delta(), base.actions());
   Progress progress(spec.episodes, !o.quiet && Progress::stderr_is_terminal(), "train");
   auto on_episode = [&](const learner::EpisodeStats& e) {
@@ -233,7 +167,7 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   std::optional<LayoutCycle<World>> cycle;
   if (layouts > 1) cycle.emplace(scenario, scenario.layout_seed, layouts);
   const learner::TrainResult r = cycle ? train_table(*cycle, options, table, on_episode)
-                                       : train_on(base, options, table, on_episode);
+                                       : learner::train_on(base, options, table, on_episode);
   progress.finish();
   // The world the final greedy episode ran on (the layout after the last training episode);
   // bounds and figures are that layout's.
@@ -243,19 +177,10 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
             : scenario.layout_seed;
 
   // Table I figures.
-  std::int64_t smax = 0, smin = 0;
-  double after = 0.0;
-  int after_n = 0;
-  const bool long_run = r.episodes.size() > 500;
-  for (const auto& e : r.episodes) {
-    smax = std::max(smax, e.steps);
-    smin = smin == 0 ? e.steps : std::min(smin, e.steps);
-    if (!long_run || e.episode > 500) {
-      after += static_cast<double>(e.steps);
-      ++after_n;
-    }
-  }
-  const double avg_after = after_n > 0 ? after / after_n : 0.0;
+  const learner::TableOneFigures t1 = learner::table_one_figures(r.episodes);
+  const std::int64_t smax = t1.steps_max, smin = t1.steps_min;
+  const double avg_after = t1.steps_avg_after_500;
+  const bool long_run = t1.long_run;
 
   core::write_file_atomic(dir + "/episodes.csv", episodes_csv(r.episodes));
   learner::save_qtable(table, dir + "/qtable.bin");
@@ -415,10 +340,10 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
                                     "take no --epsilon");
   }
   auto episode = [&](const World& w, core::Rng& rng, std::int64_t cap) {
-    if (table && e.epsilon > 0.0) return evaluate_on(w, *table, rng, e.epsilon, cap);
-    if (table) return greedy_on(w, *table, cap);
-    if (baseline) return baseline_on(w, *baseline, cap);
-    return random_on(w, rng, cap);
+    if (table && e.epsilon > 0.0) return learner::evaluate_on(w, *table, rng, e.epsilon, cap);
+    if (table) return learner::greedy_on(w, *table, cap);
+    if (baseline) return baselines::baseline_episode(w, *baseline, cap);
+    return learner::random_on(w, rng, cap);
   };
   if (table) {
     if (info.delta != world.delta()) {
@@ -434,7 +359,7 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
     }
   }
   const int episodes = o.episodes.value_or(on_layouts ? layouts : 10);
-  const std::int64_t cap = e.max_steps.value_or(default_greedy_cap(world, scenario));
+  const std::int64_t cap = e.max_steps.value_or(learner::default_eval_cap(world, scenario.learner));
   if (episodes < 1)
     throw core::InputError({"--episodes", 0, 0}, "episodes", ">= 1", std::to_string(episodes));
   if (cap < 1)

@@ -60,13 +60,17 @@ render::Scene grid_scene(const env::GridWorld& world, const env::GridState& stat
     s.robots.push_back({p.x(), p.y(), options.robot_radius * cell_size, r + 1});
   }
   if (options.sensing) s.sensing.half_extent = (world.delta() + 0.5) * cell_size;
+  apply_labels(s, options, world.robots());
+  return s;
+}
+
+void apply_labels(render::Scene& s, const GridSceneOptions& options, int robots) {
   s.sensing.fill = options.sensing_fill;
   s.overlay = options.overlay;
   if (options.legend) {
     s.legend_title = "Covered first by robot";
-    s.legend_robots = world.robots();
+    s.legend_robots = robots;
   }
-  return s;
 }
 
 void TrailRecorder::add(const env::GridWorld& world, const env::GridState& state,

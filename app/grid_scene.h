@@ -29,6 +29,10 @@ struct GridSceneOptions {
 render::Scene raster_scene(const discretizer::GridMap& map, double cell_size, bool obstacle_rects,
                            const std::function<std::uint8_t(core::Cell)>& first_robot);
 
+/// The parts of a scene both worlds' adapters take from the options alone: the sensing fill, the
+/// overlay lines and the robot-colour legend (for `robots` robots).
+void apply_labels(render::Scene& scene, const GridSceneOptions& options, int robots);
+
 /// Centre of a map cell in metres (x right, y up; row 0 at the top).
 core::Point cell_centre(const env::GridWorld& world, double cell_size, core::Cell c);
 

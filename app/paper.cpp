@@ -26,17 +26,18 @@ namespace fieldcov::app {
 
 namespace {
 
-// One configuration of the paper's tables and the authors' own result for it
-// (shared/docs/paper-facts.md).
+// The authors' own result files (shared/docs/paper-facts.md). They published no δ = 1 run (they
+// stopped it after 300 episodes).
+constexpr PaperRow kPaperRows[] = {
+    {1, 2, 3180, 124, 133.1}, {2, 2, 1644, 55, 72.6}, {3, 2, 1172, 37, 46.2},
+    {4, 2, 1364, 33, 79.6},   {5, 2, 1570, 30, 55.6}, {3, 3, 5134, 42, 95.2},
+};
+
+// One configuration of the paper's tables.
 struct RunSpec {
   int robots, delta;
-  double paper_max, paper_min, paper_avg;
 };
-constexpr RunSpec kRuns[] = {
-    {1, 2, 3180, 124, 133.1}, {2, 2, 1644, 55, 72.6}, {3, 2, 1172, 37, 46.2},
-    {4, 2, 1364, 33, 79.6},   {5, 2, 1570, 30, 55.6}, {3, 1, 0, 0, 0},
-    {3, 3, 5134, 42, 95.2},
-};
+constexpr RunSpec kRuns[] = {{1, 2}, {2, 2}, {3, 2}, {4, 2}, {5, 2}, {3, 1}, {3, 3}};
 constexpr int kRunCount = static_cast<int>(std::size(kRuns));
 // Rows of Table I (delta 2, N = 1..5) and Table II (N = 3, delta = 1, 2, 3) in kRuns.
 constexpr int kTable1[] = {0, 1, 2, 3, 4};
@@ -87,38 +88,6 @@ core::Scenario run_scenario(const core::Scenario& base, const RunSpec& r) {
   return s;
 }
 
-learner::TrainResult train_on(const env::GridWorld& w, const learner::TrainOptions& o,
-                              learner::AnyQTable& t) {
-  return learner::train_grid(w, o, t);
-}
-learner::TrainResult train_on(const env::PhysicsCoverageWorld& w, const learner::TrainOptions& o,
-                              learner::AnyQTable& t) {
-  return learner::train_physics(w, o, t);
-}
-learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
-  return learner::random_episode_grid(w, rng, cap);
-}
-learner::EpisodeStats random_on(const env::PhysicsCoverageWorld& w, core::Rng& rng,
-                                std::int64_t cap) {
-  return learner::random_episode_physics(w, rng, cap);
-}
-learner::EpisodeStats baseline_on(const env::GridWorld& w, baselines::BaselineKind k,
-                                  std::int64_t cap) {
-  return baselines::baseline_episode_grid(w, k, cap);
-}
-learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w, baselines::BaselineKind k,
-                                  std::int64_t cap) {
-  return baselines::baseline_episode_physics(w, k, cap);
-}
-
-// Step cap of evaluation episodes: the scenario's in the grid world, 20 joint steps per cell to
-// cover in the physics world (as fieldcov eval).
-template <class World>
-std::int64_t eval_cap(const World& w, const core::Scenario& s) {
-  if (std::is_same_v<World, env::GridWorld>) return s.learner.max_steps;
-  return std::min<std::int64_t>(s.learner.max_steps, 20LL * std::max(1, w.target_cells()));
-}
-
 template <class World>
 TrialResult run_trial(const core::Scenario& base, const RunSpec& spec, int seed) {
   const core::Scenario s = run_scenario(base, spec);
@@ -126,23 +95,15 @@ TrialResult run_trial(const core::Scenario& base, const RunSpec& spec, int seed)
   learner::TrainOptions options;
   options.learner = s.learner;
   options.seed = static_cast<std::uint64_t>(seed);
-  options.greedy_max_steps = eval_cap(world, s);
+  options.greedy_max_steps = learner::default_eval_cap(world, s.learner);
   learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
-  const learner::TrainResult r = train_on(world, options, table);
+  const learner::TrainResult r = learner::train_on(world, options, table);
   TrialResult t;
-  const bool long_run = r.episodes.size() > 500;
-  double after = 0.0;
-  int after_n = 0;
-  for (const auto& e : r.episodes) {
-    t.steps.push_back(e.steps);
-    t.smax = std::max(t.smax, e.steps);
-    t.smin = t.smin == 0 ? e.steps : std::min(t.smin, e.steps);
-    if (!long_run || e.episode > 500) {
-      after += static_cast<double>(e.steps);
-      ++after_n;
-    }
-  }
-  t.avg_after = after_n > 0 ? after / after_n : 0.0;
+  for (const auto& e : r.episodes) t.steps.push_back(e.steps);
+  const learner::TableOneFigures f = learner::table_one_figures(r.episodes);
+  t.smax = f.steps_max;
+  t.smin = f.steps_min;
+  t.avg_after = f.steps_avg_after_500;
   t.greedy_done = r.greedy.completed;
   t.greedy_steps = r.greedy.steps;
   t.greedy_coverage = static_cast<double>(r.greedy.covered) / r.greedy.target;
@@ -156,22 +117,24 @@ template <class World>
 Baselines run_baselines(const core::Scenario& base, const RunSpec& spec, int seeds) {
   const core::Scenario s = run_scenario(base, spec);
   const World world(s);
-  const std::int64_t cap = eval_cap(world, s);
+  const std::int64_t cap = learner::default_eval_cap(world, s.learner);
   Baselines b;
   b.bounds = world.bounds();
   double sum = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
     core::Rng rng(static_cast<std::uint64_t>(seed), "evaluation");
-    const learner::EpisodeStats e = random_on(world, rng, cap);
+    const learner::EpisodeStats e = learner::random_on(world, rng, cap);
     if (e.completed) {
       sum += static_cast<double>(e.steps);
       ++b.random_done;
     }
   }
   b.random_mean = b.random_done > 0 ? sum / b.random_done : 0.0;
-  const learner::EpisodeStats f = baseline_on(world, baselines::BaselineKind::Frontier, cap);
+  const learner::EpisodeStats f =
+      baselines::baseline_episode(world, baselines::BaselineKind::Frontier, cap);
   if (f.completed) b.frontier = f.steps;
-  const learner::EpisodeStats p = baseline_on(world, baselines::BaselineKind::Planner, cap);
+  const learner::EpisodeStats p =
+      baselines::baseline_episode(world, baselines::BaselineKind::Planner, cap);
   if (p.completed) b.planner = p.steps;
   return b;
 }
@@ -275,12 +238,14 @@ int paper_in(const PaperOptions& o, const core::Scenario& base) {
       if (t.greedy_done) greedy.push_back(static_cast<double>(t.greedy_steps));
     }
     const Baselines& b = base_results[r];
-    const bool has_paper = spec.paper_max > 0 && base.name == "paper-12x12";
-    auto paper = [&](double v, int digits) { return has_paper ? fmt_fixed(v, digits) : "–"; };
+    const PaperRow* authors = paper_row(base, spec.robots, spec.delta);
+    auto paper = [&](double PaperRow::*v, int digits) {
+      return authors ? fmt_fixed(authors->*v, digits) : "–";
+    };
     const Stat g = stat(greedy);
     return "| " + std::to_string(spec.robots) + " | " + std::to_string(spec.delta) + " | " +
-           pm(stat(mx), 0) + " | " + paper(spec.paper_max, 0) + " | " + pm(stat(mn), 1) + " | " +
-           paper(spec.paper_min, 0) + " | " + pm(stat(av), 1) + " | " + paper(spec.paper_avg, 1) +
+           pm(stat(mx), 0) + " | " + paper(&PaperRow::max, 0) + " | " + pm(stat(mn), 1) + " | " +
+           paper(&PaperRow::min, 0) + " | " + pm(stat(av), 1) + " | " + paper(&PaperRow::avg, 1) +
            " | " + (g.n > 0 ? fmt_fixed(g.mean, 1) : "–") + " (" + std::to_string(g.n) + "/" +
            std::to_string(seeds) + ") | " + std::to_string(b.bounds.counting) + " | " +
            std::to_string(b.bounds.parity) + " | " +
@@ -344,7 +309,7 @@ int paper_in(const PaperOptions& o, const core::Scenario& base) {
           t.greedy_done ? "covered in " + std::to_string(t.greedy_steps) + " joint steps"
                         : "did not complete (" + fmt_fixed(100.0 * t.greedy_coverage, 1) + " %)";
       const render::Scene scene = greedy_coverage_scene(
-          world, s.field.cell_size, *t.table, eval_cap(world, s),
+          world, s.field.cell_size, *t.table, learner::default_eval_cap(world, s.learner),
           {s.name + " · N = " + std::to_string(kRuns[r].robots) +
                ", δ = " + std::to_string(kRuns[r].delta) + " · seed 1 · " + world_name,
            "final greedy episode " + how});
@@ -363,6 +328,14 @@ int paper_in(const PaperOptions& o, const core::Scenario& base) {
 }
 
 }  // namespace
+
+const PaperRow* paper_row(const core::Scenario& s, int robots, int delta) {
+  if (s.name != "paper-12x12") return nullptr;
+  for (const PaperRow& r : kPaperRows) {
+    if (r.robots == robots && r.delta == delta) return &r;
+  }
+  return nullptr;
+}
 
 int cmd_paper(const PaperOptions& o) {
   if (o.seeds < 1 || o.seeds > 1000)

@@ -7,7 +7,22 @@
 #include <cstdint>
 #include <string>
 
+namespace fieldcov::core {
+struct Scenario;
+}
+
 namespace fieldcov::app {
+
+/// One result of the authors' own result files (shared/docs/paper-facts.md): max, min and
+/// average after episode 500 of the joint steps per training episode.
+struct PaperRow {
+  int robots, delta;
+  double max, min, avg;
+};
+
+/// The authors' row for `robots` and `delta` on their field, or nullptr when `scenario` is not
+/// the paper's field or they published no such run.
+const PaperRow* paper_row(const core::Scenario& scenario, int robots, int delta);
 
 /// Options of `fieldcov paper`.
 struct PaperOptions {

@@ -65,12 +65,7 @@ render::Scene physics_scene(const env::PhysicsCoverageWorld& world,
     s.sensing.disc = disc;
     s.sensing.half_extent = disc ? world.delta() * cs : (world.delta() + 0.5) * cs;
   }
-  s.sensing.fill = options.sensing_fill;
-  s.overlay = options.overlay;
-  if (options.legend) {
-    s.legend_title = "Covered first by robot";
-    s.legend_robots = world.robots();
-  }
+  apply_labels(s, options, world.robots());
   return s;
 }
 

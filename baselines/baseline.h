@@ -90,18 +90,7 @@ learner::EpisodeStats run_episode(
     for (double r : reward) stats.reward += r;
     if (on_step) on_step(state);
   }
-  stats.steps = state.steps;
-  stats.covered = world.covered(state);
-  stats.target = world.target_cells();
-  stats.completed = done;
-  if constexpr (requires { world.metrics(state); }) {
-    const auto& m = world.metrics(state);
-    stats.physics = true;
-    stats.sim_time_s = m.sim_time_s;
-    stats.collisions = m.collisions;
-    stats.energy_j = m.energy_j;
-    stats.failed_primitives = m.failed_primitives;
-  }
+  learner::finish_episode_stats(world, state, done, stats);
   return stats;
 }
 
@@ -111,5 +100,15 @@ learner::EpisodeStats baseline_episode_grid(const env::GridWorld& world, Baselin
 /// One episode of the baseline `kind` on the physics world.
 learner::EpisodeStats baseline_episode_physics(const env::PhysicsCoverageWorld& world,
                                                BaselineKind kind, std::int64_t max_steps);
+
+/// The same overloaded on the world, for code templated on it.
+inline learner::EpisodeStats baseline_episode(const env::GridWorld& world, BaselineKind kind,
+                                              std::int64_t max_steps) {
+  return baseline_episode_grid(world, kind, max_steps);
+}
+inline learner::EpisodeStats baseline_episode(const env::PhysicsCoverageWorld& world,
+                                              BaselineKind kind, std::int64_t max_steps) {
+  return baseline_episode_physics(world, kind, max_steps);
+}
 
 }  // namespace fieldcov::baselines

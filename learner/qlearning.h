@@ -64,13 +64,31 @@ inline int greedy_action(const double* q, int actions) {
   return best;
 }
 
+/// Fills the end-of-episode fields of `stats` from `world` in `state`: steps, coverage, `done`,
+/// and the physics metrics of worlds with a metrics(state) hook (any episode loop's tail).
+template <class World>
+void finish_episode_stats(const World& world, const typename World::State& state, bool done,
+                          EpisodeStats& stats) {
+  stats.steps = state.steps;
+  stats.covered = world.covered(state);
+  stats.target = world.target_cells();
+  stats.completed = done;
+  if constexpr (requires { world.metrics(state); }) {
+    const auto& m = world.metrics(state);
+    stats.physics = true;
+    stats.sim_time_s = m.sim_time_s;
+    stats.collisions = m.collisions;
+    stats.energy_j = m.energy_j;
+    stats.failed_primitives = m.failed_primitives;
+  }
+}
+
 /// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`, with
 /// the state of each robot made by `keys` (learner/state_keys.h). With kInit, new rows start at
 /// p.q_init instead of 0. run_episode is this loop with the paper's keys and zero rows.
 template <class Keys, bool kInit, int W, int A, class World>
-EpisodeStats run_episode_with(const World& world, QTable<W, A>& table,
-                              typename World::State& state, core::Rng& rng,
-                              const EpisodeParams& p, Keys& keys) {
+EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename World::State& state,
+                              core::Rng& rng, const EpisodeParams& p, Keys& keys) {
   using Table = QTable<W, A>;
   using Row = typename Table::Row;
   using Key = typename Table::Key;
@@ -140,19 +158,8 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table,
     cur.swap(next);
     cur_key.swap(next_key);
   }
-  stats.steps = state.steps;
-  stats.covered = world.covered(state);
-  stats.target = world.target_cells();
+  finish_episode_stats(world, state, done, stats);
   stats.q_states = table.states();
-  stats.completed = done;
-  if constexpr (requires { world.metrics(state); }) {
-    const auto& m = world.metrics(state);
-    stats.physics = true;
-    stats.sim_time_s = m.sim_time_s;
-    stats.collisions = m.collisions;
-    stats.energy_j = m.energy_j;
-    stats.failed_primitives = m.failed_primitives;
-  }
   return stats;
 }
 

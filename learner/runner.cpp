@@ -166,4 +166,21 @@ EpisodeStats random_episode_physics(const env::PhysicsCoverageWorld& world, core
   return random_any(world, rng, max_steps);
 }
 
+TableOneFigures table_one_figures(const std::vector<EpisodeStats>& episodes) {
+  TableOneFigures f;
+  f.long_run = episodes.size() > 500;
+  double after = 0.0;
+  int after_n = 0;
+  for (const EpisodeStats& e : episodes) {
+    f.steps_max = std::max(f.steps_max, e.steps);
+    f.steps_min = f.steps_min == 0 ? e.steps : std::min(f.steps_min, e.steps);
+    if (!f.long_run || e.episode > 500) {
+      after += static_cast<double>(e.steps);
+      ++after_n;
+    }
+  }
+  f.steps_avg_after_500 = after_n > 0 ? after / after_n : 0.0;
+  return f;
+}
+
 }  // namespace fieldcov::learner

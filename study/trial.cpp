@@ -18,48 +18,6 @@ namespace {
 
 using nlohmann::ordered_json;
 
-learner::TrainResult train_on(const env::GridWorld& w, const learner::TrainOptions& o,
-                              learner::AnyQTable& t) {
-  return learner::train_grid(w, o, t);
-}
-learner::TrainResult train_on(const env::PhysicsCoverageWorld& w, const learner::TrainOptions& o,
-                              learner::AnyQTable& t) {
-  return learner::train_physics(w, o, t);
-}
-learner::EpisodeStats greedy_on(const env::GridWorld& w, learner::AnyQTable& t, std::int64_t cap) {
-  return learner::greedy_episode_grid(w, t, cap);
-}
-learner::EpisodeStats greedy_on(const env::PhysicsCoverageWorld& w, learner::AnyQTable& t,
-                                std::int64_t cap) {
-  return learner::greedy_episode_physics(w, t, cap);
-}
-learner::EpisodeStats random_on(const env::GridWorld& w, core::Rng& rng, std::int64_t cap) {
-  return learner::random_episode_grid(w, rng, cap);
-}
-learner::EpisodeStats random_on(const env::PhysicsCoverageWorld& w, core::Rng& rng,
-                                std::int64_t cap) {
-  return learner::random_episode_physics(w, rng, cap);
-}
-learner::EpisodeStats baseline_on(const env::GridWorld& w, baselines::BaselineKind k,
-                                  std::int64_t cap) {
-  return baselines::baseline_episode_grid(w, k, cap);
-}
-learner::EpisodeStats baseline_on(const env::PhysicsCoverageWorld& w, baselines::BaselineKind k,
-                                  std::int64_t cap) {
-  return baselines::baseline_episode_physics(w, k, cap);
-}
-
-// The step cap `fieldcov eval` uses when none is given: learner.max_steps in the grid world; in
-// the physics world, where every joint step is simulated, at most 20 joint steps per target cell.
-template <class World>
-std::int64_t default_cap(const World& world, const core::Scenario& s) {
-  if constexpr (std::is_same_v<World, env::PhysicsCoverageWorld>) {
-    return std::min<std::int64_t>(s.learner.max_steps, 20LL * std::max(1, world.target_cells()));
-  } else {
-    return s.learner.max_steps;
-  }
-}
-
 EvalEpisode to_episode(const learner::EpisodeStats& s) {
   return {s.steps, s.completed, s.covered, s.target, s.physics ? s.sim_time_s : 0.0};
 }
@@ -73,7 +31,8 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
   r.bound_counting = world.bounds().counting;
   r.bound_parity = world.bounds().parity;
   r.physics = std::is_same_v<World, env::PhysicsCoverageWorld>;
-  const std::int64_t cap = eval_max_steps.value_or(default_cap(world, scenario));
+  const std::int64_t cap =
+      eval_max_steps.value_or(learner::default_eval_cap(world, scenario.learner));
   r.eval_max_steps = cap;
   switch (config.policy) {
     case PolicyKind::QLearning: {
@@ -82,21 +41,13 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
       options.seed = seed;
       options.greedy_max_steps = cap;
       learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
-      const learner::TrainResult t = train_on(world, options, table);
+      const learner::TrainResult t = learner::train_on(world, options, table);
       TrainFigures f;
       f.episodes = static_cast<int>(t.episodes.size());
-      double after = 0.0;
-      int after_n = 0;
-      const bool long_run = t.episodes.size() > 500;
-      for (const auto& e : t.episodes) {
-        f.steps_max = std::max(f.steps_max, e.steps);
-        f.steps_min = f.steps_min == 0 ? e.steps : std::min(f.steps_min, e.steps);
-        if (!long_run || e.episode > 500) {
-          after += static_cast<double>(e.steps);
-          ++after_n;
-        }
-      }
-      f.steps_avg_after_500 = after_n > 0 ? after / after_n : 0.0;
+      const learner::TableOneFigures t1 = learner::table_one_figures(t.episodes);
+      f.steps_max = t1.steps_max;
+      f.steps_min = t1.steps_min;
+      f.steps_avg_after_500 = t1.steps_avg_after_500;
       f.moves = t.moves;
       r.train = f;
       r.train_seconds = t.train_seconds;
@@ -104,13 +55,13 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
       // The trainer's own greedy episode is the first evaluation episode (same cap).
       r.episodes.push_back(to_episode(t.greedy));
       for (int k = 1; k < eval_episodes; ++k)
-        r.episodes.push_back(to_episode(greedy_on(world, table, cap)));
+        r.episodes.push_back(to_episode(learner::greedy_on(world, table, cap)));
       break;
     }
     case PolicyKind::Random: {
       core::Rng rng(seed, "evaluation");
       for (int k = 0; k < eval_episodes; ++k)
-        r.episodes.push_back(to_episode(random_on(world, rng, cap)));
+        r.episodes.push_back(to_episode(learner::random_on(world, rng, cap)));
       break;
     }
     case PolicyKind::Frontier:
@@ -118,7 +69,7 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
       const auto kind = config.policy == PolicyKind::Frontier ? baselines::BaselineKind::Frontier
                                                               : baselines::BaselineKind::Planner;
       for (int k = 0; k < eval_episodes; ++k)
-        r.episodes.push_back(to_episode(baseline_on(world, kind, cap)));
+        r.episodes.push_back(to_episode(baselines::baseline_episode(world, kind, cap)));
       break;
     }
   }
