@@ -137,6 +137,9 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
       case core::LearnerState::ObservationDirection:
         options.variant.state = learner::StateDesign::ObservationDirection;
         break;
+      case core::LearnerState::ObservationClaimed:
+        options.variant.state = learner::StateDesign::ObservationClaimed;
+        break;
     }
   }
   // What the user sets explicitly (--episodes, --set learner.KEY=...) wins over the variant.
@@ -239,10 +242,7 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   }
   j["learner"] = {
       {"name", o.learner},
-      {"state", options.variant.state == learner::StateDesign::Observation ? "observation"
-                : options.variant.state == learner::StateDesign::Location
-                    ? "location"
-                    : "observation+direction"},
+      {"state", learner::state_design_name(options.variant.state)},
       {"alpha", spec.alpha},
       {"gamma", spec.gamma},
       {"epsilon", spec.epsilon},
@@ -367,11 +367,6 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
 
   const bool recording = !e.record.video.empty() || !e.record.frames.empty();
   const PixelSize frame_size = recording ? check_record_options(e.record) : PixelSize{};
-  if (recording && table && learner::table_design(*table) != learner::StateDesign::Observation) {
-    throw core::InputError::message({e.policy, 0, 0}, "qtable.header.state",
-                                    "videos and frames are drawn for observation-state tables "
-                                    "only (this one was trained with another state design)");
-  }
 
   core::Rng rng(o.seed, "evaluation");
   RecordOptions record = e.record;

@@ -115,6 +115,10 @@ learner::TrainResult train_table(const World& world, const learner::TrainOptions
       learner::DirectionKeys<kCells> keys(world, options.variant.direction_beyond_window);
       return run.template operator()<learner::StateDesign::ObservationDirection>(keys);
     }
+    if (design == learner::StateDesign::ObservationClaimed) {
+      learner::ClaimedDirectionKeys<kCells> keys(world);
+      return run.template operator()<learner::StateDesign::ObservationClaimed>(keys);
+    }
     learner::ObservationKeys<kCells> keys;
     return run.template operator()<learner::StateDesign::Observation>(keys);
   });

@@ -14,6 +14,7 @@
 #include "app/grid_scene.h"
 #include "app/physics_scene.h"
 #include "core/io.h"
+#include "learner/dispatch.h"
 #include "learner/runner.h"
 #include "render/renderer.h"
 #include "render/video.h"
@@ -63,6 +64,13 @@ struct RecordingWorld {
   discretizer::ObsKey<W> observe(const State& s, int robot) const {
     return world.template observe<W, Cells>(s, robot);
   }
+  // What the key makers of the other state designs read (learner/state_keys.h).
+  int delta() const { return world.delta(); }
+  const discretizer::GridMap& map() const { return world.map(); }
+  const std::vector<std::uint8_t>& target_mask() const { return world.target_mask(); }
+  std::int32_t to_padded(core::Cell c) const { return world.to_padded(c); }
+  int stride() const { return world.stride(); }
+  core::Cell cell_of(const State& s, int robot) const { return world.cell_of(s, robot); }
 };
 
 struct NoHook {
@@ -86,6 +94,13 @@ learner::EpisodeStats observed_episode(const World& world, learner::AnyQTable& t
     p.epsilon = epsilon;
     p.learn = false;
     p.max_steps = max_steps;
+    if (learner::table_design(table) != learner::StateDesign::Observation) {
+      // The table's own state design (location, direction, claimed direction).
+      return learner::with_table_keys(rw, table, {}, [&](auto& q, auto& keys) {
+        using Keys = std::decay_t<decltype(keys)>;
+        return learner::run_episode_with<Keys, false>(rw, q, state, rng, p, keys);
+      });
+    }
     if (world.actions() == 4)
       return learner::run_episode<kCells>(rw, std::get<learner::QTable<W, 4>>(table), state, rng,
                                           p);
@@ -455,11 +470,6 @@ void figures_any(const std::string& dir, const core::Scenario& scenario, const W
                     : "did NOT complete: " + fmt_pct(coverage) + " covered when the cap of " +
                           std::to_string(g.steps) + " joint steps was hit"};
   if (kPhysics) so.overlay.back() += " · " + fmt_fixed(g.sim_time_s, 1) + " s simulated";
-  if (learner::table_design(table) != learner::StateDesign::Observation) {
-    // The drawing loop replays observation-state tables only.
-    std::fprintf(stderr, "fieldcov: coverage.png is drawn for observation-state tables only\n");
-    return;
-  }
   std::int64_t steps = -1;
   const render::Scene scene =
       coverage_scene_any(world, scenario.field.cell_size, table, tf.greedy_max_steps, so, &steps);

@@ -124,7 +124,8 @@ const KeySpec& schema() {
                {"decay", Kind::Value, {}},
                {"episodes", Kind::Value, {}},
                {"max_steps", Kind::Value, {}},
-               // "observation" (the paper) | "location" | "observation+direction"
+               // "observation" (the paper) | "location" | "observation+direction" |
+               // "observation+claimed"
                {"state", Kind::Value, {}},
            }},
           {"physics",
@@ -1166,8 +1167,8 @@ void read_learner(const Reader& r, const toml::table& root, LearnerSpec& learner
   r.read(t, "decay", "learner", learner.decay, 0.0, true, 1.0, false);
   r.read_int(t, "episodes", "learner", learner.episodes, 1);
   r.read_int(t, "max_steps", "learner", learner.max_steps, 1);
-  constexpr std::array<std::string_view, 3> kStates{"observation", "location",
-                                                    "observation+direction"};
+  constexpr std::array<std::string_view, 4> kStates{"observation", "location",
+                                                    "observation+direction", "observation+claimed"};
   if (const int i = r.read_choice(t, "state", "learner", kStates); i >= 0) {
     learner.state = static_cast<LearnerState>(i);
   }

@@ -148,7 +148,9 @@ enum class LearnerState : std::uint8_t {
   Observation,           ///< "observation": the (2 delta + 1)^2 window (the paper)
   Location,              ///< "location": the robot's cell (the authors' location-based variant)
   ObservationDirection,  ///< "observation+direction": the window plus a coarse direction to the
-                         ///< nearest uncovered cell beyond it (the tuned learner's state)
+                         ///< nearest uncovered cell beyond it
+  ObservationClaimed,    ///< "observation+claimed": the window plus the direction to the nearest
+                         ///< uncovered cell the robot claims (the tuned learner's state)
 };
 
 /// Q-learning hyperparameters (the paper's values by default).

@@ -4,11 +4,10 @@ namespace fieldcov::learner {
 
 LearnerOptions tuned_options() {
   LearnerOptions o;
-  o.state = StateDesign::ObservationDirection;
-  o.direction_beyond_window = true;
+  o.state = StateDesign::ObservationClaimed;
   o.alpha = 0.05;
   o.gamma = 0.8;
-  o.episodes = 2000;
+  o.episodes = 3000;
   return o;
 }
 

@@ -96,15 +96,38 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
   FIELDCOV_ASSERT(world.actions() == A);
   world.reset(state);
   // Per robot: the key and row of its current and next state. Rows live in the table's slots;
-  // in evaluation (no learning) unseen states point at the table's shared zero row, never written.
+  // in evaluation (no learning) unseen states point at a shared first row (the table's zero
+  // row, or init_rows), never written.
   std::vector<Key> cur_key(n), next_key(n);
   std::vector<Row*> cur(n), next(n);
   std::vector<env::Action> act(n);
   std::vector<double> reward(n);
+  // The first row of a state: p.q_init everywhere with kInit (else zeros), plus the design's
+  // prior on the move the direction digit points along (ClaimedDirectionKeys::kPrior).
+  // Evaluation reads it for unseen states without inserting.
+  constexpr bool kClaimed = Keys::kDesign == StateDesign::ObservationClaimed;
+  constexpr bool kInitRows = kInit || kClaimed;
+  std::array<Row, kDirections> init_rows{};
+  if constexpr (kInitRows) {
+    for (int d = 0; d < kDirections; ++d) {
+      init_rows[d].fill(kInit ? p.q_init : 0.0);
+      if constexpr (kClaimed) {
+        if (d > 0) init_rows[d][d - 1] += Keys::kPrior;
+      }
+    }
+  }
+  const int digit_word = window_words(table.delta());
+  auto init_row = [&](const Key& k) -> const Row& {
+    if constexpr (kClaimed) {
+      return init_rows[k.w[digit_word]];
+    } else {
+      return init_rows[0];
+    }
+  };
   auto row_of = [&](const Key& k) -> Row* {
-    if constexpr (kInit) {
-      return p.learn ? table.find_or_insert(k, p.q_init)
-                     : const_cast<Row*>(std::as_const(table).find(k));
+    if constexpr (kInitRows) {
+      return p.learn ? table.find_or_insert(k, init_row(k))
+                     : const_cast<Row*>(std::as_const(table).find_or(k, &init_row(k)));
     } else {
       return p.learn ? table.find_or_insert(k) : const_cast<Row*>(std::as_const(table).find(k));
     }
@@ -113,7 +136,7 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
   for (int i = 0; i < n; ++i) cur_key[i] = keys.template key<W>(world, state, i);
   for (int i = 0; i < n; ++i) cur[i] = row_of(cur_key[i]);
   if (p.learn) {  // inserting a later robot's row may have moved an earlier one
-    for (int i = 0; i < n; ++i) cur[i] = table.find_or_insert(cur_key[i]);
+    for (int i = 0; i < n; ++i) cur[i] = row_of(cur_key[i]);
   }
 
   EpisodeStats stats;
@@ -140,8 +163,8 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
     if (table.capacity() != capacity) {
       // The table grew and moved its rows: find them again (rare: once per doubling).
       for (int i = 0; i < n; ++i) {
-        cur[i] = table.find_or_insert(cur_key[i]);
-        next[i] = table.find_or_insert(next_key[i]);
+        cur[i] = row_of(cur_key[i]);
+        next[i] = row_of(next_key[i]);
       }
     }
     for (int i = 0; i < n; ++i) {

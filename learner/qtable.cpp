@@ -19,7 +19,7 @@ constexpr std::uint32_t kFormatVersion = 1;
 // magic, version, delta, window side, cell types, actions, key words, state design, entries
 constexpr std::size_t kHeaderBytes = 8 + 7 * 4 + 8;
 // The "state design" field (StateDesign); files of the paper's design (0) are unchanged.
-constexpr std::uint32_t kStateObservationDirection = 2;
+constexpr std::uint32_t kStateLast = 3;  // StateDesign::ObservationClaimed
 
 template <typename T>
 void put(std::string& out, T v) {
@@ -64,7 +64,9 @@ std::uint64_t word_limit(int n) {
 std::uint64_t key_word_limit(const QTableInfo& info, int j) {
   const int cells = discretizer::key_cells(info.delta);
   if (info.design == StateDesign::Location) return j == 0 ? (std::uint64_t{1} << 32) : 1;
-  if (info.design == StateDesign::ObservationDirection && j >= window_words(info.delta)) {
+  const bool direction = info.design == StateDesign::ObservationDirection ||
+                         info.design == StateDesign::ObservationClaimed;
+  if (direction && j >= window_words(info.delta)) {
     return j == window_words(info.delta) ? kDirections : 1;
   }
   const int in_word =
@@ -147,6 +149,20 @@ AnyQTable make_qtable(int delta, int actions, StateDesign design) {
 int table_delta(const AnyQTable& t) {
   return std::visit([](const auto& q) { return q.delta(); }, t);
 }
+const char* state_design_name(StateDesign design) {
+  switch (design) {
+    case StateDesign::Observation:
+      return "observation";
+    case StateDesign::Location:
+      return "location";
+    case StateDesign::ObservationDirection:
+      return "observation+direction";
+    case StateDesign::ObservationClaimed:
+      return "observation+claimed";
+  }
+  return "?";
+}
+
 StateDesign table_design(const AnyQTable& t) {
   return std::visit([](const auto& q) { return q.design(); }, t);
 }
@@ -228,9 +244,10 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
   if (info.actions != 4 && info.actions != 8) {
     throw corrupt(name, "header.actions", "4 or 8", std::to_string(info.actions));
   }
-  if (design > kStateObservationDirection) {
+  if (design > kStateLast) {
     throw corrupt(name, "header.state",
-                  "0 (observation), 1 (location) or 2 (observation + direction)",
+                  "0 (observation), 1 (location), 2 (observation + direction) or 3 (observation + "
+                  "claimed direction)",
                   std::to_string(design));
   }
   info.design = static_cast<StateDesign>(design);

@@ -27,7 +27,14 @@ enum class StateDesign : std::uint32_t {
   /// The observation window plus a coarse direction to the nearest uncovered cell (0..4, see
   /// learner/state_keys.h) in the word after the window's words.
   ObservationDirection = 2,
+  /// The observation window plus a claimed direction (learner/state_keys.h ClaimedDirectionKeys):
+  /// towards the nearest uncovered cell no other robot is closer to.
+  ObservationClaimed = 3,
 };
+
+/// The scenario's `learner.state` text of a design ("observation", "location",
+/// "observation+direction", "observation+claimed").
+const char* state_design_name(StateDesign design);
 
 /// Values of the direction word of StateDesign::ObservationDirection: 0 none, 1 + action.
 inline constexpr int kDirections = 5;
@@ -42,6 +49,7 @@ constexpr int window_words(int delta) {
 constexpr int state_key_words(int delta, StateDesign design) {
   if (design == StateDesign::Observation) return discretizer::key_words(delta);
   if (design == StateDesign::Location) return 1;
+  // ObservationDirection, ObservationClaimed
   const int need = window_words(delta) + 1;  // the direction word
   return need <= 1 ? 1 : need <= 2 ? 2 : need <= 4 ? 4 : 8;
 }
@@ -81,6 +89,17 @@ class QTable {
     const auto [it, inserted] = m_index.try_emplace(key);
     if (inserted) it->second.fill(init);
     return &it->second;
+  }
+  /// Row of `key`, inserted as a copy of `init` when unseen.
+  Row* find_or_insert(const Key& key, const Row& init) {
+    const auto [it, inserted] = m_index.try_emplace(key);
+    if (inserted) it->second = init;
+    return &it->second;
+  }
+  /// Row of `key`, or `fallback` when unseen.
+  const Row* find_or(const Key& key, const Row* fallback) const {
+    const auto it = m_index.find(key);
+    return it == m_index.end() ? fallback : &it->second;
   }
   /// Row of `key`, or the shared all-zero row when unseen.
   const Row* find(const Key& key) const {

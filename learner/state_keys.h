@@ -159,4 +159,159 @@ class DirectionKeys {
   int m_layout = 0;  ///< layout the target cells are of (worlds with layout_index())
 };
 
+/// Observation window plus a *claimed* direction digit (StateDesign::ObservationClaimed). Where
+/// DirectionKeys points every robot at the nearest uncovered cell, so robots near each other chase
+/// the same cells, here each robot points at an uncovered cell it *claims*:
+///   - a robot claims the cells no other robot is closer to (a Voronoi split by BFS distance over
+///     target cells; at equal distance the lower robot index claims);
+///   - among its nearest claimed uncovered cells it takes the one with the fewest uncovered
+///     neighbours (Warnsdorff's rule: cover the cells that would otherwise be left behind as
+///     holes first), ties to the first in BFS order;
+///   - the digit is 1 + the first move of a shortest path to that cell (ties to the first action
+///     in left, up, right, down order); a robot that claims no uncovered cell points at the
+///     nearest uncovered cell, and 0 means no uncovered cell is reachable.
+/// The digit is always given, also when the cell is in the window: the window does not show
+/// what other robots claim. Computed each joint step from the shared coverage map and the
+/// robots' cells (one BFS from every robot), in either world.
+///
+/// A state seen for the first time starts with kPrior on the move its digit points along
+/// (run_episode_with), so training starts from "follow the claim" and an unseen state in
+/// evaluation follows it instead of tying to "left". Initial values are potential-based shaping
+/// in disguise (Wiewiora 2003): the learned optimum is the same, only exploration changes.
+template <int Cells>
+class ClaimedDirectionKeys {
+ public:
+  static constexpr StateDesign kDesign = StateDesign::ObservationClaimed;
+  /// Initial value of the pointed-to move of a new state (docs/tuned-learner.md: 0.5, 1, 1.5, 2).
+  static constexpr double kPrior = 1.0;
+
+  template <class World>
+  explicit ClaimedDirectionKeys(const World& world) : m_delta(world.delta()) {
+    build(world);
+  }
+
+  /// The target cells and per-robot buffers of `world` (again when the layout changes).
+  template <class World>
+  void build(const World& world) {
+    const auto& map = world.map();
+    m_stride = world.stride();
+    const std::size_t padded =
+        static_cast<std::size_t>(m_stride) * static_cast<std::size_t>(map.rows + 2 * m_delta);
+    m_target.assign(padded, 0);
+    for (int r = 0; r < map.rows; ++r) {
+      for (int c = 0; c < map.cols; ++c) {
+        if (world.target_mask()[static_cast<std::size_t>(map.index({c, r}))]) {
+          m_target[static_cast<std::size_t>(world.to_padded({c, r}))] = 1;
+        }
+      }
+    }
+    const auto n = static_cast<std::size_t>(world.robots());
+    m_dist.assign(n, std::vector<std::int32_t>(padded, kFar));
+    m_first.assign(n, std::vector<std::int8_t>(padded, -1));
+    m_order.assign(n, {});
+    m_digit.assign(n, 0);
+  }
+
+  template <class World>
+  void prepare(const World& world, const typename World::State& state) {
+    if constexpr (requires { world.layout_index(); }) {
+      if (world.layout_index() != m_layout) {
+        build(world);
+        m_layout = world.layout_index();
+      }
+    }
+    const int n = world.robots();
+    for (int i = 0; i < n; ++i) bfs_from(i, world.to_padded(world.cell_of(state, i)));
+    for (int i = 0; i < n; ++i) m_digit[static_cast<std::size_t>(i)] = claimed_digit(state, i, n);
+  }
+
+  template <int W, class World>
+  discretizer::ObsKey<W> key(const World& world, const typename World::State& state,
+                             int robot) const {
+    discretizer::ObsKey<W> k = world.template observe<W, Cells>(state, robot);
+    k.w[window_words(m_delta)] = static_cast<std::uint64_t>(m_digit[static_cast<std::size_t>(robot)]);
+    return k;
+  }
+
+  /// Each robot's digit after the last prepare().
+  const std::vector<int>& digits() const { return m_digit; }
+
+ private:
+  // BFS over target cells from `start`: distance and first move of robot i to every cell.
+  void bfs_from(int i, std::int32_t start) {
+    auto& dist = m_dist[static_cast<std::size_t>(i)];
+    auto& first = m_first[static_cast<std::size_t>(i)];
+    auto& order = m_order[static_cast<std::size_t>(i)];
+    for (const std::int32_t p : order) {
+      dist[static_cast<std::size_t>(p)] = kFar;
+      first[static_cast<std::size_t>(p)] = -1;
+    }
+    order.clear();
+    dist[static_cast<std::size_t>(start)] = 0;
+    order.push_back(start);
+    for (std::size_t head = 0; head < order.size(); ++head) {
+      const std::int32_t p = order[head];
+      const auto pi = static_cast<std::size_t>(p);
+      for (int a = 0; a < 4; ++a) {
+        const std::int32_t q = p + env::kActionDRow[a] * m_stride + env::kActionDCol[a];
+        const auto qi = static_cast<std::size_t>(q);
+        if (m_target[qi] && dist[qi] == kFar) {
+          dist[qi] = dist[pi] + 1;
+          first[qi] = p == start ? static_cast<std::int8_t>(a) : first[pi];
+          order.push_back(q);
+        }
+      }
+    }
+  }
+
+  // True when robot `who` claims padded cell `c`: no robot is closer, none of lower index as close.
+  bool claims(std::size_t c, int who, int n) const {
+    const std::int32_t mine = m_dist[static_cast<std::size_t>(who)][c];
+    for (int j = 0; j < n; ++j) {
+      if (j == who) continue;
+      const std::int32_t theirs = m_dist[static_cast<std::size_t>(j)][c];
+      if (theirs < mine || (theirs == mine && j < who)) return false;
+    }
+    return true;
+  }
+
+  template <class State>
+  int claimed_digit(const State& state, int i, int n) const {
+    const auto& dist = m_dist[static_cast<std::size_t>(i)];
+    const auto& first = m_first[static_cast<std::size_t>(i)];
+    int digit = 0, nearest = 0;
+    std::int32_t digit_dist = kFar;
+    int digit_open = 5;
+    for (const std::int32_t p : m_order[static_cast<std::size_t>(i)]) {
+      const auto pi = static_cast<std::size_t>(p);
+      if (dist[pi] > digit_dist) break;  // past the nearest claimed cells
+      if (state.visits[pi] != 0) continue;
+      const int move = 1 + first[pi];
+      if (nearest == 0) nearest = move;
+      if (!claims(pi, i, n)) continue;
+      int open = 0;
+      for (int a = 0; a < 4; ++a) {
+        const auto qi =
+            static_cast<std::size_t>(p + env::kActionDRow[a] * m_stride + env::kActionDCol[a]);
+        open += m_target[qi] && state.visits[qi] == 0;
+      }
+      if (open < digit_open) {
+        digit = move;
+        digit_dist = dist[pi];
+        digit_open = open;
+      }
+    }
+    return digit != 0 ? digit : nearest;
+  }
+
+  int m_delta;
+  std::int32_t m_stride = 0;
+  std::vector<std::uint8_t> m_target;             ///< per padded cell: a target cell
+  std::vector<std::vector<std::int32_t>> m_dist;  ///< per robot, per padded cell: BFS moves
+  std::vector<std::vector<std::int8_t>> m_first;  ///< per robot, per padded cell: first move
+  std::vector<std::vector<std::int32_t>> m_order; ///< per robot: reached cells in BFS order
+  std::vector<int> m_digit;                       ///< per robot: the claimed direction digit
+  int m_layout = 0;  ///< layout the target cells are of (worlds with layout_index())
+};
+
 }  // namespace fieldcov::learner

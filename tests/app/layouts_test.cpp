@@ -89,7 +89,7 @@ TEST(LayoutsCli, TunedLearnerTrainsAcrossLayouts) {
   EXPECT_EQ(slurp(dir / "a/episodes.csv"), slurp(dir / "b/episodes.csv"));
   const json j = read_json(dir / "a/summary.json");
   EXPECT_EQ(j["layouts"], 3);
-  EXPECT_EQ(j["learner"]["state"], "observation+direction");
+  EXPECT_EQ(j["learner"]["state"], "observation+claimed");
   // Its table evaluates on unseen layouts.
   EXPECT_EQ(run(dir, "eval " + quote(kRandom) + " --policy " + quote(dir / "a/qtable.bin") +
                          " --layout-seed 900 --layouts 2 --max-steps 200 --quiet")

@@ -30,9 +30,9 @@ TEST(LearnerCli, TunedRunRecordsItsVariantAndEvaluatesInBothWorlds) {
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = read_json(dir / "t/summary.json");
   EXPECT_EQ(j["learner"]["name"], "tuned");
-  EXPECT_EQ(j["learner"]["state"], "observation+direction");
+  EXPECT_EQ(j["learner"]["state"], "observation+claimed");
   EXPECT_EQ(j["learner"]["alpha"], 0.05);
-  EXPECT_EQ(j["episodes"], 40) << "--episodes wins over the variant's 2000";
+  EXPECT_EQ(j["episodes"], 40) << "--episodes wins over the variant's 3000";
   const json p = read_json([&] {
     EXPECT_EQ(run(dir, "train " + quote(kPaper) + " --episodes 5 --quiet --out " + quote(dir / "p"))
                   .status,
@@ -63,18 +63,38 @@ TEST(LearnerCli, LocationStateHasOneStatePerCell) {
   EXPECT_LE(j["q_states"].get<int>(), 85);
 }
 
+// Tables of every state design replay in the drawing loop: the coverage map after training and
+// eval's frames, one per state of the very episode eval runs.
+TEST(LearnerCli, EveryStateDesignDrawsItsCoverageMapAndFrames) {
+  const fs::path dir = test_dir();
+  struct Run {
+    std::string name, args;
+  } runs[] = {{"tuned", "--learner tuned --episodes 200"},
+              {"location", "--set learner.state=location --set learner.max_steps=2000 --episodes 20"},
+              {"direction", "--set learner.state=observation+direction --episodes 50"}};
+  for (const Run& t : runs) {
+    const fs::path out = dir / t.name;
+    Result r = run(dir, "train " + quote(kPaper) + " " + t.args + " --quiet --out " + quote(out));
+    ASSERT_EQ(r.status, 0) << t.name << ": " << r.err;
+    EXPECT_TRUE(fs::exists(out / "coverage.png")) << t.name;
+    r = run(dir, "eval " + quote(kPaper) + " --policy " + quote(out / "qtable.bin") +
+                     " --episodes 1 --max-steps 200 --size 64x64 --frames " + quote(out / "f") +
+                     " --out " + quote(out / "e"));
+    ASSERT_EQ(r.status, 0) << t.name << ": " << r.err;
+    const auto rows = testing::lines(slurp(out / "e/episodes.csv"));
+    ASSERT_EQ(rows.size(), 2u) << t.name;
+    const int steps = std::stoi(testing::fields(rows[1])[1]);
+    int pngs = 0;
+    for (const auto& e : fs::directory_iterator(out / "f")) pngs += e.path().extension() == ".png";
+    EXPECT_EQ(pngs, steps + 1) << t.name << ": the reset state and every joint step";
+  }
+}
+
 TEST(LearnerCli, BadInputExitsTwoWithOneLine) {
   const fs::path dir = test_dir();
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --learner fancy"), {"--learner", "fancy"});
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --set learner.state=locaton"),
                    {"learner.state", "locaton", "observation+direction"});
-  ASSERT_EQ(run(dir, "train " + quote(kPaper) + " --learner tuned --episodes 2 --quiet --out " +
-                         quote(dir / "t"))
-                .status,
-            0);
-  expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "t/qtable.bin") +
-                                " --frames " + quote(dir / "f")),
-                   {"qtable.header.state"});
 }
 
 }  // namespace

@@ -461,7 +461,8 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"learner", "episodes = 3000000000", "at most 2147483647"},
         RangeCase{"learner", "max_steps = 0", ">= 1, got 0"},
         RangeCase{"learner", "state = \"cell\"",
-                  "\"observation\", \"location\" or \"observation+direction\", got \"cell\""},
+                  "\"observation\", \"location\", \"observation+direction\" or \"observation+claimed\", "
+                  "got \"cell\""},
         RangeCase{"reward", "new_cell = -1", ">= 0, got -1"},
         RangeCase{"reward", "revisit = -0.5", ">= 0, got -0.5"},
         RangeCase{"physics", "dt = 0", "> 0, got 0"},

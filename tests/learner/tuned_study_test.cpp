@@ -67,6 +67,10 @@ bool selected(const std::string& name) {
 TEST(TunedStudy, DISABLED_PaperFieldGreedyStepsPerRobotCount) {
   const core::Scenario s = testing::paper_scenario();
   const int seeds = std::getenv("FIELDCOV_SEEDS") ? std::atoi(std::getenv("FIELDCOV_SEEDS")) : 5;
+  // FIELDCOV_FIRST_SEED: seeds first..first+seeds-1 (held-out seeds for a configuration chosen
+  // on seeds 1..5).
+  const int first =
+      std::getenv("FIELDCOV_FIRST_SEED") ? std::atoi(std::getenv("FIELDCOV_FIRST_SEED")) : 1;
   for (const Named& cfg : configurations()) {
     if (!selected(cfg.name)) continue;
     std::printf("| %s |", cfg.name.c_str());
@@ -77,7 +81,7 @@ TEST(TunedStudy, DISABLED_PaperFieldGreedyStepsPerRobotCount) {
       double secs = 0.0;
       double states = 0.0;
       double moves = 0.0;
-      for (int seed = 1; seed <= seeds; ++seed) {
+      for (int seed = first; seed < first + seeds; ++seed) {
         TrainOptions o;
         o.learner = s.learner;
         o.seed = static_cast<std::uint64_t>(seed);
