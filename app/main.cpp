@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
   train
       ->add_option("--learner", train_o.learner,
                    "paper (the authors' learner, default) or tuned (observation + direction to "
-                   "the nearest uncovered cell, alpha 0.05, gamma 0.8, 2000 episodes; "
-                   "docs/tuned-learner.md)")
+                   "the nearest uncovered cell the robot claims, alpha 0.02, gamma 0.8, 3000 "
+                   "episodes; docs/tuned-learner.md)")
       ->check(CLI::IsMember({"paper", "tuned"}));
   train->add_option("--layouts", train_o.layouts,
                     "train one table across K generated layouts ([field.random]), a new one "

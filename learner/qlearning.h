@@ -148,8 +148,17 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
     if (p.epsilon > 0.0 && rng.uniform() < p.epsilon) {
       for (int i = 0; i < n; ++i) act[i] = static_cast<env::Action>(rng.below(A));
     } else {
-      for (int i = 0; i < n; ++i)
-        act[i] = static_cast<env::Action>(greedy_action(cur[i]->data(), A));
+      for (int i = 0; i < n; ++i) {
+        if constexpr (kClaimed) {
+          // Heuristically accelerated Q-learning: the pointed move gets a bonus in the choice.
+          const auto digit = static_cast<int>(cur_key[i].w[digit_word]);
+          Row biased = *cur[i];
+          if (digit > 0) biased[digit - 1] += Keys::kHeuristic;
+          act[i] = static_cast<env::Action>(greedy_action(biased.data(), A));
+        } else {
+          act[i] = static_cast<env::Action>(greedy_action(cur[i]->data(), A));
+        }
+      }
     }
     done = world.step(state, act, reward);
     // All robots' keys first, then their lookups: the table misses of the robots overlap.

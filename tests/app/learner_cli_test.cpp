@@ -31,7 +31,7 @@ TEST(LearnerCli, TunedRunRecordsItsVariantAndEvaluatesInBothWorlds) {
   const json j = read_json(dir / "t/summary.json");
   EXPECT_EQ(j["learner"]["name"], "tuned");
   EXPECT_EQ(j["learner"]["state"], "observation+claimed");
-  EXPECT_EQ(j["learner"]["alpha"], 0.05);
+  EXPECT_EQ(j["learner"]["alpha"], 0.02);
   EXPECT_EQ(j["episodes"], 40) << "--episodes wins over the variant's 3000";
   const json p = read_json([&] {
     EXPECT_EQ(run(dir, "train " + quote(kPaper) + " --episodes 5 --quiet --out " + quote(dir / "p"))

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/layout.h"
 #include "env/grid_world.h"
 #include "learner/runner.h"
 #include "support/paper_field.h"
@@ -105,6 +106,38 @@ TEST(TunedStudy, DISABLED_PaperFieldGreedyStepsPerRobotCount) {
     }
     std::printf("\n");
   }
+}
+
+// The claimed-direction state followed blindly (an untrained claimed table: every state is new,
+// so its greedy move is the pointed one): paper field N = 2..5 and 50 random layouts (the
+// generalisation check's seeds) with N = 3 and 5. docs/tuned-learner.md, "follower" rows.
+TEST(TunedStudy, DISABLED_ClaimedFollowerOnPaperFieldAndRandomLayouts) {
+  std::printf("| follower | paper field N = 2..5:");
+  for (int n = 2; n <= 5; ++n) {
+    const env::GridWorld world(testing::paper_scenario(), {.robots = n, .delta = 2});
+    AnyQTable t = make_qtable(2, 4, StateDesign::ObservationClaimed);
+    const EpisodeStats g = greedy_episode_grid(world, t, 2000);
+    std::printf(" %lld%s", static_cast<long long>(g.steps), g.completed ? "" : " (cap)");
+  }
+  const core::Scenario base =
+      core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/random-12x12.toml");
+  for (const int n : {3, 5}) {
+    double sum = 0.0, ratio = 0.0;
+    int done = 0;
+    for (int l = 0; l < 50; ++l) {
+      const core::Scenario s = core::with_layout_seed(base, 100000 + static_cast<unsigned>(l));
+      const env::GridWorld world(s, {.robots = n, .delta = 2});
+      AnyQTable t = make_qtable(2, 4, StateDesign::ObservationClaimed);
+      const EpisodeStats g = greedy_episode_grid(world, t, 2000);
+      if (!g.completed) continue;
+      ++done;
+      sum += static_cast<double>(g.steps);
+      ratio += static_cast<double>(g.steps) / static_cast<double>(world.bounds().parity);
+    }
+    std::printf(" | random layouts N = %d: %d/50, %.2f steps, %.3fx parity", n, done, sum / done,
+                ratio / done);
+  }
+  std::printf(" |\n");
 }
 
 // An empty walled field of side m with robots 1..3 in the top row.

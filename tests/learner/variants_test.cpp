@@ -2,6 +2,7 @@
 // expected direction on a small case, and the paper's loop is untouched.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <set>
 
 #include "env/grid_world.h"
@@ -77,7 +78,8 @@ TEST(DirectionKeys, DigitDecodesToTheActionOfTheSmallestNeighbourDistance) {
 }
 
 TEST(ClaimedDirectionKeys, EachRobotPointsAtTheUncoveredCellsItIsNearest) {
-  // A corridor with a robot at each end and four uncovered cells, (3..6, 1), in between.
+  // A corridor with a robot at each end and four uncovered cells, (3..6, 1), in between. (The
+  // claims here are balanced already, or cannot be balanced, so they are the plain Voronoi split.)
   const core::Scenario s = testing::map_scenario(
       "##########\n#1......2#\n##########\n", "[robots]\ncount = 2\n[sensing]\nradius = 1\n");
   const env::GridWorld world(s);
@@ -109,6 +111,37 @@ TEST(ClaimedDirectionKeys, EachRobotPointsAtTheUncoveredCellsItIsNearest) {
   keys.prepare(world, state);
   EXPECT_EQ(keys.digits()[0], 0);
   EXPECT_EQ(keys.digits()[1], 0);
+}
+
+TEST(ClaimedDirectionKeys, BalancedClaimsGiveTheLessBusyRobotMoreCells) {
+  // An empty 6 x 6 room, robot 0 in the top-left corner, robot 1 at (3, 4). The plain Voronoi
+  // split (path length = Manhattan distance here, ties to robot 0) gives robot 0 only 8 of the 34
+  // uncovered cells; the weights move cells from robot 1 to robot 0.
+  const core::Scenario s = testing::map_scenario(
+      "########\n#1.....#\n#......#\n#......#\n#..2...#\n#......#\n#......#\n########\n",
+      "[robots]\ncount = 2\n[sensing]\nradius = 1\n");
+  const env::GridWorld world(s);
+  env::GridState state;
+  world.reset(state);
+  ClaimedDirectionKeys<8> keys(world);
+  keys.prepare(world, state);
+  int plain[2] = {0, 0}, balanced[2] = {0, 0};
+  for (int r = 1; r <= 6; ++r) {
+    for (int c = 1; c <= 6; ++c) {
+      const std::int32_t p = world.to_padded({c, r});
+      if (state.visits[p] != 0) continue;
+      const int d0 = (c - 1) + (r - 1), d1 = std::abs(c - 3) + std::abs(r - 4);
+      ++plain[d1 < d0 ? 1 : 0];
+      ++balanced[keys.claimant(p, 2)];
+    }
+  }
+  EXPECT_EQ(plain[0], 8);
+  EXPECT_EQ(plain[1], 26);
+  EXPECT_EQ(balanced[0] + balanced[1], 34);
+  EXPECT_LE(std::abs(balanced[1] - balanced[0]), 4) << balanced[0] << " / " << balanced[1];
+  EXPECT_LT(keys.weights()[0], 0.0) << "the robot with fewer cells near it gets a lower cost";
+  EXPECT_GT(keys.weights()[1], 0.0);
+  EXPECT_DOUBLE_EQ(keys.weights()[0], -keys.weights()[1]);
 }
 
 TEST(ClaimedDirectionKeys, AmongTheNearestItTakesTheCellWithFewestUncoveredNeighbours) {
@@ -156,6 +189,48 @@ TEST(ClaimedDirectionKeys, AnUntrainedTableFollowsTheClaimsAndCoversTheField) {
   EXPECT_EQ(table_states(claimed), 0u) << "evaluation does not insert";
   AnyQTable plain = make_qtable(2, 4);
   EXPECT_FALSE(greedy_episode_grid(world, plain, 1000).completed);
+}
+
+TEST(ClaimedDirectionKeys, LearnedValuesOverrideThePointedMoveOnlyByMoreThanTheBonus) {
+  // A 3 x 2 room, the robot top-left. Its claim points Down, at (1, 2): one uncovered neighbour,
+  // against two for (2, 1) to its right.
+  const core::Scenario s =
+      testing::map_scenario("#####\n#1..#\n#...#\n#####\n", "[sensing]\nradius = 1\n");
+  const env::GridWorld world(s);
+  env::GridState state;
+  world.reset(state);
+  ClaimedDirectionKeys<8> keys(world);
+  keys.prepare(world, state);
+  ASSERT_EQ(keys.digits()[0], 1 + static_cast<int>(env::Action::Down));
+  const auto key = keys.key<2>(world, state, 0);
+  // One greedy step (no learning) with the reset state's row set to `row`: where does it go?
+  auto first_move = [&](const std::array<double, 4>& row) {
+    QTable<2, 4> table(1, StateDesign::ObservationClaimed);
+    *table.find_or_insert(key) = row;
+    EpisodeParams p;
+    p.learn = false;
+    p.max_steps = 1;
+    core::Rng rng(1, "unused");
+    env::GridState st;
+    run_episode_with<ClaimedDirectionKeys<8>, false>(world, table, st, rng, p, keys);
+    return world.cell_of(st, 0);
+  };
+  const core::Cell right{2, 1}, down{1, 2};
+  const double bonus = ClaimedDirectionKeys<8>::kHeuristic;
+  EXPECT_EQ(first_move({0, 0, 0, 0}), down);
+  EXPECT_EQ(first_move({0, 0, 0.5 * bonus, 0}), down) << "Right learned better, by less than the bonus";
+  EXPECT_EQ(first_move({0, 0, 1.5 * bonus, 0}), right) << "by more than the bonus";
+  // An unseen state: kPrior on the pointed move.
+  QTable<2, 4> empty(1, StateDesign::ObservationClaimed);
+  EpisodeParams p;
+  p.learn = true;
+  p.max_steps = 1;
+  core::Rng rng(1, "unused");
+  env::GridState st;
+  run_episode_with<ClaimedDirectionKeys<8>, true>(world, empty, st, rng, p, keys);
+  const auto& row = *empty.find(key);
+  EXPECT_EQ(row[static_cast<int>(env::Action::Left)], 0.0);
+  EXPECT_GT(row[static_cast<int>(env::Action::Down)], 0.0) << "kPrior, then one update";
 }
 
 TEST(OptimisticInit, NewRowsStartAtTheInitialValueAndUntriedActionsArePreferred) {
@@ -294,14 +369,15 @@ TEST(LocationState, TableGrowsWithTheFieldObservationTableSublinearly) {
 }
 
 // The tuned configuration on the paper field, greedy after training, seeds 1..5 (the protocol of
-// docs/tuned-learner.md, which measured 91.0 / 48.8 / 34.4 / 27.2 / 20.6 joint steps for N = 1..5
-// against the parity bounds 89 / 44 / 29 / 22 / 17 and this repo's frontier baseline
-// 89 / 51 / 36 / 29 / 21). Every seed completes; the mean is within 1.25x the parity bound for
-// N = 2..5 (the issue's goal is 1.2x; the margin is for other compilers and libraries), and a
-// loaded copy of the table replays the same greedy episode.
-TEST(Tuned, CoversThePaperFieldWithinAQuarterOfTheParityBound) {
+// docs/tuned-learner.md, which measured 89.0 / 49.0 / 29.0 / 26.0 / 20.0 joint steps for
+// N = 1..5, parity bounds 89 / 44 / 29 / 22 / 17, this repo's frontier baseline
+// 89 / 51 / 36 / 29 / 21). Every seed completes, the mean meets the issue's goal (<= 1.2x the
+// parity bound, as the issue rounds it: 107 / 53 / 35 / 27 / 21), and a loaded copy of the table
+// replays the same greedy episode.
+TEST(Tuned, MeetsTheGoalOnThePaperFieldForOneToFiveRobots) {
   const core::Scenario s = testing::paper_scenario();
-  for (int n = 2; n <= 5; ++n) {
+  const double goal[6] = {0, 107, 53, 35, 27, 21};
+  for (int n = 1; n <= 5; ++n) {
     const env::GridWorld world(s, {.robots = n, .delta = 2});
     double sum = 0.0;
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -323,7 +399,7 @@ TEST(Tuned, CoversThePaperFieldWithinAQuarterOfTheParityBound) {
     std::printf("N = %d: mean greedy %.1f steps, %.2fx the parity bound %lld\n", n, mean,
                 mean / static_cast<double>(world.bounds().parity),
                 static_cast<long long>(world.bounds().parity));
-    EXPECT_LE(mean, 1.25 * static_cast<double>(world.bounds().parity)) << "N = " << n;
+    EXPECT_LE(mean, goal[n]) << "N = " << n;
   }
 }
 
