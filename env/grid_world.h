@@ -139,6 +139,15 @@ class GridWorld {
  private:
   static constexpr std::uint64_t kPow6[9] = {1, 6, 36, 216, 1296, 7776, 46656, 279936, 1679616};
 
+  /// `K`, hidden from the optimiser so that x * K stays one multiply instead of the shift-and-add
+  /// chain GCC expands it into (three to five instructions per multiply on the packing path).
+  template <std::uint64_t K>
+  static std::uint64_t opaque() {
+    std::uint64_t k = K;
+    asm("" : "+r"(k));
+    return k;
+  }
+
   /// The first N (< 8) bytes of `bytes` (cell types, lowest address first) as a base-6
   /// number, first cell most significant: three multiply-shift-mask rounds combine digit pairs,
   /// then pairs of pairs, then halves (SWAR), instead of n multiply-adds.
@@ -146,9 +155,9 @@ class GridWorld {
   static std::uint64_t pack_row(std::uint64_t bytes) {
     static_assert(N >= 1 && N <= 7);
     std::uint64_t x = bytes << (8 * (8 - N));  // N digits, zeros in front
-    x = ((x * (1 + (6ull << 8))) >> 8) & 0x00ff00ff00ff00ffull;
-    x = ((x * (1 + (36ull << 16))) >> 16) & 0x0000ffff0000ffffull;
-    return (x * (1 + (1296ull << 32))) >> 32;
+    x = ((x * opaque<1 + (6ull << 8)>()) >> 8) & 0x00ff00ff00ff00ffull;
+    x = ((x * opaque<1 + (36ull << 16)>()) >> 16) & 0x0000ffff0000ffffull;
+    return (x * opaque<1 + (1296ull << 32)>()) >> 32;
   }
 
   discretizer::GridMap m_map;
