@@ -107,7 +107,7 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
   // Evaluation reads it for unseen states without inserting.
   constexpr bool kClaimed = Keys::kDesign == StateDesign::ObservationClaimed;
   constexpr bool kInitRows = kInit || kClaimed;
-  std::array<Row, kDirections> init_rows{};
+  [[maybe_unused]] std::array<Row, kInitRows ? kDirections : 1> init_rows{};
   if constexpr (kInitRows) {
     for (int d = 0; d < kDirections; ++d) {
       init_rows[d].fill(kInit ? p.q_init : 0.0);
@@ -116,7 +116,7 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
       }
     }
   }
-  const int digit_word = window_words(table.delta());
+  [[maybe_unused]] const int digit_word = kClaimed ? window_words(table.delta()) : 0;
   auto init_row = [&](const Key& k) -> const Row& {
     if constexpr (kClaimed) {
       return init_rows[k.w[digit_word]];

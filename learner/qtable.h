@@ -28,7 +28,7 @@ enum class StateDesign : std::uint32_t {
   /// learner/state_keys.h) in the word after the window's words.
   ObservationDirection = 2,
   /// The observation window plus a claimed direction (learner/state_keys.h ClaimedDirectionKeys):
-  /// towards the nearest uncovered cell no other robot is closer to.
+  /// towards the nearest uncovered cell the robot claims in a balanced split among the robots.
   ObservationClaimed = 3,
 };
 
@@ -84,13 +84,8 @@ class QTable {
   /// Row of `key`, inserted with zeros when unseen (the paper's defaultdict). The pointer stays
   /// valid until an insertion changes capacity().
   Row* find_or_insert(const Key& key) { return &m_index.try_emplace(key).first->second; }
-  /// Row of `key`, inserted with every action at `init` when unseen (optimistic initial values).
-  Row* find_or_insert(const Key& key, double init) {
-    const auto [it, inserted] = m_index.try_emplace(key);
-    if (inserted) it->second.fill(init);
-    return &it->second;
-  }
-  /// Row of `key`, inserted as a copy of `init` when unseen.
+  /// Row of `key`, inserted as a copy of `init` when unseen (optimistic initial values, the
+  /// claimed design's prior).
   Row* find_or_insert(const Key& key, const Row& init) {
     const auto [it, inserted] = m_index.try_emplace(key);
     if (inserted) it->second = init;

@@ -7,7 +7,8 @@
 //   void prepare(const World&, const State&)                  once before the robots' keys of a
 //   step ObsKey<W> key<W>(const World&, const State&, int robot)   the key of one robot
 // and works on either world: it uses only the interface both share (observe, cell_of, map,
-// target_mask, to_padded, stride, state.visits).
+// target_mask, to_padded, stride, delta, robots, state.visits). A key maker may declare
+// constants run_episode_with reads for its design (ClaimedDirectionKeys: kPrior, kHeuristic).
 #include <algorithm>
 #include <cstdint>
 #include <limits>
