@@ -85,7 +85,9 @@ void finish_episode_stats(const World& world, const typename World::State& state
 
 /// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`, with
 /// the state of each robot made by `keys` (learner/state_keys.h). With kInit, new rows start at
-/// p.q_init instead of 0. run_episode is this loop with the paper's keys and zero rows.
+/// p.q_init instead of 0; with ClaimedDirectionKeys they also get its prior on the pointed move,
+/// and greedy choices its heuristic bonus. run_episode is this loop with the paper's keys and
+/// zero rows.
 template <class Keys, bool kInit, int W, int A, class World>
 EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename World::State& state,
                               core::Rng& rng, const EpisodeParams& p, Keys& keys) {
@@ -208,7 +210,9 @@ EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World
 /// field is a documented option of docs/tuned-learner.md; tuned_options() is the measured best.
 struct LearnerOptions {
   /// What a robot's state is: the paper's observation window, the authors' location-based
-  /// variant (the robot's cell), or the window plus a coarse direction to uncovered cells.
+  /// variant (the robot's cell), or the window plus a coarse direction to uncovered cells (the
+  /// nearest one, or the nearest one the robot claims; the claimed design's prior, heuristic
+  /// bonus and balance are constants of that design, ClaimedDirectionKeys).
   StateDesign state = StateDesign::Observation;
   /// ObservationDirection only: the direction digit is 0 while an uncovered cell is within
   /// delta moves (the window already shows it); false: always give the direction.

@@ -87,8 +87,9 @@ AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInf
       key.w[j] = get<std::uint64_t>(bytes, at);
       if (key.w[j] >= key_word_limit(info, j)) {
         throw corrupt(name, "entry[" + std::to_string(e) + "].key",
-                      info.design == StateDesign::Location
-                          ? std::string("a cell index")
+                      info.design == StateDesign::Location ? std::string("a cell index")
+                      : j >= window_words(info.delta)
+                          ? std::string("a direction digit 0..4, then zero words")
                           : "a packed window of " + std::to_string(cells) + " cells",
                       "an out-of-range key word");
       }

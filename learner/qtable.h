@@ -36,7 +36,8 @@ enum class StateDesign : std::uint32_t {
 /// "observation+direction", "observation+claimed").
 const char* state_design_name(StateDesign design);
 
-/// Values of the direction word of StateDesign::ObservationDirection: 0 none, 1 + action.
+/// Values of the direction word of StateDesign::ObservationDirection and ObservationClaimed:
+/// 0 none, 1 + action.
 inline constexpr int kDirections = 5;
 
 /// Key words the window of radius delta fills (before rounding to a supported width).

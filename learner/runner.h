@@ -23,8 +23,7 @@ EpisodeStats greedy_episode_grid(const env::GridWorld& world, AnyQTable& table,
                                  std::int64_t max_steps);
 
 /// One episode without updates at exploration `epsilon`, with the keys of the table's design
-/// (variant.direction_beyond_window is read for ObservationDirection tables). Tuned tables are
-/// evaluated with epsilon = tuned_options().eval_epsilon.
+/// (variant.direction_beyond_window is read for ObservationDirection tables).
 EpisodeStats evaluate_grid(const env::GridWorld& world, AnyQTable& table, core::Rng& rng,
                            double epsilon, std::int64_t max_steps,
                            const LearnerOptions& variant = {});

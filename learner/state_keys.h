@@ -193,12 +193,14 @@ template <int Cells>
 class ClaimedDirectionKeys {
  public:
   static constexpr StateDesign kDesign = StateDesign::ObservationClaimed;
-  /// Initial value of the pointed-to move of a new state (docs/tuned-learner.md: 0.5, 1, 1.5, 2).
+  /// Initial value of the pointed-to move of a new state (docs/tuned-learner.md: 0, 0.5, 1, 2).
   static constexpr double kPrior = 1.0;
   /// Bonus of the pointed-to move in every greedy choice, trained or not (heuristically
   /// accelerated Q-learning; docs/tuned-learner.md: 0, 0.5, 1, 3, 10).
   static constexpr double kHeuristic = 1.0;
-  /// Rounds and rate of the claim balancing (docs/tuned-learner.md: rounds 5..40, rates 0..1.2).
+  /// Rounds and rate of the claim balancing (docs/tuned-learner.md: rounds 5..40, rates
+  /// 0.1..1.2). The fixed-rate update can oscillate where whole groups of cells are at equal cost
+  /// difference; the weights of the last round are kept.
   static constexpr int kBalanceRounds = 10;
   static constexpr double kBalanceRate = 0.5;
 

@@ -55,8 +55,8 @@ TEST(LayoutCycle, EpisodeERunsOnLayoutEMinusOneModK) {
 }
 
 TEST(LayoutCycle, DirectionKeysFollowTheCurrentLayout) {
-  // The tuned learner's direction feature runs a BFS over the target cells: across layouts it
-  // must use the current layout's, never a cell that is an obstacle there.
+  // The direction feature (ObservationDirection) runs a BFS over the target cells: across
+  // layouts it must use the current layout's, never a cell that is an obstacle there.
   const core::Scenario s = core::load_scenario(kRandom);
   const LayoutCycle<env::GridWorld> cycle(s, s.layout_seed, 3);
   learner::DirectionKeys<discretizer::key_cells(2)> keys(cycle, true);

@@ -1,5 +1,6 @@
-// `train --learner tuned` through the built binary: the run records the variant, its table
-// evaluates in both worlds, and what it cannot do is bad input with one line.
+// `train --learner tuned` and the other state designs through the built binary: the run records
+// the variant, its table evaluates in both worlds and draws its coverage map and frames, and bad
+// flags and keys are bad input with one line.
 #include <filesystem>
 #include <string>
 

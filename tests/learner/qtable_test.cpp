@@ -151,6 +151,25 @@ TEST(QTableFile, MismatchedHeaderFields) {
   }
 }
 
+// A claimed-direction table (design 3) round-trips; a direction digit beyond 0..4 is refused.
+TEST(QTableFile, ClaimedDesignChecksItsDirectionDigit) {
+  QTable<2, 4> t(2, StateDesign::ObservationClaimed);
+  (*t.find_or_insert({{123, 4}}))[1] = 2.5;
+  std::string bytes = serialize_qtable(AnyQTable(t));
+  QTableInfo info;
+  const AnyQTable back = load_qtable_bytes(bytes, "claimed.bin", &info);
+  EXPECT_EQ(info.design, StateDesign::ObservationClaimed);
+  EXPECT_EQ(info.key_words, 2);
+  EXPECT_EQ(serialize_qtable(back), bytes);
+  // Header (44 bytes), then the entry: window word, digit word, four values.
+  std::uint64_t digit = 5;
+  std::memcpy(bytes.data() + 44 + 8, &digit, 8);
+  fix_crc(bytes);
+  const std::string err = load_error(bytes);
+  EXPECT_NE(err.find("entry[0].key"), std::string::npos) << err;
+  EXPECT_NE(err.find("direction digit"), std::string::npos) << err;
+}
+
 TEST(QTableFile, UnsortedOrDuplicateKeys) {
   std::string bytes = serialize_qtable(small_table());
   // Entries start after the 44-byte header, 40 bytes each; swap the first two keys.

@@ -99,11 +99,15 @@ TEST(ClaimedDirectionKeys, EachRobotPointsAtTheUncoveredCellsItIsNearest) {
   keys.prepare(world, state);
   EXPECT_EQ(keys.digits()[1], 3);
   EXPECT_EQ(keys.digits()[0], 3);
+  // (Who claims what here oscillates with the balancing rounds: every cell has the same cost
+  // difference between the robots. The ten rounds end on the plain split, robot 1 all four.)
+  for (int c = 3; c <= 6; ++c) EXPECT_EQ(keys.claimant(world.to_padded({c, 1}), 2), 1) << c;
   // Robot 1 at (7, 1) and robot 0 at (1, 1): (5, 1) is 2 from robot 1 and 4 from robot 0.
   // Robot 0 claims (3, 1) and (4, 1) only; a cell at equal distance goes to the lower index.
   state.pos[1] = world.to_padded({7, 1});
   for (int c = 1; c <= 8; ++c) state.visits[world.to_padded({c, 1})] = c == 4 ? 0 : 1;
   keys.prepare(world, state);  // (4, 1): 3 moves from each robot, claimed by robot 0
+  EXPECT_EQ(keys.claimant(world.to_padded({4, 1}), 2), 0);
   EXPECT_EQ(keys.digits()[0], 3);
   EXPECT_EQ(keys.digits()[1], 1) << "claims nothing: falls back to the nearest, (4, 1)";
   // Nothing uncovered: 0 for both.
