@@ -71,6 +71,28 @@ inline int direction_digit(const std::vector<std::int32_t>& dist, std::int32_t c
   return best + 1;
 }
 
+/// Marks the target cells of `world` on its padded grid (radius `delta`): `target` gets 1 per
+/// target cell, `cells` their padded indices in row-major order. Returns the padded size.
+template <class World>
+std::size_t mark_target_cells(const World& world, int delta, std::vector<std::uint8_t>& target,
+                              std::vector<std::int32_t>& cells) {
+  const auto& map = world.map();
+  const std::size_t padded = static_cast<std::size_t>(world.stride()) *
+                             static_cast<std::size_t>(map.rows + 2 * delta);
+  target.assign(padded, 0);
+  cells.clear();
+  for (int r = 0; r < map.rows; ++r) {
+    for (int c = 0; c < map.cols; ++c) {
+      if (world.target_mask()[static_cast<std::size_t>(map.index({c, r}))]) {
+        const std::int32_t p = world.to_padded({c, r});
+        target[static_cast<std::size_t>(p)] = 1;
+        cells.push_back(p);
+      }
+    }
+  }
+  return padded;
+}
+
 /// Observation window plus the direction digit (direction_digit) in the word after the window's:
 /// a coarse pointer to uncovered cells beyond the window, computed from the shared coverage map
 /// (one multi-source BFS per joint step, from every uncovered target cell).
@@ -88,21 +110,8 @@ class DirectionKeys {
   /// The target cells of `world` (again when the world changes layout, see prepare()).
   template <class World>
   void build(const World& world) {
-    const auto& map = world.map();
     m_stride = world.stride();
-    const std::size_t padded =
-        static_cast<std::size_t>(m_stride) * static_cast<std::size_t>(map.rows + 2 * m_delta);
-    m_target.assign(padded, 0);
-    m_cells.clear();
-    for (int r = 0; r < map.rows; ++r) {
-      for (int c = 0; c < map.cols; ++c) {
-        if (world.target_mask()[static_cast<std::size_t>(map.index({c, r}))]) {
-          const std::int32_t p = world.to_padded({c, r});
-          m_target[static_cast<std::size_t>(p)] = 1;
-          m_cells.push_back(p);
-        }
-      }
-    }
+    const std::size_t padded = mark_target_cells(world, m_delta, m_target, m_cells);
     m_dist.assign(padded, kFar);
     m_queue.reserve(m_cells.size());
   }
@@ -212,21 +221,8 @@ class ClaimedDirectionKeys {
   /// The target cells and per-robot buffers of `world` (again when the layout changes).
   template <class World>
   void build(const World& world) {
-    const auto& map = world.map();
     m_stride = world.stride();
-    const std::size_t padded =
-        static_cast<std::size_t>(m_stride) * static_cast<std::size_t>(map.rows + 2 * m_delta);
-    m_target.assign(padded, 0);
-    m_cells.clear();
-    for (int r = 0; r < map.rows; ++r) {
-      for (int c = 0; c < map.cols; ++c) {
-        if (world.target_mask()[static_cast<std::size_t>(map.index({c, r}))]) {
-          const std::int32_t p = world.to_padded({c, r});
-          m_target[static_cast<std::size_t>(p)] = 1;
-          m_cells.push_back(p);
-        }
-      }
-    }
+    const std::size_t padded = mark_target_cells(world, m_delta, m_target, m_cells);
     const auto n = static_cast<std::size_t>(world.robots());
     m_dist.assign(n, std::vector<std::int32_t>(padded, kFar));
     m_first.assign(n, std::vector<std::int8_t>(padded, -1));
