@@ -23,23 +23,4 @@ std::uint64_t fnv1a(std::string_view s) {
 Rng::Rng(std::uint64_t seed, std::string_view stream)
     : m_engine(mix64(mix64(seed) ^ fnv1a(stream))) {}
 
-namespace {
-__extension__ typedef unsigned __int128 U128;  // GCC and Clang; -Wpedantic knows no 128-bit type
-}  // namespace
-
-std::uint64_t Rng::below(std::uint64_t n) {
-  // Lemire's multiply-shift with rejection: the high word of x * n is uniform in [0, n) once
-  // the few low words below 2^64 mod n are rejected; the division runs only on that rare path.
-  U128 m = static_cast<U128>(m_engine()) * n;
-  std::uint64_t low = static_cast<std::uint64_t>(m);
-  if (low < n) {
-    const std::uint64_t threshold = (0 - n) % n;
-    while (low < threshold) {
-      m = static_cast<U128>(m_engine()) * n;
-      low = static_cast<std::uint64_t>(m);
-    }
-  }
-  return static_cast<std::uint64_t>(m >> 64);
-}
-
 }  // namespace fieldcov::core

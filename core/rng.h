@@ -15,14 +15,28 @@ class Rng {
 
   /// 64 uniformly random bits.
   std::uint64_t bits() { return m_engine(); }
-  /// Uniform integer in [0, n), n > 0, without modulo bias.
-  std::uint64_t below(std::uint64_t n);
+  /// Uniform integer in [0, n), n > 0, without modulo bias (inline: the learner's hot path).
+  std::uint64_t below(std::uint64_t n) {
+    // Lemire's multiply-shift with rejection: the high word of x * n is uniform in [0, n) once
+    // the few low words below 2^64 mod n are rejected; the division runs only on that rare path.
+    U128 m = static_cast<U128>(m_engine()) * n;
+    std::uint64_t low = static_cast<std::uint64_t>(m);
+    if (low < n) {
+      const std::uint64_t threshold = (0 - n) % n;
+      while (low < threshold) {
+        m = static_cast<U128>(m_engine()) * n;
+        low = static_cast<std::uint64_t>(m);
+      }
+    }
+    return static_cast<std::uint64_t>(m >> 64);
+  }
   /// Uniform double in [0, 1), 53 bits of resolution.
   double uniform() { return static_cast<double>(m_engine() >> 11) * 0x1.0p-53; }
 
   bool operator==(const Rng&) const = default;
 
  private:
+  __extension__ typedef unsigned __int128 U128;  // GCC and Clang; -Wpedantic knows no 128-bit type
   std::mt19937_64 m_engine;
 };
 

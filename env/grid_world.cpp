@@ -40,6 +40,16 @@ GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
     for (int i = last - 1; i >= first; --i, w *= discretizer::kCellTypes) m_weight[i] = w;
   }
   for (int a = 0; a < kMaxActions; ++a) m_move[a] = kActionDRow[a] * m_stride + kActionDCol[a];
+  m_strips = m_delta <= 2;
+  if (m_strips) {
+    for (int c = -kMaxChange; c <= kMaxChange; ++c) {
+      Lanes& lanes = m_strip_change[c + kMaxChange];
+      int weight = 1;
+      for (int j = 0; j <= 2 * m_delta; ++j, weight *= discretizer::kCellTypes) {
+        lanes[j] = static_cast<std::uint16_t>(c * weight);
+      }
+    }
+  }
 
   // The initial state, copied by every reset.
   GridState& s = m_initial;
@@ -76,51 +86,22 @@ GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
   }
   s.steps = 0;
   s.done = s.uncovered == 0;
+  build_strips(s);
+}
+
+void GridWorld::build_strips(GridState& state) const {
+  if (!m_strips) return;
+  const std::size_t cells = state.visits.size();
+  constexpr std::size_t kSlack = GridState::kStripSlack;
+  state.strips.assign(kSlack + cells + kSlack, 0);
+  const int side = 2 * m_delta + 1;
+  for (std::size_t p = 0; p + side <= cells; ++p) {
+    std::uint32_t strip = 0;
+    for (int j = 0; j < side; ++j) strip = strip * 6 + static_cast<std::uint32_t>(state.codes[p + j]);
+    state.strips[kSlack + p] = static_cast<std::uint16_t>(strip);
+  }
 }
 
 void GridWorld::reset(GridState& state) const { state = m_initial; }
-
-bool GridWorld::step(GridState& state, std::span<const Action> actions,
-                     std::span<double> rewards) const {
-  FIELDCOV_ASSERT(static_cast<int>(actions.size()) == m_robots);
-  FIELDCOV_ASSERT(static_cast<int>(rewards.size()) == m_robots);
-  CellType* codes = state.codes.data();
-  // 1. Moves in robot order: robots that moved already are at their new cell.
-  for (int i = 0; i < m_robots; ++i) {
-    const int a = static_cast<int>(actions[i]);
-    const std::int32_t from = state.pos[i];
-    const std::int32_t to = from + m_move[a];
-    // Free cells are Uncovered or Covered; Obstacle, Robot and OutOfBounds refuse the move.
-    if (codes[to] > CellType::Covered) continue;
-    if (a >= 4) {
-      // A diagonal may not cut an obstacle's (or the field edge's) corner.
-      const CellType side_col = codes[from + kActionDCol[a]];
-      const CellType side_row = codes[from + kActionDRow[a] * m_stride];
-      if (side_col == CellType::Obstacle || side_col == CellType::OutOfBounds ||
-          side_row == CellType::Obstacle || side_row == CellType::OutOfBounds) {
-        continue;
-      }
-    }
-    codes[from] = CellType::Covered;  // the cell a robot stood on is always covered
-    codes[to] = CellType::Robot;
-    state.pos[i] = to;
-  }
-  // 2. Rewards in robot order, each at the robot's cell after the moves; 3. coverage.
-  for (int i = 0; i < m_robots; ++i) {
-    const std::int32_t p = state.pos[i];
-    const std::int32_t v = state.visits[p];
-    if (v == 0) {
-      rewards[i] = m_new_cell;
-      state.first_robot[p] = static_cast<std::uint8_t>(i + 1);
-      --state.uncovered;
-    } else {
-      rewards[i] = -m_revisit * v;
-    }
-    state.visits[p] = v + 1;
-  }
-  ++state.steps;
-  state.done = state.uncovered == 0;
-  return state.done;
-}
 
 }  // namespace fieldcov::env

@@ -6,11 +6,13 @@
 // GridWorld is the fixed spec (built once from a Scenario); GridState is all that changes.
 // The cell arrays are padded by delta cells of OutOfBounds on every side, so an observation
 // window never needs a bounds check.
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <span>
 #include <vector>
 
+#include "core/error.h"
 #include "core/scenario.h"
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
@@ -25,6 +27,13 @@ struct GridState {
   std::vector<std::int32_t> visits;       ///< per padded cell; covered <=> visits > 0
   std::vector<std::uint8_t> first_robot;  ///< per padded cell: 1 + robot that covered it, or 0
   std::vector<std::int32_t> pos;          ///< per robot: padded cell index
+  /// Window strips, kept for radius 1 and 2 only (empty beyond): entry kStripSlack + p holds,
+  /// for padded cell p, the base-6 value of the 2 delta + 1 cells starting at p, the first most
+  /// significant (one row of a window). The observation reads a window's rows from these instead
+  /// of its cells; step() keeps them in step with `codes`. kStripSlack entries before and after
+  /// let an 8-lane update start up to 2 delta + 1 cells before the array and end beyond it.
+  std::vector<std::uint16_t> strips;
+  static constexpr int kStripSlack = 8;
   std::int64_t steps = 0;                 ///< joint steps taken
   std::int32_t uncovered = 0;             ///< reachable free cells not yet covered
   bool done = false;
@@ -64,7 +73,9 @@ class GridWorld {
   void reset(GridState& state) const;
 
   /// One joint step with one action per robot; writes one reward per robot. Returns done.
-  bool step(GridState& state, std::span<const Action> actions, std::span<double> rewards) const;
+  /// (Defined below, inline: it is the learner's hot path.)
+  [[gnu::always_inline]] bool step(GridState& state, std::span<const Action> actions,
+                                   std::span<double> rewards) const;
 
   /// True when every target cell is covered.
   bool is_done(const GridState& state) const { return state.done; }
@@ -73,32 +84,35 @@ class GridWorld {
 
   /// The packed observation of robot `robot` in `state`. `Cells` > 0 fixes the number of key
   /// cells at compile time (it must equal discretizer::key_cells(delta())): windows of up to
-  /// 5 x 5 are then packed a row at a time (see pack_row), larger ones cell by cell.
+  /// 5 x 5 are then read a row at a time from the state's strips, larger ones cell by cell.
   template <int W, int Cells = 0>
-  discretizer::ObsKey<W> observe(const GridState& state, int robot) const {
+  [[gnu::always_inline]] discretizer::ObsKey<W> observe(const GridState& state, int robot) const {
     if constexpr (Cells == 8 || Cells == 24) {
+      // Incremental: the window's rows are maintained strip values (see GridState::strips),
+      // so a key is 2 delta + 1 loads and independent multiply-adds.
       constexpr int kDelta = Cells == 8 ? 1 : 2;
       constexpr int kSide = 2 * kDelta + 1;
-      const discretizer::CellType* top_left =
-          state.codes.data() + state.pos[robot] - kDelta * m_stride - kDelta;
-      auto load = [&](int r) {
-        std::uint64_t bytes;
-        std::memcpy(&bytes, top_left + r * m_stride, sizeof(bytes));
-        return bytes;
+      const std::int32_t p = state.pos[robot];
+      const std::uint16_t* row =
+          state.strips.data() + GridState::kStripSlack + p - kDelta * m_stride - kDelta;
+      // The centre row's strip holds the robot itself (Robot) as its middle digit: cut it out.
+      // strip = high * 6^(delta+1) + Robot * 6^delta + low, the centre row without it is
+      // high * 6^delta + low.
+      constexpr std::uint32_t kMid = kPow6[kDelta];
+      const std::uint32_t middle = row[kDelta * m_stride];
+      const std::uint32_t high = middle / (6 * kMid);
+      const std::uint32_t centre =
+          middle - high * (5 * kMid) - static_cast<std::uint32_t>(discretizer::CellType::Robot) * kMid;
+      // Rows above the centre, then the centre row, then rows below, as a short multiply tree.
+      auto rows = [&](int first, int last) {
+        std::uint64_t v = 0;
+        for (int r = first; r < last; ++r) v = v * kPow6[kSide] + row[r * m_stride];
+        return v;
       };
-      std::uint64_t v = 0;
-#pragma GCC unroll 4
-      for (int r = 0; r < kDelta; ++r) v = v * kPow6[kSide] + pack_row<kSide>(load(r));
-      {
-        // The centre row without its centre cell: join the bytes left and right of it.
-        constexpr std::uint64_t kHalf = (std::uint64_t{1} << (8 * kDelta)) - 1;
-        const std::uint64_t bytes = load(kDelta);
-        const std::uint64_t joined =
-            (bytes & kHalf) | (((bytes >> (8 * (kDelta + 1))) & kHalf) << (8 * kDelta));
-        v = v * kPow6[kSide - 1] + pack_row<kSide - 1>(joined);
-      }
-#pragma GCC unroll 4
-      for (int r = kDelta + 1; r < kSide; ++r) v = v * kPow6[kSide] + pack_row<kSide>(load(r));
+      const std::uint64_t above = rows(0, kDelta);
+      const std::uint64_t below = rows(kDelta + 1, kSide);
+      const std::uint64_t v =
+          (above * kPow6[kSide - 1] + centre) * kPow6[kSide * kDelta] + below;
       discretizer::ObsKey<W> key;
       key.w[0] = v;
       return key;
@@ -137,28 +151,24 @@ class GridWorld {
   int stride() const { return m_stride; }
 
  private:
-  static constexpr std::uint64_t kPow6[9] = {1, 6, 36, 216, 1296, 7776, 46656, 279936, 1679616};
+  static constexpr std::array<std::uint64_t, 25> kPow6 = [] {
+    std::array<std::uint64_t, 25> p{};
+    p[0] = 1;
+    for (std::size_t i = 1; i < p.size(); ++i) p[i] = p[i - 1] * 6;
+    return p;
+  }();
 
-  /// `K`, hidden from the optimiser so that x * K stays one multiply instead of the shift-and-add
-  /// chain GCC expands it into (three to five instructions per multiply on the packing path).
-  template <std::uint64_t K>
-  static std::uint64_t opaque() {
-    std::uint64_t k = K;
-    asm("" : "+r"(k));
-    return k;
-  }
+  /// Eight 16-bit lanes (one SSE register): the strips a cell's change touches, updated at once.
+  using Lanes = std::uint16_t __attribute__((vector_size(16)));
 
-  /// The first N (< 8) bytes of `bytes` (cell types, lowest address first) as a base-6
-  /// number, first cell most significant: three multiply-shift-mask rounds combine digit pairs,
-  /// then pairs of pairs, then halves (SWAR), instead of n multiply-adds.
-  template <int N>
-  static std::uint64_t pack_row(std::uint64_t bytes) {
-    static_assert(N >= 1 && N <= 7);
-    std::uint64_t x = bytes << (8 * (8 - N));  // N digits, zeros in front
-    x = ((x * opaque<1 + (6ull << 8)>()) >> 8) & 0x00ff00ff00ff00ffull;
-    x = ((x * opaque<1 + (36ull << 16)>()) >> 16) & 0x0000ffff0000ffffull;
-    return (x * opaque<1 + (1296ull << 32)>()) >> 32;
+  static void add_lanes(std::uint16_t* at, Lanes add) {
+    Lanes v;
+    std::memcpy(&v, at, sizeof(v));
+    v += add;
+    std::memcpy(at, &v, sizeof(v));
   }
+  /// Recomputes every strip from the codes (the initial state).
+  void build_strips(GridState& state) const;
 
   discretizer::GridMap m_map;
   std::vector<core::Cell> m_starts;
@@ -174,7 +184,86 @@ class GridWorld {
   std::vector<std::int32_t> m_window;   ///< padded offsets of the key cells, centre skipped
   std::vector<std::uint64_t> m_weight;  ///< power of 6 of each key cell within its word
   std::array<std::int32_t, kMaxActions> m_move{};  ///< padded offset of each action
+  bool m_strips = false;  ///< strips kept (delta <= 2)
+  /// Largest change of a cell's type code.
+  static constexpr int kMaxChange = discretizer::kCellTypes - 1;
+  /// Per change c of a cell's code (index c + kMaxChange): lane j is c x the cell's weight in the
+  /// strip starting 2 delta - j cells before it (mod 2^16: the strips' values stay in range, so
+  /// the wrap-around of a negative change cancels).
+  std::array<Lanes, 2 * kMaxChange + 1> m_strip_change{};
+  /// Indices into m_strip_change: a robot leaving its cell (Robot -> Covered), and entering a
+  /// cell of code t (t -> Robot) at kEnter - t.
+  static constexpr int kLeave =
+      kMaxChange + static_cast<int>(discretizer::CellType::Covered) -
+      static_cast<int>(discretizer::CellType::Robot);
+  static constexpr int kEnter = kMaxChange + static_cast<int>(discretizer::CellType::Robot);
   GridState m_initial;                             ///< the state reset() copies
 };
+
+inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
+                     std::span<double> rewards) const {
+  FIELDCOV_ASSERT(static_cast<int>(actions.size()) == m_robots);
+  FIELDCOV_ASSERT(static_cast<int>(rewards.size()) == m_robots);
+  // Locals: the byte stores to the codes would otherwise make the compiler reload every member.
+  discretizer::CellType* const codes = state.codes.data();
+  // strips + p: the first of the strips holding cell p (2 delta cells before it).
+  std::uint16_t* const strips =
+      m_strips ? state.strips.data() + GridState::kStripSlack - 2 * m_delta : nullptr;
+  std::int32_t* const pos = state.pos.data();
+  const int robots = m_robots;
+  // 1. Moves in robot order: robots that moved already are at their new cell. Branch-free
+  // (whether a move is refused is unpredictable): a refused move writes back what was there.
+  for (int i = 0; i < robots; ++i) {
+    const int a = static_cast<int>(actions[i]);
+    const std::int32_t from = pos[i];
+    const std::int32_t to = from + m_move[a];
+    // Free cells are Uncovered or Covered; Obstacle, Robot and OutOfBounds refuse the move.
+    const discretizer::CellType entered = codes[to];
+    bool moves = entered <= discretizer::CellType::Covered;
+    if (a >= 4) {
+      // A diagonal may not cut an obstacle's (or the field edge's) corner.
+      const discretizer::CellType side_col = codes[from + kActionDCol[a]];
+      const discretizer::CellType side_row = codes[from + kActionDRow[a] * m_stride];
+      moves = moves && side_col != discretizer::CellType::Obstacle &&
+              side_col != discretizer::CellType::OutOfBounds &&
+              side_row != discretizer::CellType::Obstacle &&
+              side_row != discretizer::CellType::OutOfBounds;
+    }
+    // The cell a robot stood on is always covered; the one it enters becomes Robot.
+    if (strips != nullptr) {
+      const auto keep = static_cast<std::uint16_t>(-static_cast<int>(moves));  // 0 or all ones
+      add_lanes(strips + from, m_strip_change[kLeave] & keep);
+      add_lanes(strips + to, m_strip_change[kEnter - static_cast<int>(entered)] & keep);
+    }
+    // Arithmetic, not `moves ? ... : ...`, which GCC compiles to a branch.
+    const int stays = 1 - static_cast<int>(moves);
+    constexpr int kCovered = static_cast<int>(discretizer::CellType::Covered);
+    constexpr int kRobot = static_cast<int>(discretizer::CellType::Robot);
+    codes[from] = static_cast<discretizer::CellType>(kCovered + (kRobot - kCovered) * stays);
+    codes[to] = static_cast<discretizer::CellType>(
+        kRobot + (static_cast<int>(entered) - kRobot) * stays);
+    pos[i] = from + ((to - from) & -static_cast<std::int32_t>(moves));
+  }
+  // 2. Rewards in robot order, each at the robot's cell after the moves; 3. coverage.
+  std::int32_t* const visits = state.visits.data();
+  std::uint8_t* const first_robot = state.first_robot.data();
+  std::int32_t uncovered = state.uncovered;
+  for (int i = 0; i < robots; ++i) {
+    const std::int32_t p = pos[i];
+    const std::int32_t v = visits[p];
+    const bool fresh = v == 0;
+    // Picked by index, not by a branch or a select GCC would turn into one.
+    const double reward[2] = {-m_revisit * v, m_new_cell};
+    rewards[i] = reward[fresh];
+    const int first = first_robot[p];
+    first_robot[p] = static_cast<std::uint8_t>(first ^ ((first ^ (i + 1)) & -static_cast<int>(fresh)));
+    uncovered -= fresh;
+    visits[p] = v + 1;
+  }
+  state.uncovered = uncovered;
+  ++state.steps;
+  state.done = uncovered == 0;
+  return state.done;
+}
 
 }  // namespace fieldcov::env

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -51,16 +52,37 @@ struct EpisodeStats {
   std::int64_t failed_primitives = 0;  ///< primitives that did not arrive
 };
 
+namespace detail {
+/// Greedy choice among q[0], ..., q[N - 1] (N a power of two): the first maximal one, as a
+/// tournament of pairs whose left side wins ties. Its index and value.
+struct Choice {
+  int index;
+  double value;
+};
+template <int N>
+[[gnu::always_inline]] inline Choice first_max(const double* q) {
+  if constexpr (N == 1) {
+    return {0, q[0]};
+  } else {
+    const Choice left = first_max<N / 2>(q);
+    Choice right = first_max<N / 2>(q + N / 2);
+    right.index += N / 2;
+    // Masks and a maximum, not `take_right ? ... : ...`, which GCC compiles to a branch.
+    const int take_right = -static_cast<int>(right.value > left.value);  // all ones or zero
+    return {left.index ^ ((left.index ^ right.index) & take_right),
+            right.value > left.value ? right.value : left.value};
+  }
+}
+}  // namespace detail
+
 /// Index of the greedy action: the first maximal value in action order.
 inline int greedy_action(const double* q, int actions) {
-  // Written for conditional moves: the branchy form mispredicted on every other state.
+  // Which action is greedy is unpredictable from state to state: the 4 and 8 action cases are
+  // a branch-free tournament (compares, masks, maxima), not a loop GCC compiles to branches.
+  if (actions == 4) return detail::first_max<4>(q).index;
+  if (actions == 8) return detail::first_max<8>(q).index;
   int best = 0;
-  double value = q[0];
-  for (int a = 1; a < actions; ++a) {
-    const bool better = q[a] > value;
-    best = better ? a : best;
-    value = better ? q[a] : value;
-  }
+  for (int a = 1; a < actions; ++a) best = q[a] > q[best] ? a : best;
   return best;
 }
 
@@ -83,14 +105,11 @@ void finish_episode_stats(const World& world, const typename World::State& state
   }
 }
 
-/// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`, with
-/// the state of each robot made by `keys` (learner/state_keys.h). With kInit, new rows start at
-/// p.q_init instead of 0; with ClaimedDirectionKeys they also get its prior on the pointed move,
-/// and greedy choices its heuristic bonus. run_episode is this loop with the paper's keys and
-/// zero rows.
-template <class Keys, bool kInit, int W, int A, class World>
-EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename World::State& state,
-                              core::Rng& rng, const EpisodeParams& p, Keys& keys) {
+namespace detail {
+/// run_episode_with's loop, compiled apart for learning and evaluation (kLearn is p.learn).
+template <class Keys, bool kInit, bool kLearn, int W, int A, class World>
+EpisodeStats episode_loop(const World& world, QTable<W, A>& table, typename World::State& state,
+                          core::Rng& rng, const EpisodeParams& p, Keys& keys) {
   using Table = QTable<W, A>;
   using Row = typename Table::Row;
   using Key = typename Table::Key;
@@ -100,10 +119,18 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
   // Per robot: the key and row of its current and next state. Rows live in the table's slots;
   // in evaluation (no learning) unseen states point at a shared first row (the table's zero
   // row, or init_rows), never written.
-  std::vector<Key> cur_key(n), next_key(n);
-  std::vector<Row*> cur(n), next(n);
-  std::vector<env::Action> act(n);
-  std::vector<double> reward(n);
+  std::vector<Key> keys_storage(2 * static_cast<std::size_t>(n));
+  std::vector<Row*> rows_storage(2 * static_cast<std::size_t>(n));
+  std::vector<env::Action> act_storage(n);
+  std::vector<double> reward_storage(n);
+  // Raw pointers into the storage, held in registers (a vector's data pointer would be reloaded
+  // after every store the compiler cannot prove unrelated).
+  Key* cur_key = keys_storage.data();
+  Key* next_key = cur_key + n;
+  Row** cur = rows_storage.data();
+  Row** next = cur + n;
+  env::Action* const act = act_storage.data();
+  double* const reward = reward_storage.data();
   // The first row of a state: p.q_init everywhere with kInit (else zeros), plus the design's
   // prior on the move the direction digit points along (ClaimedDirectionKeys::kPrior).
   // Evaluation reads it for unseen states without inserting.
@@ -128,16 +155,16 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
   };
   auto row_of = [&](const Key& k) -> Row* {
     if constexpr (kInitRows) {
-      return p.learn ? table.find_or_insert(k, init_row(k))
+      return kLearn ? table.find_or_insert(k, init_row(k))
                      : const_cast<Row*>(std::as_const(table).find_or(k, &init_row(k)));
     } else {
-      return p.learn ? table.find_or_insert(k) : const_cast<Row*>(std::as_const(table).find(k));
+      return kLearn ? table.find_or_insert(k) : const_cast<Row*>(std::as_const(table).find(k));
     }
   };
   keys.prepare(world, state);
   for (int i = 0; i < n; ++i) cur_key[i] = keys.template key<W>(world, state, i);
   for (int i = 0; i < n; ++i) cur[i] = row_of(cur_key[i]);
-  if (p.learn) {  // inserting a later robot's row may have moved an earlier one
+  if constexpr (kLearn) {  // inserting a later robot's row may have moved an earlier one
     for (int i = 0; i < n; ++i) cur[i] = row_of(cur_key[i]);
   }
 
@@ -162,12 +189,15 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
         }
       }
     }
-    done = world.step(state, act, reward);
-    // All robots' keys first, then their lookups: the table misses of the robots overlap.
+    done = world.step(state, std::span<const env::Action>(act, static_cast<std::size_t>(n)),
+                      std::span<double>(reward, static_cast<std::size_t>(n)));
+    // All robots' keys first, then their lookups. Wider keys (delta >= 3) have tables beyond the
+    // cache: prefetching their slots overlaps the robots' misses. A delta <= 2 table stays in
+    // cache, and the prefetch (a second hash and probe) costs more than it saves.
     keys.prepare(world, state);
-    for (int i = 0; i < n; ++i) {
-      next_key[i] = keys.template key<W>(world, state, i);
-      table.prefetch(next_key[i]);
+    for (int i = 0; i < n; ++i) next_key[i] = keys.template key<W>(world, state, i);
+    if constexpr (W > 1) {
+      for (int i = 0; i < n; ++i) table.prefetch(next_key[i]);
     }
     const std::size_t capacity = table.capacity();
     for (int i = 0; i < n; ++i) next[i] = row_of(next_key[i]);
@@ -180,7 +210,7 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
     }
     for (int i = 0; i < n; ++i) {
       stats.reward += reward[i];
-      if (p.learn) {
+      if constexpr (kLearn) {
         // Robots update in order; a row updated by an earlier robot is read as updated.
         const Row& nq = *next[i];
         double next_max = nq[0];
@@ -189,12 +219,25 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
         q = keep * q + p.alpha * (reward[i] + p.gamma * next_max);
       }
     }
-    cur.swap(next);
-    cur_key.swap(next_key);
+    std::swap(cur, next);
+    std::swap(cur_key, next_key);
   }
   finish_episode_stats(world, state, done, stats);
   stats.q_states = table.states();
   return stats;
+}
+}  // namespace detail
+
+/// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`, with
+/// the state of each robot made by `keys` (learner/state_keys.h). With kInit, new rows start at
+/// p.q_init instead of 0; with ClaimedDirectionKeys they also get its prior on the pointed move,
+/// and greedy choices its heuristic bonus. run_episode is this loop with the paper's keys and
+/// zero rows.
+template <class Keys, bool kInit, int W, int A, class World>
+EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename World::State& state,
+                              core::Rng& rng, const EpisodeParams& p, Keys& keys) {
+  return p.learn ? detail::episode_loop<Keys, kInit, true>(world, table, state, rng, p, keys)
+                 : detail::episode_loop<Keys, kInit, false>(world, table, state, rng, p, keys);
 }
 
 /// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`.

@@ -84,7 +84,9 @@ class QTable {
 
   /// Row of `key`, inserted with zeros when unseen (the paper's defaultdict). The pointer stays
   /// valid until an insertion changes capacity().
-  Row* find_or_insert(const Key& key) { return &m_index.try_emplace(key).first->second; }
+  [[gnu::always_inline]] Row* find_or_insert(const Key& key) {
+    return &m_index.try_emplace(key).first->second;
+  }
   /// Row of `key`, inserted as a copy of `init` when unseen (optimistic initial values, the
   /// claimed design's prior).
   Row* find_or_insert(const Key& key, const Row& init) {

@@ -27,8 +27,9 @@ struct ObservationKeys {
   template <class World>
   void prepare(const World&, const typename World::State&) {}
   template <int W, class World>
-  discretizer::ObsKey<W> key(const World& world, const typename World::State& state,
-                             int robot) const {
+  [[gnu::always_inline]] discretizer::ObsKey<W> key(const World& world,
+                                                    const typename World::State& state,
+                                                    int robot) const {
     return world.template observe<W, Cells>(state, robot);
   }
 };

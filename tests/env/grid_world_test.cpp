@@ -208,25 +208,38 @@ TEST(GridWorld, RejectsRadiusOutOfRange) {
 namespace fieldcov::env {
 namespace {
 
-// The row-at-a-time packing (delta 1 and 2) must give exactly the cell-by-cell keys.
+// The strip-based packing (delta 1 and 2: window rows kept up to date by step()) must give
+// exactly the cell-by-cell keys, at every step of random episodes, across resets, with 4 and 8
+// actions (refused moves, diagonals, robots at the field's edges).
 template <int Cells>
-void compare_packings(int delta) {
-  Sim r(testing::paper_scenario(), {.robots = 5, .delta = delta});
+void compare_packings(int delta, int actions) {
+  core::Scenario scenario = testing::paper_scenario();
+  scenario.robots.actions = actions;
+  Sim r(scenario, {.robots = 5, .delta = delta});
   core::Rng rng(3, "test");
   std::vector<Action> acts(5);
-  for (int step = 0; step < 2000 && !r.state.done; ++step) {
-    for (int i = 0; i < 5; ++i) {
-      ASSERT_EQ((r.world.observe<1, Cells>(r.state, i)), (r.world.observe<1, 0>(r.state, i)))
-          << "step " << step << " robot " << i;
+  int checked = 0;
+  for (int episode = 0; episode < 3; ++episode) {
+    r.world.reset(r.state);
+    for (int step = 0; step < 2000 && !r.state.done; ++step) {
+      for (int i = 0; i < 5; ++i) {
+        ASSERT_EQ((r.world.observe<1, Cells>(r.state, i)), (r.world.observe<1, 0>(r.state, i)))
+            << "actions " << actions << " episode " << episode << " step " << step << " robot "
+            << i;
+        ++checked;
+      }
+      for (auto& a : acts) a = static_cast<Action>(rng.below(static_cast<std::uint64_t>(actions)));
+      r.step(acts);
     }
-    for (auto& a : acts) a = static_cast<Action>(rng.below(4));
-    r.step(acts);
   }
+  EXPECT_GT(checked, 1000);
 }
 
-TEST(Observation, RowPackingEqualsCellPacking) {
-  compare_packings<8>(1);
-  compare_packings<24>(2);
+TEST(Observation, StripPackingEqualsCellPacking) {
+  for (int actions : {4, 8}) {
+    compare_packings<8>(1, actions);
+    compare_packings<24>(2, actions);
+  }
 }
 
 }  // namespace
