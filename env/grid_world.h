@@ -231,9 +231,11 @@ inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
     }
     // The cell a robot stood on is always covered; the one it enters becomes Robot.
     if (strips != nullptr) {
-      const auto keep = static_cast<std::uint16_t>(-static_cast<int>(moves));  // 0 or all ones
-      add_lanes(strips + from, m_strip_change[kLeave] & keep);
-      add_lanes(strips + to, m_strip_change[kEnter - static_cast<int>(entered)] & keep);
+      // A refused move adds the change-0 lanes (zeros): the index, not the lanes, is selected.
+      const int change_from = (kLeave - kMaxChange) * static_cast<int>(moves);
+      const int change_to = (kEnter - kMaxChange - static_cast<int>(entered)) * static_cast<int>(moves);
+      add_lanes(strips + from, m_strip_change[kMaxChange + change_from]);
+      add_lanes(strips + to, m_strip_change[kMaxChange + change_to]);
     }
     // Arithmetic, not `moves ? ... : ...`, which GCC compiles to a branch.
     const int stays = 1 - static_cast<int>(moves);
@@ -251,12 +253,12 @@ inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
   for (int i = 0; i < robots; ++i) {
     const std::int32_t p = pos[i];
     const std::int32_t v = visits[p];
-    const bool fresh = v == 0;
-    // Picked by index, not by a branch or a select GCC would turn into one.
-    const double reward[2] = {-m_revisit * v, m_new_cell};
-    rewards[i] = reward[fresh];
-    const int first = first_robot[p];
-    first_robot[p] = static_cast<std::uint8_t>(first ^ ((first ^ (i + 1)) & -static_cast<int>(fresh)));
+    const int fresh = v == 0;
+    // Arithmetic, not a select GCC would turn into a branch. Exact: a fresh cell has v = 0, so
+    // this is m_new_cell - 0; any other cell gets 0 - m_revisit * v.
+    rewards[i] = m_new_cell * fresh - m_revisit * v;
+    // An uncovered cell has no first robot yet (0).
+    first_robot[p] = static_cast<std::uint8_t>(first_robot[p] + (i + 1) * fresh);
     uncovered -= fresh;
     visits[p] = v + 1;
   }
