@@ -105,6 +105,10 @@ void finish_episode_stats(const World& world, const typename World::State& state
   }
 }
 
+/// Table size (slots) beyond which the learning loop prefetches the robots' next slots: about
+/// the size of a last-level cache (2^19 slots of 48 bytes: 24 MiB).
+inline constexpr std::size_t kPrefetchSlots = std::size_t{1} << 19;
+
 namespace detail {
 /// run_episode_with's loop, compiled apart for learning and evaluation (kLearn is p.learn).
 template <class Keys, bool kInit, bool kLearn, int W, int A, class World>
@@ -191,12 +195,13 @@ EpisodeStats episode_loop(const World& world, QTable<W, A>& table, typename Worl
     }
     done = world.step(state, std::span<const env::Action>(act, static_cast<std::size_t>(n)),
                       std::span<double>(reward, static_cast<std::size_t>(n)));
-    // All robots' keys first, then their lookups. Wider keys (delta >= 3) have tables beyond the
-    // cache: prefetching their slots overlaps the robots' misses. A delta <= 2 table stays in
-    // cache, and the prefetch (a second hash and probe) costs more than it saves.
+    // All robots' keys first, then their lookups. A table beyond the cache (delta >= 3, or a
+    // large one) gets its slots prefetched so that the robots' misses overlap; a table in cache
+    // (delta <= 2 on the paper field) does not: the prefetch, a second hash and probe, would cost
+    // more than it saves.
     keys.prepare(world, state);
     for (int i = 0; i < n; ++i) next_key[i] = keys.template key<W>(world, state, i);
-    if constexpr (W > 1) {
+    if (W > 1 || table.capacity() > kPrefetchSlots) {
       for (int i = 0; i < n; ++i) table.prefetch(next_key[i]);
     }
     const std::size_t capacity = table.capacity();
