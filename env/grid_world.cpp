@@ -97,7 +97,8 @@ void GridWorld::build_strips(GridState& state) const {
   const int side = 2 * m_delta + 1;
   for (std::size_t p = 0; p + side <= cells; ++p) {
     std::uint32_t strip = 0;
-    for (int j = 0; j < side; ++j) strip = strip * 6 + static_cast<std::uint32_t>(state.codes[p + j]);
+    for (int j = 0; j < side; ++j)
+      strip = strip * 6 + static_cast<std::uint32_t>(state.codes[p + j]);
     state.strips[kSlack + p] = static_cast<std::uint16_t>(strip);
   }
 }

@@ -34,8 +34,8 @@ struct GridState {
   /// let an 8-lane update start up to 2 delta + 1 cells before the array and end beyond it.
   std::vector<std::uint16_t> strips;
   static constexpr int kStripSlack = 8;
-  std::int64_t steps = 0;                 ///< joint steps taken
-  std::int32_t uncovered = 0;             ///< reachable free cells not yet covered
+  std::int64_t steps = 0;      ///< joint steps taken
+  std::int32_t uncovered = 0;  ///< reachable free cells not yet covered
   bool done = false;
 
   bool operator==(const GridState&) const = default;
@@ -101,8 +101,8 @@ class GridWorld {
       constexpr std::uint32_t kMid = kPow6[kDelta];
       const std::uint32_t middle = row[kDelta * m_stride];
       const std::uint32_t high = middle / (6 * kMid);
-      const std::uint32_t centre =
-          middle - high * (5 * kMid) - static_cast<std::uint32_t>(discretizer::CellType::Robot) * kMid;
+      const std::uint32_t centre = middle - high * (5 * kMid) -
+                                   static_cast<std::uint32_t>(discretizer::CellType::Robot) * kMid;
       // Rows above the centre, then the centre row, then rows below, as a short multiply tree.
       auto rows = [&](int first, int last) {
         std::uint64_t v = 0;
@@ -111,8 +111,7 @@ class GridWorld {
       };
       const std::uint64_t above = rows(0, kDelta);
       const std::uint64_t below = rows(kDelta + 1, kSide);
-      const std::uint64_t v =
-          (above * kPow6[kSide - 1] + centre) * kPow6[kSide * kDelta] + below;
+      const std::uint64_t v = (above * kPow6[kSide - 1] + centre) * kPow6[kSide * kDelta] + below;
       discretizer::ObsKey<W> key;
       key.w[0] = v;
       return key;
@@ -184,7 +183,7 @@ class GridWorld {
   std::vector<std::int32_t> m_window;   ///< padded offsets of the key cells, centre skipped
   std::vector<std::uint64_t> m_weight;  ///< power of 6 of each key cell within its word
   std::array<std::int32_t, kMaxActions> m_move{};  ///< padded offset of each action
-  bool m_strips = false;  ///< strips kept (delta <= 2)
+  bool m_strips = false;                           ///< strips kept (delta <= 2)
   /// Largest change of a cell's type code.
   static constexpr int kMaxChange = discretizer::kCellTypes - 1;
   /// Per change c of a cell's code (index c + kMaxChange): lane j is c x the cell's weight in the
@@ -193,15 +192,14 @@ class GridWorld {
   std::array<Lanes, 2 * kMaxChange + 1> m_strip_change{};
   /// Indices into m_strip_change: a robot leaving its cell (Robot -> Covered), and entering a
   /// cell of code t (t -> Robot) at kEnter - t.
-  static constexpr int kLeave =
-      kMaxChange + static_cast<int>(discretizer::CellType::Covered) -
-      static_cast<int>(discretizer::CellType::Robot);
+  static constexpr int kLeave = kMaxChange + static_cast<int>(discretizer::CellType::Covered) -
+                                static_cast<int>(discretizer::CellType::Robot);
   static constexpr int kEnter = kMaxChange + static_cast<int>(discretizer::CellType::Robot);
-  GridState m_initial;                             ///< the state reset() copies
+  GridState m_initial;  ///< the state reset() copies
 };
 
 inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
-                     std::span<double> rewards) const {
+                            std::span<double> rewards) const {
   FIELDCOV_ASSERT(static_cast<int>(actions.size()) == m_robots);
   FIELDCOV_ASSERT(static_cast<int>(rewards.size()) == m_robots);
   // Locals: the byte stores to the codes would otherwise make the compiler reload every member.
@@ -233,7 +231,8 @@ inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
     if (strips != nullptr) {
       // A refused move adds the change-0 lanes (zeros): the index, not the lanes, is selected.
       const int change_from = (kLeave - kMaxChange) * static_cast<int>(moves);
-      const int change_to = (kEnter - kMaxChange - static_cast<int>(entered)) * static_cast<int>(moves);
+      const int change_to =
+          (kEnter - kMaxChange - static_cast<int>(entered)) * static_cast<int>(moves);
       add_lanes(strips + from, m_strip_change[kMaxChange + change_from]);
       add_lanes(strips + to, m_strip_change[kMaxChange + change_to]);
     }
@@ -242,8 +241,8 @@ inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
     constexpr int kCovered = static_cast<int>(discretizer::CellType::Covered);
     constexpr int kRobot = static_cast<int>(discretizer::CellType::Robot);
     codes[from] = static_cast<discretizer::CellType>(kCovered + (kRobot - kCovered) * stays);
-    codes[to] = static_cast<discretizer::CellType>(
-        kRobot + (static_cast<int>(entered) - kRobot) * stays);
+    codes[to] =
+        static_cast<discretizer::CellType>(kRobot + (static_cast<int>(entered) - kRobot) * stays);
     pos[i] = from + ((to - from) & -static_cast<std::int32_t>(moves));
   }
   // 2. Rewards in robot order, each at the robot's cell after the moves; 3. coverage.

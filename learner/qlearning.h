@@ -160,7 +160,7 @@ EpisodeStats episode_loop(const World& world, QTable<W, A>& table, typename Worl
   auto row_of = [&](const Key& k) -> Row* {
     if constexpr (kInitRows) {
       return kLearn ? table.find_or_insert(k, init_row(k))
-                     : const_cast<Row*>(std::as_const(table).find_or(k, &init_row(k)));
+                    : const_cast<Row*>(std::as_const(table).find_or(k, &init_row(k)));
     } else {
       return kLearn ? table.find_or_insert(k) : const_cast<Row*>(std::as_const(table).find(k));
     }

@@ -78,8 +78,8 @@ template <class World>
 std::size_t mark_target_cells(const World& world, int delta, std::vector<std::uint8_t>& target,
                               std::vector<std::int32_t>& cells) {
   const auto& map = world.map();
-  const std::size_t padded = static_cast<std::size_t>(world.stride()) *
-                             static_cast<std::size_t>(map.rows + 2 * delta);
+  const std::size_t padded =
+      static_cast<std::size_t>(world.stride()) * static_cast<std::size_t>(map.rows + 2 * delta);
   target.assign(padded, 0);
   cells.clear();
   for (int r = 0; r < map.rows; ++r) {
@@ -251,7 +251,8 @@ class ClaimedDirectionKeys {
   discretizer::ObsKey<W> key(const World& world, const typename World::State& state,
                              int robot) const {
     discretizer::ObsKey<W> k = world.template observe<W, Cells>(state, robot);
-    k.w[window_words(m_delta)] = static_cast<std::uint64_t>(m_digit[static_cast<std::size_t>(robot)]);
+    k.w[window_words(m_delta)] =
+        static_cast<std::uint64_t>(m_digit[static_cast<std::size_t>(robot)]);
     return k;
   }
 
@@ -260,7 +261,9 @@ class ClaimedDirectionKeys {
   /// Each robot's claim weight w_i after the last prepare().
   const std::vector<double>& weights() const { return m_weight; }
   /// The robot that claims padded cell `c` after the last prepare() (of `robots`).
-  int claimant(std::int32_t c, int robots) const { return owner(static_cast<std::size_t>(c), robots); }
+  int claimant(std::int32_t c, int robots) const {
+    return owner(static_cast<std::size_t>(c), robots);
+  }
 
  private:
   // BFS over target cells from `start`: distance and first move of robot i to every cell.
@@ -365,15 +368,15 @@ class ClaimedDirectionKeys {
 
   int m_delta;
   std::int32_t m_stride = 0;
-  std::vector<std::uint8_t> m_target;             ///< per padded cell: a target cell
-  std::vector<std::int32_t> m_cells;              ///< padded indices of the target cells
-  std::vector<std::int32_t> m_uncovered;          ///< padded indices of the uncovered ones
-  std::vector<std::vector<std::int32_t>> m_dist;  ///< per robot, per padded cell: BFS moves
-  std::vector<std::vector<std::int8_t>> m_first;  ///< per robot, per padded cell: first move
-  std::vector<std::vector<std::int32_t>> m_order; ///< per robot: reached cells in BFS order
-  std::vector<double> m_weight;                   ///< per robot: claim weight w_i
-  std::vector<int> m_claimed;                     ///< per robot: uncovered cells claimed
-  std::vector<int> m_digit;                       ///< per robot: the claimed direction digit
+  std::vector<std::uint8_t> m_target;              ///< per padded cell: a target cell
+  std::vector<std::int32_t> m_cells;               ///< padded indices of the target cells
+  std::vector<std::int32_t> m_uncovered;           ///< padded indices of the uncovered ones
+  std::vector<std::vector<std::int32_t>> m_dist;   ///< per robot, per padded cell: BFS moves
+  std::vector<std::vector<std::int8_t>> m_first;   ///< per robot, per padded cell: first move
+  std::vector<std::vector<std::int32_t>> m_order;  ///< per robot: reached cells in BFS order
+  std::vector<double> m_weight;                    ///< per robot: claim weight w_i
+  std::vector<int> m_claimed;                      ///< per robot: uncovered cells claimed
+  std::vector<int> m_digit;                        ///< per robot: the claimed direction digit
   int m_layout = 0;  ///< layout the target cells are of (worlds with layout_index())
 };
 
