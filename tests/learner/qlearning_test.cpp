@@ -42,6 +42,28 @@ TEST(GreedyAction, TiesGoToTheFirstActionInLeftUpRightDownOrder) {
   EXPECT_EQ(greedy_action(neg, 4), 1);
 }
 
+// The branch-free tournament (4 and 8 actions) must pick what the plain first-maximum scan picks,
+// ties included: every row of values from {-1, 0, 1} for 4 actions, and random rows with many
+// ties for 8.
+TEST(GreedyAction, TournamentEqualsTheFirstMaximumScan) {
+  auto scan = [](const double* q, int n) {
+    int best = 0;
+    for (int a = 1; a < n; ++a) best = q[a] > q[best] ? a : best;
+    return best;
+  };
+  double q[8];
+  for (int code = 0; code < 81; ++code) {
+    for (int a = 0, c = code; a < 4; ++a, c /= 3) q[a] = c % 3 - 1.0;
+    ASSERT_EQ(greedy_action(q, 4), scan(q, 4)) << "row " << code;
+  }
+  core::Rng rng(7, "test");
+  for (int row = 0; row < 5000; ++row) {
+    for (double& v : q)
+      v = static_cast<double>(rng.below(3)) - 1.0 + (row % 2 ? 0.5 * rng.uniform() : 0.0);
+    ASSERT_EQ(greedy_action(q, 8), scan(q, 8)) << "row " << row;
+  }
+}
+
 TEST(QUpdate, ArithmeticOfTheFirstStepsByHand) {
   // Corridor of three cells, one robot, delta 1, epsilon 0: the greedy choice with Q = 0
   // everywhere is Left (ties), which hits the wall.
