@@ -106,7 +106,7 @@ void finish_episode_stats(const World& world, const typename World::State& state
 }
 
 /// Table size (slots) beyond which the learning loop prefetches the robots' next slots: about
-/// the size of a last-level cache (2^19 slots of 48 bytes: 24 MiB).
+/// the size of a last-level cache (2^19 slots: 20 MiB at delta <= 2 with four actions).
 inline constexpr std::size_t kPrefetchSlots = std::size_t{1} << 19;
 
 namespace detail {
