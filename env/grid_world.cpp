@@ -96,10 +96,9 @@ void GridWorld::build_strips(GridState& state) const {
   state.strips.assign(kSlack + cells + kSlack, 0);
   const int side = 2 * m_delta + 1;
   for (std::size_t p = 0; p + side <= cells; ++p) {
-    std::uint32_t strip = 0;
-    for (int j = 0; j < side; ++j)
-      strip = strip * 6 + static_cast<std::uint32_t>(state.codes[p + j]);
-    state.strips[kSlack + p] = static_cast<std::uint16_t>(strip);
+    // A strip is the observation's own base-6 packing of side consecutive cells.
+    const std::span<const CellType> row(state.codes.data() + p, static_cast<std::size_t>(side));
+    state.strips[kSlack + p] = static_cast<std::uint16_t>(discretizer::pack<1>(row).w[0]);
   }
 }
 
