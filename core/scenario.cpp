@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +21,7 @@
 #include "core/geometry.h"
 #include "core/layout.h"
 #include "core/movingai.h"
+#include "core/toml_diagnostics.h"
 
 namespace fieldcov::core {
 
@@ -161,45 +161,18 @@ void collect_keys(const KeySpec& level, const std::string& prefix, std::vector<s
   }
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 // "; did you mean 'learner.alpha'?" for a close key at the same level, or for the same name
 // at another level (a key put in the wrong table); "" when nothing is close.
 std::string suggestion(const KeySpec& level, std::string_view prefix, std::string_view key) {
-  const std::string wanted = lower(key);
-  const KeySpec* best = nullptr;
-  std::size_t best_distance = 3;
-  for (const KeySpec& child : level.children) {
-    const std::size_t d = edit_distance(wanted, lower(child.name));
-    if (d < best_distance && d < std::max<std::size_t>(wanted.size(), 1)) {
-      best = &child;
-      best_distance = d;
-    }
-  }
-  if (best != nullptr) return "; did you mean '" + join_key(prefix, best->name) + "'?";
+  std::vector<std::string_view> names;
+  for (const KeySpec& child : level.children) names.push_back(child.name);
+  if (std::string hint = diag::did_you_mean(key, names, prefix); !hint.empty()) return hint;
   for (const std::string& known : known_keys()) {
     const std::size_t dot = known.rfind('.');
-    const std::string leaf = dot == std::string::npos ? known : known.substr(dot + 1);
-    if (lower(leaf) == wanted) return "; did you mean '" + known + "'?";
+    const std::string_view leaf = dot == std::string::npos
+                                      ? std::string_view(known)
+                                      : std::string_view(known).substr(dot + 1);
+    if (diag::edit_distance(leaf, key) == 0) return diag::suggest(known);  // equal but for case
   }
   return "";
 }
@@ -225,60 +198,11 @@ struct Context {
   }
 };
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::array<char, 64> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  return std::string(buffer.data(), result.ptr);
-}
-
-std::string quote(std::string_view s) {
-  constexpr std::size_t kMax = 40;
-  if (s.size() > kMax) return "\"" + std::string(s.substr(0, kMax)) + "...\"";
-  return "\"" + std::string(s) + "\"";
-}
-
-std::string type_name(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::string:
-      return "string";
-    case toml::node_type::integer:
-      return "integer";
-    case toml::node_type::floating_point:
-      return "float";
-    case toml::node_type::boolean:
-      return "boolean";
-    case toml::node_type::date:
-      return "date";
-    case toml::node_type::time:
-      return "time";
-    case toml::node_type::date_time:
-      return "date-time";
-    case toml::node_type::array:
-      return "array";
-    case toml::node_type::table:
-      return "table";
-    default:
-      return "nothing";
-  }
-}
-
-// The value as a user would write it: -0.3, 5, "disc", true.
-std::string value_text(const toml::node& node) {
-  if (const auto* v = node.as_integer()) return std::to_string(v->get());
-  if (const auto* v = node.as_floating_point()) return format_number(v->get());
-  if (const auto* v = node.as_string()) return quote(v->get());
-  if (const auto* v = node.as_boolean()) return v->get() ? "true" : "false";
-  if (const auto* v = node.as_array()) return "array of " + std::to_string(v->size());
-  return type_name(node);
-}
-
-// For type errors: the type, then the value (string "abc", integer 3).
-std::string found_text(const toml::node& node) {
-  if (node.is_array() || node.is_table()) return type_name(node);
-  return type_name(node) + " " + value_text(node);
-}
+// The shared wording of TOML errors (core/toml_diagnostics.h).
+using diag::format_number;
+using diag::found_text;
+using diag::quote;
+using diag::value_text;
 
 // ---------------------------------------------------------------------------------------------
 // Typed reads with range checks. Every error names the dotted key and the value's location.
@@ -384,24 +308,15 @@ struct Reader {
     out = v->get();
   }
 
-  // One of a few words; returns the index into `choices`, or -1 when absent.
+  // One of a few words; returns the index into `choices`, or -1 when absent. A near miss gets
+  // "did you mean", as an unknown key does.
   template <std::size_t N>
   int read_choice(const toml::table* t, std::string_view name, const std::string& prefix,
                   const std::array<std::string_view, N>& choices) const {
     if (t == nullptr) return -1;
     const toml::node* node = t->get(name);
     if (node == nullptr) return -1;
-    const std::string key = join_key(prefix, name);
-    std::string expected;
-    for (std::size_t i = 0; i < N; ++i) {
-      expected += (i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + quote(choices[i]);
-    }
-    const auto* v = node->as_string();
-    if (v == nullptr) fail(*node, key, expected, found_text(*node));
-    for (std::size_t i = 0; i < N; ++i) {
-      if (v->get() == choices[i]) return static_cast<int>(i);
-    }
-    fail(*node, key, expected, value_text(*node));
+    return static_cast<int>(diag::choice(*node, ctx.where(*node), join_key(prefix, name), choices));
   }
 
   // ---- polygons ----
@@ -1167,9 +1082,7 @@ void read_learner(const Reader& r, const toml::table& root, LearnerSpec& learner
   r.read(t, "decay", "learner", learner.decay, 0.0, true, 1.0, false);
   r.read_int(t, "episodes", "learner", learner.episodes, 1);
   r.read_int(t, "max_steps", "learner", learner.max_steps, 1);
-  constexpr std::array<std::string_view, 4> kStates{"observation", "location",
-                                                    "observation+direction", "observation+claimed"};
-  if (const int i = r.read_choice(t, "state", "learner", kStates); i >= 0) {
+  if (const int i = r.read_choice(t, "state", "learner", kLearnerStateNames); i >= 0) {
     learner.state = static_cast<LearnerState>(i);
   }
 }
@@ -1363,10 +1276,7 @@ Scenario load_scenario_string(const std::string& toml_text, const std::string& s
   try {
     root = toml::parse(toml_text, std::string_view(source_name));
   } catch (const toml::parse_error& e) {
-    const auto& begin = e.source().begin;
-    throw InputError::message(
-        {source_name, static_cast<int>(begin.line), static_cast<int>(begin.column)}, "",
-        "invalid TOML: " + std::string(e.description()));
+    throw diag::invalid_toml(e, source_name);
   }
   for (const Override& o : overrides) apply_override(ctx, root, o);
   check_unknown_keys(ctx, root);
