@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
+#include <span>
 #include <sstream>
 #include <string_view>
 #include <utility>
@@ -15,61 +15,37 @@
 #include <toml++/toml.h>
 
 #include "core/io.h"
+#include "core/toml_diagnostics.h"
 
 namespace fieldcov::study {
 
 namespace {
 
-constexpr std::array<const char*, 7> kTopKeys = {"scenario", "seeds", "name", "description",
-                                                 "vary",     "set",   "eval"};
-constexpr std::array<const char*, 2> kEvalKeys = {"episodes", "max_steps"};
-constexpr std::array<const char*, 2> kWorlds = {"grid", "physics"};
-constexpr std::array<const char*, 4> kPolicies = {"qlearning", "random", "frontier", "planner"};
+constexpr std::array<std::string_view, 7> kTopKeys = {"scenario", "seeds", "name", "description",
+                                                      "vary",     "set",   "eval"};
+constexpr std::array<std::string_view, 2> kEvalKeys = {"episodes", "max_steps"};
+constexpr std::array<std::string_view, 2> kWorlds = {"grid", "physics"};
+constexpr std::array<std::string_view, 4> kPolicies = {"qlearning", "random", "frontier",
+                                                       "planner"};
+constexpr std::array<std::string_view, 2> kLearners = {"paper", "tuned"};
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t change =
-          prev[j - 1] + (std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                                 std::tolower(static_cast<unsigned char>(b[j - 1]))
-                             ? 0
-                             : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, change});
-    }
-    std::swap(prev, cur);
+// The shared wording of TOML errors (core/toml_diagnostics.h), so a sweep file and a scenario
+// answer the same mistake the same way.
+using core::diag::found_text;
+using core::diag::value_text;
+
+// "unknown key; did you mean 'x'?"; with nothing close, the keys that are allowed here (a sweep
+// file's tables are small enough to list).
+std::string unknown_key(std::string_view key, std::span<const std::string_view> names,
+                        std::string_view prefix, std::string_view where) {
+  std::string text = core::diag::unknown_key(key, names, prefix);
+  if (!core::diag::closest(key, names)) {
+    text += " (" + std::string(where) + " has " + core::diag::one_of(names) + ")";
   }
-  return prev[b.size()];
+  return text;
 }
 
-// "; did you mean 'x'?" for the closest of `names` within two edits, else "".
-template <std::size_t N>
-std::string did_you_mean(std::string_view word, const std::array<const char*, N>& names) {
-  std::size_t best = 3;
-  const char* pick = nullptr;
-  for (const char* n : names) {
-    const std::size_t d = edit_distance(word, n);
-    if (d < best && d < std::max<std::size_t>(word.size(), 1)) {
-      best = d;
-      pick = n;
-    }
-  }
-  return pick ? std::string("; did you mean '") + pick + "'?" : std::string();
-}
-
-template <std::size_t N>
-std::string one_of(const std::array<const char*, N>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < N; ++i) {
-    if (i > 0) out += i + 1 == N ? " or " : ", ";
-    out += std::string("\"") + names[i] + "\"";
-  }
-  return out;
-}
-
-std::string quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string single_quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 // A TOML basic string holding `s`.
 std::string toml_string(std::string_view s) {
@@ -128,32 +104,6 @@ std::string toml_text(const toml::node& node) {
   return os.str();
 }
 
-std::string type_text(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a float";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::array:
-      return "a list";
-    case toml::node_type::table:
-      return "a table";
-    default:
-      return "a date or time";
-  }
-}
-
-// What was found, for messages: the value itself when short, else its type.
-std::string found_text(const toml::node& node) {
-  if (node.is_table() || node.is_array()) return type_text(node);
-  const std::string text = toml_text(node);
-  return text.size() <= 40 ? text : type_text(node);
-}
-
 struct Reader {
   std::string path;
 
@@ -173,23 +123,11 @@ struct Reader {
     return v;
   }
 
-  // Checks a world / policy value.
-  template <std::size_t N>
-  void check_name(const std::string& key, const toml::node& node,
-                  const std::array<const char*, N>& names) const {
-    const auto* s = node.as_string();
-    if (s == nullptr) throw core::InputError(where(node), key, one_of(names), found_text(node));
-    for (const char* n : names) {
-      if (s->get() == n) return;
-    }
-    throw core::InputError::message(where(node), key,
-                                    "expected " + one_of(names) + ", got " + toml_string(s->get()) +
-                                        did_you_mean(s->get(), names));
-  }
-
+  // Checks a value of the sweep's own keys (world, policy, learner).
   void check_special(const std::string& key, const toml::node& node) const {
-    if (key == "world") check_name(key, node, kWorlds);
-    if (key == "policy") check_name(key, node, kPolicies);
+    if (key == "world") core::diag::choice(node, where(node), key, kWorlds);
+    if (key == "policy") core::diag::choice(node, where(node), key, kPolicies);
+    if (key == "learner") core::diag::choice(node, where(node), key, kLearners);
   }
 
   // [vary]: every leaf a non-empty list of distinct values; tables nest dotted keys.
@@ -205,7 +143,7 @@ struct Reader {
       const auto* list = node.as_array();
       if (list == nullptr) {
         throw core::InputError(where(node), "vary." + key,
-                               "a list of values, e.g. " + key + " = [" + found_text(node) + "]",
+                               "a list of values, e.g. " + key + " = [" + value_text(node) + "]",
                                found_text(node));
       }
       if (list->empty()) {
@@ -270,6 +208,8 @@ const char* policy_name(PolicyKind p) {
   }
 }
 
+const char* learner_name(LearnerKind l) { return l == LearnerKind::Tuned ? "tuned" : "paper"; }
+
 SweepSpec parse_sweep(const std::string& path) {
   return parse_sweep_string(core::read_file(path, "sweep"), path);
 }
@@ -280,18 +220,16 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
   try {
     root = toml::parse(text, std::string_view(path));
   } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw core::InputError::message({path, static_cast<int>(b.line), static_cast<int>(b.column)},
-                                    "", "invalid TOML: " + std::string(e.description()));
+    throw core::diag::invalid_toml(e, path);
   }
 
   // Unknown keys first, the first in file order.
   {
     std::vector<const toml::key*> unknown;
     for (const auto& [k, node] : root) {
-      const auto known = std::find_if(kTopKeys.begin(), kTopKeys.end(),
-                                      [&](const char* n) { return k.str() == n; });
-      if (known == kTopKeys.end()) unknown.push_back(&k);
+      if (std::find(kTopKeys.begin(), kTopKeys.end(), k.str()) == kTopKeys.end()) {
+        unknown.push_back(&k);
+      }
     }
     std::sort(unknown.begin(), unknown.end(), [](const toml::key* a, const toml::key* b) {
       return std::pair(a->source().begin.line, a->source().begin.column) <
@@ -300,8 +238,7 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
     if (!unknown.empty()) {
       const std::string key(unknown.front()->str());
       throw core::InputError::message(r.where(*unknown.front()), key,
-                                      "unknown key" + did_you_mean(key, kTopKeys) +
-                                          " (a sweep file has " + one_of(kTopKeys) + ")");
+                                      unknown_key(key, kTopKeys, "", "a sweep file"));
     }
   }
 
@@ -338,7 +275,7 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
       throw core::InputError(spec.scenario_where, "scenario",
                              "an existing scenario file (relative to the sweep file's folder)",
                              toml_string(spec.scenario_written) + ", which is " +
-                                 quote(spec.scenario_path) + ": no such file");
+                                 single_quoted(spec.scenario_path) + ": no such file");
     }
   }
   string_key("name", spec.name);
@@ -361,7 +298,8 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
       for (const toml::node& e : *list) {
         const auto* s = e.as_integer();
         if (s == nullptr || s->get() < 0) {
-          throw core::InputError(r.where(e), "seeds", "a seed (an integer >= 0)", found_text(e));
+          throw core::InputError(r.where(e), "seeds", "a seed (an integer >= 0)",
+                                 s == nullptr ? found_text(e) : value_text(e));
         }
         if (!seen.insert(s->get()).second) {
           throw core::InputError::message(r.where(e), "seeds",
@@ -420,7 +358,8 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
         const std::int64_t limit = key == "episodes" ? 100000 : std::int64_t{1} << 40;
         if (n == nullptr || n->get() < 1 || n->get() > limit) {
           throw core::InputError(r.where(v), "eval." + key,
-                                 "an integer from 1 to " + std::to_string(limit), found_text(v));
+                                 "an integer from 1 to " + std::to_string(limit),
+                                 n == nullptr ? found_text(v) : value_text(v));
         }
         if (key == "episodes") {
           spec.eval_episodes = static_cast<int>(n->get());
@@ -429,8 +368,7 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
         }
       } else {
         throw core::InputError::message(r.where(k), "eval." + key,
-                                        "unknown key" + did_you_mean(key, kEvalKeys) +
-                                            " ([eval] has " + one_of(kEvalKeys) + ")");
+                                        unknown_key(key, kEvalKeys, "eval", "[eval]"));
       }
     }
   }
@@ -472,6 +410,8 @@ std::vector<Configuration> configurations(const SweepSpec& spec) {
       } else if (v->key == "policy") {
         const auto p = std::find(kPolicies.begin(), kPolicies.end(), v->display);
         c.policy = static_cast<PolicyKind>(p - kPolicies.begin());
+      } else if (v->key == "learner") {
+        c.learner = v->display == "tuned" ? LearnerKind::Tuned : LearnerKind::Paper;
       } else {
         c.overrides.push_back({v->key, v->text, core::format_location(v->where)});
       }

@@ -11,8 +11,10 @@
 //   world = ["grid"]                              # "grid" | "physics" (default ["grid"])
 //   policy = ["qlearning", "random"]              # "qlearning" | "random" | "frontier" |
 //                                                 # "planner" (default ["qlearning"])
+//   learner = ["paper", "tuned"]                  # "paper" | "tuned": the learner a qlearning
+//                                                 # trial trains (default ["paper"])
 //   [set]                                         # fixed overrides for every trial
-//   "learner.episodes" = 300                      # (world / policy may be set here too)
+//   "learner.episodes" = 300                      # (world / policy / learner may be set here too)
 //   [eval]
 //   episodes = 1      # evaluation episodes per trial (greedy after training / baseline runs)
 //   max_steps = 2000  # step cap of an evaluation episode (default: as `fieldcov eval`)
@@ -21,6 +23,10 @@
 // product's order, the first varied key (in file order) changing slowest. A trial is one
 // configuration x one seed. Scenario keys are applied as core::Override whose origin names the
 // sweep file, line and column of the value, so the scenario loader's messages point there.
+//
+// `learner = "tuned"` (a string) is the sweep's learner axis; `learner.alpha = ...` (a dotted
+// key, i.e. a table) is the scenario's [learner] section, so the two never clash. Bad input is
+// answered in the scenario loader's words (core/toml_diagnostics.h).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -35,15 +41,20 @@ namespace fieldcov::study {
 enum class WorldKind : std::uint8_t { Grid, Physics };
 /// The policy a trial evaluates.
 enum class PolicyKind : std::uint8_t { QLearning, Random, Frontier, Planner };
+/// The learner a Q-learning trial trains: the paper's, or the tuned one (`fieldcov train
+/// --learner tuned`).
+enum class LearnerKind : std::uint8_t { Paper, Tuned };
 
 /// "grid" / "physics".
 const char* world_name(WorldKind w);
 /// "qlearning" / "random" / "frontier" / "planner".
 const char* policy_name(PolicyKind p);
+/// "paper" / "tuned".
+const char* learner_name(LearnerKind l);
 
 /// One value of a key, as written in the sweep file.
 struct KeyValue {
-  std::string key;             ///< dotted scenario key, or "world" / "policy"
+  std::string key;             ///< dotted scenario key, or "world" / "policy" / "learner"
   std::string text;            ///< canonical TOML text of the value ("2", "0.1", "\"disc\"")
   std::string display;         ///< the value for tables (strings without quotes)
   core::SourceLocation where;  ///< of the value in the sweep file
@@ -77,6 +88,7 @@ struct Configuration {
   std::vector<KeyValue> values;  ///< one per SweepSpec::vary entry, same order
   WorldKind world = WorldKind::Grid;
   PolicyKind policy = PolicyKind::QLearning;
+  LearnerKind learner = LearnerKind::Paper;
   /// The scenario overrides ([set] and varied scenario keys), sorted by key.
   std::vector<core::Override> overrides;
 };

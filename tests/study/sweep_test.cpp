@@ -212,7 +212,7 @@ TEST(SweepErrors, UnknownTopLevelKeyWithSuggestion) {
 TEST(SweepErrors, VaryValueNotAList) {
   const std::string m = parse_error("scenario = \"paper.toml\"\n[vary]\n\"robots.count\" = 3\n");
   EXPECT_HAS(m, "sweep.toml:3:18: vary.robots.count: expected a list of values");
-  EXPECT_HAS(m, "got 3");
+  EXPECT_HAS(m, "got integer 3");
 }
 
 TEST(SweepErrors, EmptyList) {
@@ -276,7 +276,7 @@ TEST(SweepErrors, SeedsBelowOne) {
              "sweep.toml:2:13: seeds: expected a seed (an integer >= 0), got -2");
   EXPECT_HAS(parse_error("scenario = \"paper.toml\"\nseeds = [1, 1]\n"), "seeds: duplicate seed 1");
   EXPECT_HAS(parse_error("scenario = \"paper.toml\"\nseeds = \"five\"\n"),
-             "seeds: expected a number of seeds or a list of seeds, got \"five\"");
+             "seeds: expected a number of seeds or a list of seeds, got string \"five\"");
 }
 
 TEST(SweepErrors, JobsBelowOne) {
@@ -290,7 +290,7 @@ TEST(SweepErrors, JobsBelowOne) {
 
 TEST(SweepErrors, EvalSection) {
   EXPECT_HAS(parse_error("scenario = \"paper.toml\"\n[eval]\nepisode = 2\n"),
-             "sweep.toml:3:1: eval.episode: unknown key; did you mean 'episodes'?");
+             "sweep.toml:3:1: eval.episode: unknown key; did you mean 'eval.episodes'?");
   EXPECT_HAS(parse_error("scenario = \"paper.toml\"\n[eval]\nmax_steps = 0\n"),
              "sweep.toml:3:13: eval.max_steps: expected an integer from 1");
 }
