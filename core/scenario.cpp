@@ -458,25 +458,6 @@ void check_unknown_keys(const Context& ctx, const toml::table& root) {
 // ---------------------------------------------------------------------------------------------
 // Overrides.
 
-// A TOML basic string holding `s` verbatim.
-std::string toml_quote(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20 || u == 0x7f) {
-      std::array<char, 8> buffer{};
-      std::snprintf(buffer.data(), buffer.size(), "\\u%04x", u);
-      out += buffer.data();
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 void apply_override(Context& ctx, toml::table& root, const Override& o) {
   const std::string name = o.origin.empty() ? "--set " + o.key + "=" + o.value : o.origin;
   ctx.override_names.insert(name);
@@ -536,7 +517,7 @@ void apply_override(Context& ctx, toml::table& root, const Override& o) {
   }
   if (!parsed) {
     try {
-      parsed = toml::parse("v = " + toml_quote(o.value), std::string_view(name));
+      parsed = toml::parse("v = " + diag::toml_string(o.value), std::string_view(name));
     } catch (const toml::parse_error& e) {
       throw InputError::message(here, o.key,
                                 "cannot read the value: " + std::string(e.description()));

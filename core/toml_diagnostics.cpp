@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <vector>
 
@@ -146,6 +147,24 @@ std::size_t choice(const toml::node& node, const SourceLocation& where, const st
   const auto it = std::find(names.begin(), names.end(), s->get());
   if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
   throw InputError(where, key, one_of(names), value_text(node) + did_you_mean(s->get(), names));
+}
+
+std::string toml_string(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      std::array<char, 8> buffer{};
+      std::snprintf(buffer.data(), buffer.size(), "\\u%04x", u);
+      out += buffer.data();
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
 }
 
 InputError invalid_toml(const toml::parse_error& e, const std::string& path) {

@@ -70,6 +70,10 @@ std::string unknown_key(std::string_view key, std::span<const std::string_view> 
 std::size_t choice(const toml::node& node, const SourceLocation& where, const std::string& key,
                    std::span<const std::string_view> names);
 
+/// A TOML basic string holding `s` verbatim (quotes, backslashes and control characters
+/// escaped), for writing a value back as TOML: overrides, a sweep's canonical value text.
+std::string toml_string(std::string_view s);
+
 /// The InputError for a TOML syntax error in `path`, at the error's line and column.
 InputError invalid_toml(const toml::parse_error& e, const std::string& path);
 

@@ -32,6 +32,7 @@ constexpr std::array<std::string_view, 2> kLearners = {"paper", "tuned"};
 // The shared wording of TOML errors (core/toml_diagnostics.h), so a sweep file and a scenario
 // answer the same mistake the same way.
 using core::diag::found_text;
+using core::diag::toml_string;
 using core::diag::value_text;
 
 // "unknown key; did you mean 'x'?"; with nothing close, the keys that are allowed here (a sweep
@@ -46,25 +47,6 @@ std::string unknown_key(std::string_view key, std::span<const std::string_view> 
 }
 
 std::string single_quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
-
-// A TOML basic string holding `s`.
-std::string toml_string(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20 || u == 0x7f) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof(buffer), "\\u%04x", u);
-      out += buffer;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 // Canonical TOML text of a value: shortest round-trip numbers, floats always with a point or
 // exponent (so they stay floats), inline tables with sorted, quoted keys.

@@ -181,6 +181,15 @@ TEST(TomlDiagnostics, ChoiceRefusesOtherTypesNamingTheType) {
             "sweep.toml:3:12: learner: expected \"paper\" or \"tuned\", got array");
 }
 
+TEST(TomlDiagnostics, TomlStringEscapesAndReadsBack) {
+  EXPECT_EQ(toml_string("disc"), "\"disc\"");
+  EXPECT_EQ(toml_string("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(toml_string("tab\there"), "\"tab\\u0009here\"");
+  const std::string nasty = "q\"\\\n\x01\x7f end";
+  const toml::table doc = toml::parse("v = " + toml_string(nasty));
+  EXPECT_EQ(doc["v"].value<std::string>(), nasty);
+}
+
 TEST(TomlDiagnostics, InvalidTomlNamesLineAndColumn) {
   try {
     (void)toml::parse("a = 1\nb = [\n", std::string_view("x.toml"));
