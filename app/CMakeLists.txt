@@ -5,3 +5,5 @@ target_link_libraries(fieldcov_app_lib PUBLIC fieldcov_learner fieldcov_baseline
 add_executable(fieldcov main.cpp)
 target_link_libraries(fieldcov PRIVATE fieldcov_app_lib fieldcov_study CLI11::CLI11)
 set_target_properties(fieldcov PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+install(TARGETS fieldcov RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
