@@ -21,6 +21,7 @@
 #include "core/version.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
+#include "learner/designs.h"
 #include "learner/runner.h"
 #include "physics/world.h"
 #include "render/gl_context.h"
@@ -86,6 +87,15 @@ void write_json(const std::string& path, const ordered_json& j) {
 
 }  // namespace
 
+std::vector<std::string> explicit_keys(const RunOptions& o) {
+  std::vector<std::string> keys;
+  if (o.robots) keys.emplace_back("robots.count");
+  if (o.delta) keys.emplace_back("sensing.radius");
+  if (o.episodes) keys.emplace_back("learner.episodes");
+  for (const std::string& text : o.sets) keys.push_back(core::parse_override(text).key);
+  return keys;
+}
+
 core::Scenario load_with_flags(const RunOptions& o) {
   std::vector<core::Override> overrides;
   if (o.robots)
@@ -123,41 +133,12 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   const int layouts = o.layouts.value_or(1);
   check_layouts(scenario, layouts, "--layouts");
 
-  learner::TrainOptions options;
-  // --learner: the paper's loop, or a named variant (learner/qlearning.h, LearnerOptions).
-  options.variant = o.learner == "tuned" ? learner::tuned_options() : learner::paper_options();
-  // learner.state of the scenario picks the paper learner's state design.
-  if (o.learner != "tuned") {
-    switch (scenario.learner.state) {
-      case core::LearnerState::Observation:
-        break;
-      case core::LearnerState::Location:
-        options.variant.state = learner::StateDesign::Location;
-        break;
-      case core::LearnerState::ObservationDirection:
-        options.variant.state = learner::StateDesign::ObservationDirection;
-        break;
-      case core::LearnerState::ObservationClaimed:
-        options.variant.state = learner::StateDesign::ObservationClaimed;
-        break;
-    }
-  }
-  // What the user sets explicitly (--episodes, --set learner.KEY=...) wins over the variant.
-  auto user_set = [&](const std::string& key) {
-    if (key == "learner.episodes" && o.episodes) return true;
-    for (const std::string& text : o.sets)
-      if (core::parse_override(text).key == key) return true;
-    return false;
-  };
-  if (user_set("learner.alpha")) options.variant.alpha.reset();
-  if (user_set("learner.gamma")) options.variant.gamma.reset();
-  if (user_set("learner.epsilon")) options.variant.epsilon.reset();
-  if (user_set("learner.decay")) options.variant.decay.reset();
-  if (user_set("learner.episodes")) options.variant.episodes.reset();
-  options.learner = options.variant.apply(scenario.learner);
+  // --learner and learner.state, with what the user set explicitly (--episodes, --set
+  // learner.KEY=...) winning over the named configuration (learner/options.h).
+  const learner::TrainOptions options = learner::make_train_options(
+      scenario.learner, *learner::parse_learner_name(o.learner), explicit_keys(o), o.seed,
+      learner::default_eval_cap(base, scenario.learner));
   const core::LearnerSpec& spec = options.learner;
-  options.seed = o.seed;
-  options.greedy_max_steps = learner::default_eval_cap(base, scenario.learner);
   learner::AnyQTable table = learner::make_qtable(base.delta(), base.actions());
   Progress progress(spec.episodes, !o.quiet && Progress::stderr_is_terminal(), "train");
   auto on_episode = [&](const learner::EpisodeStats& e) {
@@ -169,7 +150,7 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
   // --layouts K: one table across K generated layouts, a new one each episode.
   std::optional<LayoutCycle<World>> cycle;
   if (layouts > 1) cycle.emplace(scenario, scenario.layout_seed, layouts);
-  const learner::TrainResult r = cycle ? train_table(*cycle, options, table, on_episode)
+  const learner::TrainResult r = cycle ? learner::train_table(*cycle, options, table, on_episode)
                                        : learner::train_on(base, options, table, on_episode);
   progress.finish();
   // The world the final greedy episode ran on (the layout after the last training episode);

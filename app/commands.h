@@ -31,6 +31,9 @@ struct RunOptions {
 
 /// Loads the scenario of `o` with its flags applied as overrides.
 core::Scenario load_with_flags(const RunOptions& o);
+/// The scenario keys the flags of `o` set explicitly (--robots, --delta, --episodes, --set), for
+/// learner::learner_options: what the user sets wins over a named learner configuration.
+std::vector<std::string> explicit_keys(const RunOptions& o);
 
 /// `fieldcov train`.
 int cmd_train(const RunOptions& o);

@@ -2,7 +2,7 @@
 // Training across generated layouts (`train --layouts K`): K worlds of one scenario's
 // [field.random] generator, layout seeds first, first + 1, ..., first + K - 1, and a world
 // wrapper that moves to the next layout at every reset, so the learner's own loop
-// (learner::train) trains one table across them: episode e runs on layout (e - 1) mod K.
+// (learner::train_table) trains one table across them: episode e runs on layout (e - 1) mod K.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -13,9 +13,9 @@
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
-#include "learner/qlearning.h"
-#include "learner/qtable.h"
-#include "learner/state_keys.h"
+#include "env/grid_world.h"
+#include "env/physics_world.h"
+#include "env/world.h"
 
 namespace fieldcov::app {
 
@@ -82,46 +82,9 @@ class LayoutCycle {
   mutable int m_next = 0;
 };
 
-/// learner::train (the paper's loop) or learner::train_with (a variant's state design) on any
-/// world-like type (a LayoutCycle), with the table's key width picked for the world's radius.
-template <class World>
-learner::TrainResult train_table(const World& world, const learner::TrainOptions& options,
-                                 learner::AnyQTable& table,
-                                 const learner::EpisodeCallback& on_episode) {
-  const learner::StateDesign design = options.variant.state;
-  if (!options.variant.paper_loop() && learner::table_design(table) != design)
-    table = learner::make_qtable(world.delta(), world.actions(), design);
-  return learner::with_delta(world.delta(), [&](auto delta) {
-    constexpr int kDelta = decltype(delta)::value;
-    constexpr int kCells = discretizer::key_cells(kDelta);
-    auto run = [&]<learner::StateDesign D>(auto& keys) {
-      constexpr int W = learner::state_key_words(kDelta, D);
-      auto go = [&](auto& q) {
-        if constexpr (D == learner::StateDesign::Observation) {
-          if (options.variant.paper_loop())
-            return learner::train<kCells>(world, q, options, on_episode);
-        }
-        return learner::train_with<std::decay_t<decltype(keys)>, true>(world, q, options, keys,
-                                                                       on_episode);
-      };
-      if (world.actions() == 4) return go(std::get<learner::QTable<W, 4>>(table));
-      return go(std::get<learner::QTable<W, 8>>(table));
-    };
-    if (design == learner::StateDesign::Location) {
-      learner::LocationKeys keys;
-      return run.template operator()<learner::StateDesign::Location>(keys);
-    }
-    if (design == learner::StateDesign::ObservationDirection) {
-      learner::DirectionKeys<kCells> keys(world, options.variant.direction_beyond_window);
-      return run.template operator()<learner::StateDesign::ObservationDirection>(keys);
-    }
-    if (design == learner::StateDesign::ObservationClaimed) {
-      learner::ClaimedDirectionKeys<kCells> keys(world);
-      return run.template operator()<learner::StateDesign::ObservationClaimed>(keys);
-    }
-    learner::ObservationKeys<kCells> keys;
-    return run.template operator()<learner::StateDesign::Observation>(keys);
-  });
-}
+// A layout cycle is a world like any other (env/world.h): learner::train_table trains on it.
+static_assert(env::CoverageWorld<LayoutCycle<env::GridWorld>>);
+static_assert(env::CoverageWorld<LayoutCycle<env::PhysicsCoverageWorld>>);
+static_assert(env::MetricWorld<LayoutCycle<env::PhysicsCoverageWorld>>);
 
 }  // namespace fieldcov::app

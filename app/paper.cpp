@@ -92,10 +92,11 @@ template <class World>
 TrialResult run_trial(const core::Scenario& base, const RunSpec& spec, int seed) {
   const core::Scenario s = run_scenario(base, spec);
   const World world(s);
-  learner::TrainOptions options;
-  options.learner = s.learner;
-  options.seed = static_cast<std::uint64_t>(seed);
-  options.greedy_max_steps = learner::default_eval_cap(world, s.learner);
+  // The paper's learner, on the scenario's learner.state (the paper's window by default).
+  const learner::TrainOptions options =
+      learner::make_train_options(s.learner, learner::LearnerName::Paper, {},
+                                  static_cast<std::uint64_t>(seed),
+                                  learner::default_eval_cap(world, s.learner));
   learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
   const learner::TrainResult r = learner::train_on(world, options, table);
   TrialResult t;

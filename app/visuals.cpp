@@ -14,7 +14,7 @@
 #include "app/grid_scene.h"
 #include "app/physics_scene.h"
 #include "core/io.h"
-#include "learner/dispatch.h"
+#include "learner/designs.h"
 #include "learner/runner.h"
 #include "render/renderer.h"
 #include "render/video.h"
@@ -78,34 +78,21 @@ struct NoHook {
   void operator()(const S&) const {}
 };
 
+// The recorder's world is a coverage world like any other (env/world.h).
+template <class World>
+using StateHook = void (*)(const typename World::State&);
+static_assert(env::CoverageWorld<RecordingWorld<env::GridWorld, StateHook<env::GridWorld>, NoHook>>);
+static_assert(env::MetricWorld<RecordingWorld<env::PhysicsCoverageWorld,
+                                              StateHook<env::PhysicsCoverageWorld>, NoHook>>);
+
 // One episode of `table` at `epsilon` without learning, calling on_state(state) after reset and
 // after each joint step, and on_physics_step(state) after each physics step (physics world).
 template <class World, class F, class G = NoHook>
 learner::EpisodeStats observed_episode(const World& world, learner::AnyQTable& table,
                                        core::Rng& rng, double epsilon, std::int64_t max_steps,
                                        F&& on_state, G* on_physics_step = nullptr) {
-  return learner::with_delta(world.delta(), [&](auto delta) {
-    constexpr int kDelta = decltype(delta)::value;
-    constexpr int W = discretizer::key_words(kDelta);
-    constexpr int kCells = discretizer::key_cells(kDelta);
-    RecordingWorld<World, std::remove_reference_t<F>, G> rw{world, on_state, on_physics_step};
-    typename World::State state;
-    learner::EpisodeParams p;
-    p.epsilon = epsilon;
-    p.learn = false;
-    p.max_steps = max_steps;
-    if (learner::table_design(table) != learner::StateDesign::Observation) {
-      // The table's own state design (location, direction, claimed direction).
-      return learner::with_table_keys(rw, table, {}, [&](auto& q, auto& keys) {
-        using Keys = std::decay_t<decltype(keys)>;
-        return learner::run_episode_with<Keys, false>(rw, q, state, rng, p, keys);
-      });
-    }
-    if (world.actions() == 4)
-      return learner::run_episode<kCells>(rw, std::get<learner::QTable<W, 4>>(table), state, rng,
-                                          p);
-    return learner::run_episode<kCells>(rw, std::get<learner::QTable<W, 8>>(table), state, rng, p);
-  });
+  RecordingWorld<World, std::remove_reference_t<F>, G> rw{world, on_state, on_physics_step};
+  return learner::evaluate_table(rw, table, rng, epsilon, max_steps);
 }
 
 template <class World>

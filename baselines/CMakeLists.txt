@@ -1,3 +1,3 @@
 fieldcov_module(baselines
   SOURCES field.cpp mover.cpp frontier.cpp planner.cpp baseline.cpp
-  DEPS fieldcov_env fieldcov_learner)
+  DEPS fieldcov_env)

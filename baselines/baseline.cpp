@@ -30,14 +30,14 @@ const Plan* Baseline::plan() const {
   return p != nullptr ? &p->plan() : nullptr;
 }
 
-learner::EpisodeStats baseline_episode_grid(const env::GridWorld& world, BaselineKind kind,
+env::EpisodeStats baseline_episode_grid(const env::GridWorld& world, BaselineKind kind,
                                             std::int64_t max_steps) {
   Baseline policy(kind);
   env::GridState state;
   return run_episode(world, policy, state, max_steps);
 }
 
-learner::EpisodeStats baseline_episode_physics(const env::PhysicsCoverageWorld& world,
+env::EpisodeStats baseline_episode_physics(const env::PhysicsCoverageWorld& world,
                                                BaselineKind kind, std::int64_t max_steps) {
   Baseline policy(kind);
   env::PhysicsCoverageState state;

@@ -22,7 +22,8 @@
 #include "env/actions.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
-#include "learner/qlearning.h"
+#include "env/episode.h"
+#include "env/world.h"
 
 namespace fieldcov::baselines {
 
@@ -42,12 +43,12 @@ class Baseline {
   BaselineKind kind() const { return m_kind; }
 
   /// Starts an episode of `world` from `state` (just reset by world.reset).
-  template <class World>
+  template <env::CoverageWorld World>
   void reset(const World& world, const typename World::State& state) {
     std::visit([&](auto& p) { p.reset(world, state); }, m_policy);
   }
   /// One action per robot (out.size() == world.robots()) for the state's joint step.
-  template <class World>
+  template <env::CoverageWorld World>
   void act(const World& world, const typename World::State& state, std::span<env::Action> out) {
     std::visit([&](auto& p) { p.act(world, state, out); }, m_policy);
   }
@@ -65,13 +66,13 @@ template <class State>
 using StepCallback = std::function<void(const State&)>;
 
 /// Runs one episode of `policy` on `world` from reset, at most `max_steps` joint steps. The stats
-/// are filled as learner::run_episode fills them (steps, reward summed over robots and steps,
+/// are filled as the learner's episode loop fills them (steps, reward summed over robots and steps,
 /// covered, target, completed, and the physics metrics for worlds with a metrics hook); episode
 /// is 1, epsilon 0 and q_states 0. `Policy` is Baseline, FrontierPolicy or PlannerPolicy.
 /// `step` (optional) replaces world.step(state, actions, rewards), e.g. to observe the physics
 /// steps inside a joint step for a video; it must do the same joint step.
-template <class World, class Policy>
-learner::EpisodeStats run_episode(
+template <env::CoverageWorld World, class Policy>
+env::EpisodeStats run_episode(
     const World& world, Policy& policy, typename World::State& state, std::int64_t max_steps,
     const StepCallback<typename World::State>& on_step = {},
     const std::function<bool(typename World::State&, std::span<const env::Action>,
@@ -81,7 +82,7 @@ learner::EpisodeStats run_episode(
   std::vector<double> reward(static_cast<std::size_t>(n));
   world.reset(state);
   policy.reset(world, state);
-  learner::EpisodeStats stats;
+  env::EpisodeStats stats;
   stats.episode = 1;
   bool done = world.is_done(state);
   while (!done && state.steps < max_steps) {
@@ -90,23 +91,23 @@ learner::EpisodeStats run_episode(
     for (double r : reward) stats.reward += r;
     if (on_step) on_step(state);
   }
-  learner::finish_episode_stats(world, state, done, stats);
+  env::finish_episode_stats(world, state, done, stats);
   return stats;
 }
 
 /// One episode of the baseline `kind` on the grid world.
-learner::EpisodeStats baseline_episode_grid(const env::GridWorld& world, BaselineKind kind,
+env::EpisodeStats baseline_episode_grid(const env::GridWorld& world, BaselineKind kind,
                                             std::int64_t max_steps);
 /// One episode of the baseline `kind` on the physics world.
-learner::EpisodeStats baseline_episode_physics(const env::PhysicsCoverageWorld& world,
+env::EpisodeStats baseline_episode_physics(const env::PhysicsCoverageWorld& world,
                                                BaselineKind kind, std::int64_t max_steps);
 
 /// The same overloaded on the world, for code templated on it.
-inline learner::EpisodeStats baseline_episode(const env::GridWorld& world, BaselineKind kind,
+inline env::EpisodeStats baseline_episode(const env::GridWorld& world, BaselineKind kind,
                                               std::int64_t max_steps) {
   return baseline_episode_grid(world, kind, max_steps);
 }
-inline learner::EpisodeStats baseline_episode(const env::PhysicsCoverageWorld& world,
+inline env::EpisodeStats baseline_episode(const env::PhysicsCoverageWorld& world,
                                               BaselineKind kind, std::int64_t max_steps) {
   return baseline_episode_physics(world, kind, max_steps);
 }

@@ -1,10 +1,12 @@
 #pragma once
 // The scenario: everything fixed about a study (field, robots, sensing, reward, learner, physics).
 // A loaded Scenario never changes; all that changes during an episode lives in a world's state.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -143,7 +145,8 @@ struct RewardSpec {
   double revisit = 1.0;    ///< b
 };
 
-/// What a robot's Q-learning state is (`learner.state`).
+/// What a robot's Q-learning state is (`learner.state`); the learner calls it StateDesign and
+/// stores its value in qtable.bin's header. learner/designs.h has the key maker of each.
 enum class LearnerState : std::uint8_t {
   Observation,           ///< "observation": the (2 delta + 1)^2 window (the paper)
   Location,              ///< "location": the robot's cell (the authors' location-based variant)
@@ -152,6 +155,15 @@ enum class LearnerState : std::uint8_t {
   ObservationClaimed,    ///< "observation+claimed": the window plus the direction to the nearest
                          ///< uncovered cell the robot claims (the tuned learner's state)
 };
+
+/// The `learner.state` names, in LearnerState order.
+inline constexpr std::array<std::string_view, 4> kLearnerStateNames{
+    "observation", "location", "observation+direction", "observation+claimed"};
+
+/// The `learner.state` name of `state` (null-terminated).
+constexpr const char* learner_state_name(LearnerState state) {
+  return kLearnerStateNames[static_cast<std::size_t>(state)].data();
+}
 
 /// Q-learning hyperparameters (the paper's values by default).
 struct LearnerSpec {

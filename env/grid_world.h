@@ -17,6 +17,7 @@
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
+#include "env/world.h"
 
 namespace fieldcov::env {
 
@@ -267,4 +268,10 @@ inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
   return state.done;
 }
 
+}  // namespace fieldcov::env
+
+namespace fieldcov::env {
+// The world the learner and baselines are written against (env/world.h).
+static_assert(CoverageWorld<GridWorld>);
+static_assert(!MetricWorld<GridWorld>);
 }  // namespace fieldcov::env

@@ -47,6 +47,7 @@
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
+#include "env/world.h"
 #include "physics/world.h"
 
 namespace fieldcov::env {
@@ -203,4 +204,10 @@ class PhysicsCoverageWorld {
   std::vector<std::uint8_t> m_is_target;  ///< per padded cell: a target cell
 };
 
+}  // namespace fieldcov::env
+
+namespace fieldcov::env {
+// The world the learner and baselines are written against (env/world.h).
+static_assert(CoverageWorld<PhysicsCoverageWorld>);
+static_assert(MetricWorld<PhysicsCoverageWorld>);
 }  // namespace fieldcov::env

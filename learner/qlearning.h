@@ -4,8 +4,9 @@
 // greedy ties go to the first action (left, up, right, down), and after the joint step the
 // robots update the one shared table in robot order.
 //
-// The loops are templates over the world (GridWorld, PhysicsCoverageWorld: any type with the same
-// reset / step / observe interface) and the key width W, so the hot path has no virtual calls.
+// The loops are templates over the world (any env::CoverageWorld: GridWorld, PhysicsCoverageWorld,
+// a layout cycle), the key maker (any learner::KeyMaker) and the key width W, so the hot path has
+// no virtual calls.
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -18,6 +19,9 @@
 #include "core/rng.h"
 #include "core/scenario.h"
 #include "env/actions.h"
+#include "env/episode.h"
+#include "env/world.h"
+#include "learner/options.h"
 #include "learner/qtable.h"
 #include "learner/state_keys.h"
 
@@ -33,24 +37,10 @@ struct EpisodeParams {
   double q_init = 0.0;  ///< value of a new row (run_episode_with<Keys, true> only)
 };
 
-/// What one episode did.
-struct EpisodeStats {
-  int episode = 0;         ///< 1-based
-  std::int64_t steps = 0;  ///< joint steps
-  double reward = 0.0;     ///< summed over robots and steps
-  double epsilon = 0.0;
-  int covered = 0;           ///< target cells covered at the end
-  int target = 0;            ///< target (reachable free) cells
-  std::size_t q_states = 0;  ///< table states after the episode
-  bool completed = false;    ///< every target cell covered within the cap
-  // Physics metrics (filled by worlds with a metrics(state) hook; zero and `physics` false in
-  // the grid world).
-  bool physics = false;                ///< the fields below were filled
-  double sim_time_s = 0.0;             ///< simulated seconds
-  std::int64_t collisions = 0;         ///< robot-robot and robot-field contact begins
-  double energy_j = 0.0;               ///< actuator work, joules
-  std::int64_t failed_primitives = 0;  ///< primitives that did not arrive
-};
+/// What one episode did (env/episode.h: episode results belong to the world, so the baselines
+/// need not include the learner).
+using env::EpisodeStats;
+using env::finish_episode_stats;
 
 namespace detail {
 /// Greedy choice among q[0], ..., q[N - 1] (N a power of two): the first maximal one, as a
@@ -86,32 +76,14 @@ inline int greedy_action(const double* q, int actions) {
   return best;
 }
 
-/// Fills the end-of-episode fields of `stats` from `world` in `state`: steps, coverage, `done`,
-/// and the physics metrics of worlds with a metrics(state) hook (any episode loop's tail).
-template <class World>
-void finish_episode_stats(const World& world, const typename World::State& state, bool done,
-                          EpisodeStats& stats) {
-  stats.steps = state.steps;
-  stats.covered = world.covered(state);
-  stats.target = world.target_cells();
-  stats.completed = done;
-  if constexpr (requires { world.metrics(state); }) {
-    const auto& m = world.metrics(state);
-    stats.physics = true;
-    stats.sim_time_s = m.sim_time_s;
-    stats.collisions = m.collisions;
-    stats.energy_j = m.energy_j;
-    stats.failed_primitives = m.failed_primitives;
-  }
-}
-
 /// Table size (slots) beyond which the learning loop prefetches the robots' next slots: about
 /// the size of a last-level cache (2^19 slots: 20 MiB at delta <= 2 with four actions).
 inline constexpr std::size_t kPrefetchSlots = std::size_t{1} << 19;
 
 namespace detail {
 /// run_episode_with's loop, compiled apart for learning and evaluation (kLearn is p.learn).
-template <class Keys, bool kInit, bool kLearn, int W, int A, class World>
+template <class Keys, bool kInit, bool kLearn, int W, int A, env::CoverageWorld World>
+  requires KeyMaker<Keys, World>
 EpisodeStats episode_loop(const World& world, QTable<W, A>& table, typename World::State& state,
                           core::Rng& rng, const EpisodeParams& p, Keys& keys) {
   using Table = QTable<W, A>;
@@ -135,10 +107,14 @@ EpisodeStats episode_loop(const World& world, QTable<W, A>& table, typename Worl
   Row** next = cur + n;
   env::Action* const act = act_storage.data();
   double* const reward = reward_storage.data();
-  // The first row of a state: p.q_init everywhere with kInit (else zeros), plus the design's
-  // prior on the move the direction digit points along (ClaimedDirectionKeys::kPrior).
+  // The first row of a state: p.q_init everywhere with kInit (else zeros), plus the prior of a
+  // key maker that points a move (kPrior, kHeuristic: ClaimedDirectionKeys) on the move its
+  // direction digit points along.
   // Evaluation reads it for unseen states without inserting.
-  constexpr bool kClaimed = Keys::kDesign == StateDesign::ObservationClaimed;
+  constexpr bool kClaimed = requires {
+    Keys::kPrior;
+    Keys::kHeuristic;
+  };
   constexpr bool kInitRows = kInit || kClaimed;
   [[maybe_unused]] std::array<Row, kInitRows ? kDirections : 1> init_rows{};
   if constexpr (kInitRows) {
@@ -238,7 +214,8 @@ EpisodeStats episode_loop(const World& world, QTable<W, A>& table, typename Worl
 /// p.q_init instead of 0; with ClaimedDirectionKeys they also get its prior on the pointed move,
 /// and greedy choices its heuristic bonus. run_episode is this loop with the paper's keys and
 /// zero rows.
-template <class Keys, bool kInit, int W, int A, class World>
+template <class Keys, bool kInit, int W, int A, env::CoverageWorld World>
+  requires KeyMaker<Keys, World>
 EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename World::State& state,
                               core::Rng& rng, const EpisodeParams& p, Keys& keys) {
   return p.learn ? detail::episode_loop<Keys, kInit, true>(world, table, state, rng, p, keys)
@@ -247,57 +224,12 @@ EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename 
 
 /// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`.
 /// `Cells` > 0 fixes the observation size at compile time (see GridWorld::observe).
-template <int Cells, int W, int A, class World>
+template <int Cells, int W, int A, env::CoverageWorld World>
 EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World::State& state,
                          core::Rng& rng, const EpisodeParams& p) {
   ObservationKeys<Cells> keys;
   return run_episode_with<ObservationKeys<Cells>, false>(world, table, state, rng, p, keys);
 }
-
-/// The learner's variations beyond the paper (the paper's configuration: all defaults). Every
-/// field is a documented option of docs/tuned-learner.md; tuned_options() is the measured best.
-struct LearnerOptions {
-  /// What a robot's state is: the paper's observation window, the authors' location-based
-  /// variant (the robot's cell), or the window plus a coarse direction to uncovered cells (the
-  /// nearest one, or the nearest one the robot claims; the claimed design's prior, heuristic
-  /// bonus and balance are constants of that design, ClaimedDirectionKeys).
-  StateDesign state = StateDesign::Observation;
-  /// ObservationDirection only: the direction digit is 0 while an uncovered cell is within
-  /// delta moves (the window already shows it); false: always give the direction.
-  bool direction_beyond_window = true;
-  /// Value of every action of a state seen for the first time (0: the paper's defaultdict).
-  /// Above the values tried actions settle at, it makes untried actions preferred.
-  double q_init = 0.0;
-  /// Floor of the decayed epsilon during training (0: none, the paper).
-  double epsilon_min = 0.0;
-  /// Exploration probability of the evaluation episode after training (0: greedy). A greedy
-  /// policy can cycle forever; a small epsilon breaks deterministic deadlocks.
-  double eval_epsilon = 0.0;
-  /// Hyperparameters replacing the scenario's [learner] values when set.
-  std::optional<double> alpha, gamma, epsilon, decay;
-  std::optional<int> episodes;
-
-  /// True when nothing differs from the paper's loop (run_episode / train<Cells>).
-  bool paper_loop() const {
-    return state == StateDesign::Observation && q_init == 0.0 && epsilon_min == 0.0 &&
-           eval_epsilon == 0.0;
-  }
-  /// `spec` with the set hyperparameters replaced.
-  core::LearnerSpec apply(core::LearnerSpec spec) const {
-    if (alpha) spec.alpha = *alpha;
-    if (gamma) spec.gamma = *gamma;
-    if (epsilon) spec.epsilon = *epsilon;
-    if (decay) spec.decay = *decay;
-    if (episodes) spec.episodes = *episodes;
-    return spec;
-  }
-};
-
-/// The paper's configuration (all defaults), named for symmetry with tuned_options().
-inline LearnerOptions paper_options() { return {}; }
-
-/// The `tuned` configuration: the measured best of docs/tuned-learner.md.
-LearnerOptions tuned_options();
 
 /// Training settings (the scenario's [learner] section plus the run seed).
 struct TrainOptions {
@@ -347,7 +279,8 @@ using EpisodeCallback = std::function<void(const EpisodeStats&)>;
 /// hyperparameters of options.variant applied, for its episodes; then one evaluation episode
 /// (epsilon options.variant.eval_epsilon, drawn from its own "evaluation" stream, no updates).
 /// With kInit, new rows start at options.variant.q_init.
-template <class Keys, bool kInit, int W, int A, class World>
+template <class Keys, bool kInit, int W, int A, env::CoverageWorld World>
+  requires KeyMaker<Keys, World>
 TrainResult train_with(const World& world, QTable<W, A>& table, const TrainOptions& options,
                        Keys& keys, const EpisodeCallback& on_episode = {}) {
   TrainResult result;
@@ -391,7 +324,7 @@ TrainResult train_with(const World& world, QTable<W, A>& table, const TrainOptio
 
 /// Trains `table` on `world` for options.learner.episodes episodes: the paper's loop
 /// (options.variant is not consulted; train_grid / train_physics dispatch the variants).
-template <int Cells, int W, int A, class World>
+template <int Cells, int W, int A, env::CoverageWorld World>
 TrainResult train(const World& world, QTable<W, A>& table, const TrainOptions& options,
                   const EpisodeCallback& on_episode = {}) {
   ObservationKeys<Cells> keys;

@@ -7,6 +7,7 @@
 #include <zlib.h>
 
 #include "core/io.h"
+#include "learner/designs.h"
 
 namespace fieldcov::learner {
 
@@ -19,7 +20,7 @@ constexpr std::uint32_t kFormatVersion = 1;
 // magic, version, delta, window side, cell types, actions, key words, state design, entries
 constexpr std::size_t kHeaderBytes = 8 + 7 * 4 + 8;
 // The "state design" field (StateDesign); files of the paper's design (0) are unchanged.
-constexpr std::uint32_t kStateLast = 3;  // StateDesign::ObservationClaimed
+constexpr std::uint32_t kStateLast = kStateDesigns - 1;
 
 template <typename T>
 void put(std::string& out, T v) {
@@ -63,10 +64,9 @@ std::uint64_t word_limit(int n) {
 // Exclusive upper limit of key word j of a table of `info`.
 std::uint64_t key_word_limit(const QTableInfo& info, int j) {
   const int cells = discretizer::key_cells(info.delta);
-  if (info.design == StateDesign::Location) return j == 0 ? (std::uint64_t{1} << 32) : 1;
-  const bool direction = info.design == StateDesign::ObservationDirection ||
-                         info.design == StateDesign::ObservationClaimed;
-  if (direction && j >= window_words(info.delta)) {
+  const KeyLayout layout = key_layout(info.design);
+  if (layout == KeyLayout::Cell) return j == 0 ? (std::uint64_t{1} << 32) : 1;
+  if (layout == KeyLayout::WindowDigit && j >= window_words(info.delta)) {
     return j == window_words(info.delta) ? kDirections : 1;
   }
   const int in_word =
@@ -87,7 +87,7 @@ AnyQTable read_entries(const std::string& bytes, std::size_t at, const QTableInf
       key.w[j] = get<std::uint64_t>(bytes, at);
       if (key.w[j] >= key_word_limit(info, j)) {
         throw corrupt(name, "entry[" + std::to_string(e) + "].key",
-                      info.design == StateDesign::Location ? std::string("a cell index")
+                      key_layout(info.design) == KeyLayout::Cell ? std::string("a cell index")
                       : j >= window_words(info.delta)
                           ? std::string("a direction digit 0..4, then zero words")
                           : "a packed window of " + std::to_string(cells) + " cells",
@@ -150,19 +150,7 @@ AnyQTable make_qtable(int delta, int actions, StateDesign design) {
 int table_delta(const AnyQTable& t) {
   return std::visit([](const auto& q) { return q.delta(); }, t);
 }
-const char* state_design_name(StateDesign design) {
-  switch (design) {
-    case StateDesign::Observation:
-      return "observation";
-    case StateDesign::Location:
-      return "location";
-    case StateDesign::ObservationDirection:
-      return "observation+direction";
-    case StateDesign::ObservationClaimed:
-      return "observation+claimed";
-  }
-  return "?";
-}
+const char* state_design_name(StateDesign design) { return core::learner_state_name(design); }
 
 StateDesign table_design(const AnyQTable& t) {
   return std::visit([](const auto& q) { return q.design(); }, t);

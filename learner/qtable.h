@@ -13,24 +13,15 @@
 #include <absl/container/flat_hash_map.h>
 
 #include "core/error.h"
+#include "core/scenario.h"
 #include "discretizer/observation.h"
 #include "learner/huge_pages.h"
 
 namespace fieldcov::learner {
 
-/// What a table's keys are (stored in qtable.bin's header field "state design").
-enum class StateDesign : std::uint32_t {
-  /// The paper's state: the packed observation window (discretizer::pack).
-  Observation = 0,
-  /// The authors' location-based variant: word 0 is the robot's map cell index (row * cols + col).
-  Location = 1,
-  /// The observation window plus a coarse direction to the nearest uncovered cell (0..4, see
-  /// learner/state_keys.h) in the word after the window's words.
-  ObservationDirection = 2,
-  /// The observation window plus a claimed direction (learner/state_keys.h ClaimedDirectionKeys):
-  /// towards the nearest uncovered cell the robot claims in a balanced split among the robots.
-  ObservationClaimed = 3,
-};
+/// What a table's keys are (stored in qtable.bin's header field "state design"): the scenario's
+/// `learner.state` (core/scenario.h). The key maker of each is in learner/designs.h.
+using StateDesign = core::LearnerState;
 
 /// The scenario's `learner.state` text of a design ("observation", "location",
 /// "observation+direction", "observation+claimed").
@@ -44,15 +35,6 @@ inline constexpr int kDirections = 5;
 constexpr int window_words(int delta) {
   return (discretizer::key_cells(delta) + discretizer::kCellsPerWord - 1) /
          discretizer::kCellsPerWord;
-}
-
-/// Key width in 64-bit words of a table of `design` for radius `delta`: 1, 2, 4 or 8.
-constexpr int state_key_words(int delta, StateDesign design) {
-  if (design == StateDesign::Observation) return discretizer::key_words(delta);
-  if (design == StateDesign::Location) return 1;
-  // ObservationDirection, ObservationClaimed
-  const int need = window_words(delta) + 1;  // the direction word
-  return need <= 1 ? 1 : need <= 2 ? 2 : need <= 4 ? 4 : 8;
 }
 
 /// A Q-table for keys of W 64-bit words and A actions (4 or 8).
@@ -69,9 +51,7 @@ class QTable {
 
   /// An empty table for observation radius `delta` (cells) whose keys are of `design`.
   explicit QTable(int delta, StateDesign design = StateDesign::Observation)
-      : m_delta(delta), m_design(design) {
-    FIELDCOV_ASSERT(state_key_words(delta, design) == W);
-  }
+      : m_delta(delta), m_design(design) {}
 
   int delta() const { return m_delta; }
   /// What the keys are.

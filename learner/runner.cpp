@@ -1,77 +1,40 @@
 #include "learner/runner.h"
 
-#include "learner/dispatch.h"
+#include "learner/designs.h"
 
 namespace fieldcov::learner {
 
 namespace {
 
-template <class World>
-TrainResult train_any(const World& world, const TrainOptions& options, AnyQTable& table,
-                      const EpisodeCallback& on_episode) {
-  FIELDCOV_ASSERT(table_actions(table) == world.actions());
-  if (options.variant.paper_loop()) {
-    // The paper's loop, exactly as before the variants existed.
-    FIELDCOV_ASSERT(table_design(table) == StateDesign::Observation);
-    TrainOptions paper = options;
-    paper.learner = options.variant.apply(options.learner);  // hyperparameters only
-    return dispatch(world, table, [&](auto& q, auto cells) {
-      return train<decltype(cells)::value>(world, q, paper, on_episode);
-    });
-  }
-  if (table_design(table) != options.variant.state) {
-    FIELDCOV_ASSERT(table_states(table) == 0);  // a fresh table of the other design
-    table = make_qtable(world.delta(), world.actions(), options.variant.state);
-  }
-  return dispatch_design(world, table, [&](auto& q, auto cells, auto d) {
-    constexpr int kCells = decltype(cells)::value;
-    return with_keys<kCells, decltype(d)::value>(world, options.variant, [&](auto& keys) {
-      return train_with<std::decay_t<decltype(keys)>, true>(world, q, options, keys, on_episode);
-    });
-  });
-}
-
-// One episode without learning at a fixed epsilon, with the keys of the table's design.
-template <class World>
-EpisodeStats evaluate(const World& world, AnyQTable& table, core::Rng& rng, double epsilon,
-                      std::int64_t max_steps, const LearnerOptions& variant = {}) {
-  EpisodeParams p;
-  p.epsilon = epsilon;
-  p.learn = false;
-  p.max_steps = max_steps;
-  if (table_design(table) == StateDesign::Observation) {
-    return dispatch(world, table, [&](auto& q, auto cells) {
-      typename World::State state;
-      return run_episode<decltype(cells)::value>(world, q, state, rng, p);
-    });
-  }
-  return dispatch_design(world, table, [&](auto& q, auto cells, auto d) {
-    constexpr int kCells = decltype(cells)::value;
-    return with_keys<kCells, decltype(d)::value>(world, variant, [&](auto& keys) {
-      typename World::State state;
-      return run_episode_with<std::decay_t<decltype(keys)>, false>(world, q, state, rng, p, keys);
-    });
-  });
-}
-
-template <class World>
+template <env::CoverageWorld World>
 EpisodeStats greedy_any(const World& world, AnyQTable& table, std::int64_t max_steps) {
   core::Rng unused(0, "greedy");  // epsilon 0 draws nothing
-  return evaluate(world, table, unused, 0.0, max_steps);
+  return evaluate_table(world, table, unused, 0.0, max_steps);
 }
 
-template <class World>
+template <env::CoverageWorld World>
 EpisodeStats random_any(const World& world, core::Rng& rng, std::int64_t max_steps) {
   // Epsilon 1 on an empty table: every joint step is uniformly random.
   AnyQTable empty = make_qtable(world.delta(), world.actions());
-  return evaluate(world, empty, rng, 1.0, max_steps);
+  return evaluate_table(world, empty, rng, 1.0, max_steps);
 }
 
 }  // namespace
 
+TrainOptions make_train_options(const core::LearnerSpec& spec, LearnerName name,
+                                std::span<const std::string> explicit_keys, std::uint64_t seed,
+                                std::int64_t greedy_max_steps) {
+  TrainOptions options;
+  options.variant = learner_options(spec, name, explicit_keys);
+  options.learner = options.variant.apply(spec);
+  options.seed = seed;
+  options.greedy_max_steps = greedy_max_steps;
+  return options;
+}
+
 TrainResult train_grid(const env::GridWorld& world, const TrainOptions& options, AnyQTable& table,
                        const EpisodeCallback& on_episode) {
-  return train_any(world, options, table, on_episode);
+  return train_table(world, options, table, on_episode);
 }
 
 EpisodeStats greedy_episode_grid(const env::GridWorld& world, AnyQTable& table,
@@ -86,18 +49,18 @@ EpisodeStats random_episode_grid(const env::GridWorld& world, core::Rng& rng,
 
 EpisodeStats evaluate_grid(const env::GridWorld& world, AnyQTable& table, core::Rng& rng,
                            double epsilon, std::int64_t max_steps, const LearnerOptions& variant) {
-  return evaluate(world, table, rng, epsilon, max_steps, variant);
+  return evaluate_table(world, table, rng, epsilon, max_steps, variant);
 }
 
 EpisodeStats evaluate_physics(const env::PhysicsCoverageWorld& world, AnyQTable& table,
                               core::Rng& rng, double epsilon, std::int64_t max_steps,
                               const LearnerOptions& variant) {
-  return evaluate(world, table, rng, epsilon, max_steps, variant);
+  return evaluate_table(world, table, rng, epsilon, max_steps, variant);
 }
 
 TrainResult train_physics(const env::PhysicsCoverageWorld& world, const TrainOptions& options,
                           AnyQTable& table, const EpisodeCallback& on_episode) {
-  return train_any(world, options, table, on_episode);
+  return train_table(world, options, table, on_episode);
 }
 
 EpisodeStats greedy_episode_physics(const env::PhysicsCoverageWorld& world, AnyQTable& table,

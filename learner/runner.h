@@ -3,14 +3,25 @@
 // either world. The loops themselves (run_episode, train) are shared by both.
 #include <algorithm>
 #include <cstdint>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "env/grid_world.h"
 #include "env/physics_world.h"
+#include "learner/options.h"
 #include "learner/qlearning.h"
 #include "learner/qtable.h"
 
 namespace fieldcov::learner {
+
+/// The training settings of a run, for every command that trains (train, sweep, paper): the
+/// named learner with the scenario's learner.state and the user's explicit keys
+/// (learner_options), its hyperparameters applied to `spec`, the exploration seed, and the step
+/// cap of the greedy episode after training.
+TrainOptions make_train_options(const core::LearnerSpec& spec, LearnerName name,
+                                std::span<const std::string> explicit_keys, std::uint64_t seed,
+                                std::int64_t greedy_max_steps);
 
 /// Trains a fresh table on the grid world. options.variant selects the loop: the paper's when
 /// variant.paper_loop(), else the variant's state design and options (a fresh `table` of

@@ -1,14 +1,9 @@
 #pragma once
 // How the learning loop turns a robot's situation into a Q-table key. run_episode_with is
-// templated on one of these, so the paper's loop (ObservationKeys) compiles to exactly the code
-// it had before the other designs existed.
-//
-// A key maker has
-//   void prepare(const World&, const State&)                  once before the robots' keys of a
-//   step ObsKey<W> key<W>(const World&, const State&, int robot)   the key of one robot
-// and works on either world: it uses only the interface both share (observe, cell_of, map,
-// target_mask, to_padded, stride, delta, robots, state.visits). A key maker may declare
-// constants run_episode_with reads for its design (ClaimedDirectionKeys: kPrior, kHeuristic).
+// templated on a key maker (the KeyMaker concept below), so the paper's loop (ObservationKeys)
+// compiles to exactly the code it had before the other designs existed. Key makers work on any
+// env::CoverageWorld, through that interface alone. Which key maker belongs to which
+// StateDesign is the one table in learner/designs.h.
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -16,14 +11,37 @@
 
 #include "discretizer/observation.h"
 #include "env/actions.h"
+#include "env/world.h"
+#include "learner/options.h"
 #include "learner/qtable.h"
 
 namespace fieldcov::learner {
+
+/// What the words of a key hold (qtable.bin checks every word against it).
+enum class KeyLayout : std::uint8_t {
+  Window,       ///< the packed observation window (discretizer::pack), in key_words(delta) words
+  Cell,         ///< word 0: a map cell index (row * cols + col), below 2^32
+  WindowDigit,  ///< the window's words, then one word with a direction digit 0..kDirections - 1
+};
+
+/// A key maker for `World`: its design (kDesign, stored in qtable.bin), prepare() once per joint
+/// step before the robots' keys (shared work such as a BFS), and key<W>() for one robot. A key
+/// maker may declare constants run_episode_with reads for its design (ClaimedDirectionKeys:
+/// kPrior, kHeuristic).
+template <class K, class World>
+concept KeyMaker = env::CoverageWorld<World> &&
+                   requires(K& k, const K& ck, const World& w, const typename World::State& s) {
+                     { K::kDesign } -> std::convertible_to<StateDesign>;
+                     { K::kLayout } -> std::convertible_to<KeyLayout>;
+                     k.prepare(w, s);
+                     { ck.template key<1>(w, s, 0) } -> std::same_as<discretizer::ObsKey<1>>;
+                   };
 
 /// The paper's state: the observation window (the world's own packing).
 template <int Cells>
 struct ObservationKeys {
   static constexpr StateDesign kDesign = StateDesign::Observation;
+  static constexpr KeyLayout kLayout = KeyLayout::Window;
   template <class World>
   void prepare(const World&, const typename World::State&) {}
   template <int W, class World>
@@ -38,6 +56,7 @@ struct ObservationKeys {
 /// The table then holds at most one state per free cell, whatever the robot count.
 struct LocationKeys {
   static constexpr StateDesign kDesign = StateDesign::Location;
+  static constexpr KeyLayout kLayout = KeyLayout::Cell;
   template <class World>
   void prepare(const World&, const typename World::State&) {}
   template <int W, class World>
@@ -101,12 +120,17 @@ template <int Cells>
 class DirectionKeys {
  public:
   static constexpr StateDesign kDesign = StateDesign::ObservationDirection;
+  static constexpr KeyLayout kLayout = KeyLayout::WindowDigit;
 
   template <class World>
   DirectionKeys(const World& world, bool beyond_window)
       : m_stride(world.stride()), m_delta(world.delta()), m_beyond(beyond_window) {
     build(world);
   }
+  /// With the learner's option variant.direction_beyond_window (learner/designs.h make_keys).
+  template <class World>
+  DirectionKeys(const World& world, const LearnerOptions& variant)
+      : DirectionKeys(world, variant.direction_beyond_window) {}
 
   /// The target cells of `world` (again when the world changes layout, see prepare()).
   template <class World>
@@ -203,6 +227,7 @@ template <int Cells>
 class ClaimedDirectionKeys {
  public:
   static constexpr StateDesign kDesign = StateDesign::ObservationClaimed;
+  static constexpr KeyLayout kLayout = KeyLayout::WindowDigit;
   /// Initial value of the pointed-to move of a new state (docs/tuned-learner.md: 0, 0.5, 1, 2).
   static constexpr double kPrior = 1.0;
   /// Bonus of the pointed-to move in every greedy choice, trained or not (heuristically

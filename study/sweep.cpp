@@ -136,7 +136,8 @@ SweepReport sweep(const SweepOptions& o) {
       t.index = static_cast<int>(trials.size());
       t.config = c.index;
       t.seed = seed;
-      t.description = trial_description(spec, c, seed, digests[static_cast<std::size_t>(c.index)]);
+      t.description = trial_description(spec, c, seed, digests[static_cast<std::size_t>(c.index)],
+                                        scenarios[static_cast<std::size_t>(c.index)]);
       t.hash = digest(t.description.dump());
       trials.push_back(std::move(t));
     }

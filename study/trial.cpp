@@ -10,6 +10,7 @@
 #include "env/grid_world.h"
 #include "env/physics_world.h"
 #include "learner/qtable.h"
+#include "learner/options.h"
 #include "learner/runner.h"
 
 namespace fieldcov::study {
@@ -20,6 +21,24 @@ using nlohmann::ordered_json;
 
 EvalEpisode to_episode(const learner::EpisodeStats& s) {
   return {s.steps, s.completed, s.covered, s.target, s.physics ? s.sim_time_s : 0.0};
+}
+
+learner::LearnerName learner_of(const Configuration& config) {
+  return config.learner == LearnerKind::Tuned ? learner::LearnerName::Tuned
+                                              : learner::LearnerName::Paper;
+}
+
+// The keys a configuration sets: as `fieldcov train --set KEY=...`, they win over the named
+// learner configuration.
+std::vector<std::string> set_keys(const Configuration& config) {
+  std::vector<std::string> keys;
+  for (const core::Override& o : config.overrides) keys.push_back(o.key);
+  return keys;
+}
+
+// The learner's options of a qlearning trial: as `fieldcov train --learner NAME --set ...`.
+learner::LearnerOptions trial_learner(const core::Scenario& scenario, const Configuration& config) {
+  return learner::learner_options(scenario.learner, learner_of(config), set_keys(config));
 }
 
 template <class World>
@@ -36,10 +55,8 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
   r.eval_max_steps = cap;
   switch (config.policy) {
     case PolicyKind::QLearning: {
-      learner::TrainOptions options;
-      options.learner = scenario.learner;
-      options.seed = seed;
-      options.greedy_max_steps = cap;
+      const learner::TrainOptions options = learner::make_train_options(
+          scenario.learner, learner_of(config), set_keys(config), seed, cap);
       learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
       const learner::TrainResult t = learner::train_on(world, options, table);
       TrainFigures f;
@@ -131,7 +148,8 @@ std::string digest(const std::string& bytes) {
 }
 
 ordered_json trial_description(const SweepSpec& spec, const Configuration& config,
-                               std::uint64_t seed, const std::string& scenario_digest) {
+                               std::uint64_t seed, const std::string& scenario_digest,
+                               const core::Scenario& scenario) {
   ordered_json overrides = ordered_json::array();
   for (const core::Override& o : config.overrides) overrides.push_back({o.key, o.value});
   ordered_json d;
@@ -145,6 +163,16 @@ ordered_json trial_description(const SweepSpec& spec, const Configuration& confi
   d["seed"] = seed;
   d["eval_episodes"] = spec.eval_episodes;
   d["eval_max_steps"] = optional_json(spec.eval_max_steps);
+  // The learner, when it is not the paper's on the paper's state: trials of the paper's learner
+  // keep their hashes, and trials that a sweep ran before it honoured learner.state and the
+  // learner axis are recomputed.
+  if (config.policy == PolicyKind::QLearning) {
+    const learner::LearnerOptions l = trial_learner(scenario, config);
+    if (config.learner != LearnerKind::Paper || l.state != learner::StateDesign::Observation) {
+      d["learner"] = {{"name", learner::learner_name(learner_of(config))},
+                      {"state", learner::state_design_name(l.state)}};
+    }
+  }
   return d;
 }
 

@@ -2,8 +2,10 @@
 // One trial of a sweep: one configuration x one seed, run in a world of its own, and its
 // result as stored in the trial's file (trials/<hash>.json) in the sweep's output folder.
 //
-//   qlearning  learner::train_grid / train_physics with the trial seed, then greedy (epsilon 0)
-//              evaluation episodes; the training figures are recorded as summary.json has them
+//   qlearning  learner::train_grid / train_physics with the trial seed and the configuration's
+//              learner (learner::learner_options: the learner axis, learner.state, explicit
+//              hyperparameters win), then greedy (epsilon 0) evaluation episodes; the training
+//              figures are recorded as summary.json has them
 //   random     learner::random_episode_* with core::Rng(seed, "evaluation"), one stream for all
 //              evaluation episodes of the trial (as `fieldcov eval`)
 //   frontier,  baselines::baseline_episode_grid / baseline_episode_physics (deterministic: every
@@ -77,9 +79,11 @@ struct TrialSpec {
 inline constexpr int kTrialFormat = 1;
 
 /// The description of a trial. `scenario_digest` is a digest of the scenario's text (and of its
-/// map file, if any), so an edited scenario recomputes.
+/// map file, if any), so an edited scenario recomputes; `scenario` is the configuration's loaded
+/// scenario (its learner section decides the learner a qlearning trial trains).
 nlohmann::ordered_json trial_description(const SweepSpec& spec, const Configuration& config,
-                                         std::uint64_t seed, const std::string& scenario_digest);
+                                         std::uint64_t seed, const std::string& scenario_digest,
+                                         const core::Scenario& scenario);
 
 /// 16 hex digits of FNV-1a 64 of `bytes`, finished by core::mix64.
 std::string digest(const std::string& bytes);
