@@ -199,6 +199,7 @@ struct Context {
 };
 
 // The shared wording of TOML errors (core/toml_diagnostics.h).
+using diag::char_text;
 using diag::format_number;
 using diag::found_text;
 using diag::quote;
@@ -553,14 +554,6 @@ MapPosition first_row_position(const Context& ctx, const toml::node& node) {
     return {static_cast<int>(begin.line) + 1, 1};
   }
   return {static_cast<int>(begin.line), static_cast<int>(begin.column) + 3};
-}
-
-std::string char_text(char c) {
-  const auto u = static_cast<unsigned char>(c);
-  if (u >= 0x21 && u < 0x7f) return std::string("'") + c + "'";
-  std::array<char, 16> buffer{};
-  std::snprintf(buffer.data(), buffer.size(), "byte 0x%02x", u);
-  return buffer.data();
 }
 
 void read_map(const Reader& r, const toml::node& node, FieldSpec& field) {

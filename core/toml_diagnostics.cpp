@@ -85,6 +85,14 @@ std::string found_text(const toml::node& node) {
   return type_name(node) + " " + value_text(node);
 }
 
+std::string char_text(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 0x21 && u < 0x7f) return std::string("'") + c + "'";
+  std::array<char, 16> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "byte 0x%02x", u);
+  return buffer.data();
+}
+
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   // One row of the dynamic-programming table, updated in place.
   std::vector<std::size_t> row(b.size() + 1);

@@ -40,6 +40,9 @@ std::string value_text(const toml::node& node);
 /// by their type alone.
 std::string found_text(const toml::node& node);
 
+/// One character of a picture (a map row) for messages: 'x' when printable, else "byte 0x01".
+std::string char_text(char c);
+
 /// Levenshtein distance, ignoring ASCII case (so "COUNT" is next to "count").
 std::size_t edit_distance(std::string_view a, std::string_view b);
 

@@ -94,6 +94,15 @@ TEST(TomlDiagnostics, FoundTextNamesTheTypeThenTheValue) {
   EXPECT_EQ(found_text(node("d")), "date 2020-05-01");
 }
 
+TEST(TomlDiagnostics, CharTextShowsPrintablesAndBytes) {
+  EXPECT_EQ(char_text('x'), "'x'");
+  EXPECT_EQ(char_text('#'), "'#'");
+  EXPECT_EQ(char_text(' '), "byte 0x20");  // a space would be invisible between quotes
+  EXPECT_EQ(char_text('\t'), "byte 0x09");
+  EXPECT_EQ(char_text('\x7f'), "byte 0x7f");
+  EXPECT_EQ(char_text(static_cast<char>(0xc3)), "byte 0xc3");
+}
+
 TEST(TomlDiagnostics, EditDistanceIgnoresCase) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
