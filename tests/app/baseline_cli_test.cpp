@@ -18,17 +18,16 @@ using testing::quote;
 using testing::Result;
 using testing::run;
 using testing::slurp;
-
-fs::path test_dir() { return testing::test_dir("fieldcov-baseline-cli"); }
+using testing::TestDir;
 
 json eval_summary(const fs::path& dir, const std::string& name, const std::string& args) {
   const Result r = run(dir, "eval " + quote(kPaper) + " " + args + " --out " + quote(dir / name));
   EXPECT_EQ(r.status, 0) << r.err;
-  return json::parse(slurp(dir / name / "summary.json"));
+  return testing::read_json(dir / name / "summary.json");
 }
 
 TEST(BaselineCli, GridWorldBaselinesCompleteAndBeatRandom) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const json random = eval_summary(dir, "random", "--policy random --episodes 5");
   const json frontier = eval_summary(dir, "frontier", "--policy frontier --episodes 2");
   const json planner = eval_summary(dir, "planner", "--policy planner --episodes 2");
@@ -45,7 +44,7 @@ TEST(BaselineCli, GridWorldBaselinesCompleteAndBeatRandom) {
 }
 
 TEST(BaselineCli, PhysicsWorldPlannerCompletesAndRecordsTheSameEpisode) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const std::string args = "--world physics --policy planner --episodes 1";
   const json plain = eval_summary(dir, "plain", args);
   EXPECT_EQ(plain["world"], "physics");
@@ -59,7 +58,7 @@ TEST(BaselineCli, PhysicsWorldPlannerCompletesAndRecordsTheSameEpisode) {
 }
 
 TEST(BaselineCli, UnknownPolicyIsAMissingFile) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   testing::expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy frontir"), {"frontir"});
 }
 

@@ -29,19 +29,17 @@ using testing::kBinary;
 using testing::kPaper;
 using testing::lines;
 using testing::quote;
+using testing::read_json;
 using testing::Result;
 using testing::run;
 using testing::slurp;
 using testing::spit;
-
-fs::path test_dir() { return testing::test_dir("fieldcov-cli"); }
+using testing::TestDir;
 
 // Trains on the paper field into `out`; returns the run.
 Result train(const fs::path& dir, const fs::path& out, const std::string& extra = "") {
   return run(dir, "train " + quote(kPaper) + " --out " + quote(out) + " --quiet " + extra);
 }
-
-json read_json(const fs::path& p) { return json::parse(slurp(p)); }
 
 constexpr const char* kEpisodesHeader =
     "episode,steps,reward,epsilon,covered,free,q_states,sim_time_s,collisions,energy_j";
@@ -49,7 +47,8 @@ constexpr const char* kEpisodesHeader =
 // --- train ---
 
 TEST(CliTrain, WritesTheRunDirectory) {
-  const fs::path dir = test_dir(), out = dir / "run";
+  const TestDir dir;
+  const fs::path out = dir / "run";
   const Result r = run(
       dir, "train " + quote(kPaper) + " --episodes 30 --seed 5 --out " + quote(out) + " --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -126,7 +125,7 @@ json without_timing(json j) {
 }
 
 TEST(CliTrain, SameSeedSameFiles) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   ASSERT_EQ(train(dir, dir / "a", "--episodes 20 --seed 5").status, 0);
   ASSERT_EQ(train(dir, dir / "b", "--episodes 20 --seed 5").status, 0);
   ASSERT_EQ(train(dir, dir / "c", "--episodes 20 --seed 6").status, 0);
@@ -138,7 +137,7 @@ TEST(CliTrain, SameSeedSameFiles) {
 }
 
 TEST(CliTrain, DefaultRunDirectory) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r =
       run(dir, "train " + quote(kPaper) + " --episodes 2 --seed 9 --quiet", /*cwd=*/dir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -158,7 +157,7 @@ TEST(CliTrain, DefaultRunDirectory) {
 // --- eval ---
 
 TEST(CliEval, QTablePolicyWritesItsSummary) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   ASSERT_EQ(train(dir, dir / "run", "--episodes 30 --seed 5").status, 0);
   const Result r = run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "run/qtable.bin") +
                                 " --episodes 3 --max-steps 3000 --out " + quote(dir / "eval"));
@@ -197,7 +196,7 @@ TEST(CliEval, QTablePolicyWritesItsSummary) {
 }
 
 TEST(CliEval, RandomPolicyCompletes) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r =
       run(dir, "eval " + quote(kPaper) + " --policy random --episodes 5 --out " + quote(dir / "e"));
   ASSERT_EQ(r.status, 0) << r.err;
@@ -218,7 +217,7 @@ TEST(CliEval, RandomPolicyCompletes) {
 // --- bad input: exit status 2, one line naming the problem ---
 
 TEST(CliErrors, ScenarioSyntaxError) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "syntax.toml", "name = \"broken\"\n[field\nmap = \"#\"\n");
   const Result r = run(dir, "validate " + quote(dir / "syntax.toml"));
   expect_bad_input(r, {"syntax.toml:2:"});
@@ -226,7 +225,7 @@ TEST(CliErrors, ScenarioSyntaxError) {
 }
 
 TEST(CliErrors, UnknownScenarioKey) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "typo.toml",
        "name = \"typo\"\n"
        "[field]\n"
@@ -243,13 +242,13 @@ TEST(CliErrors, UnknownScenarioKey) {
 }
 
 TEST(CliErrors, TooManyRobotsForTheStarts) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --robots 9"),
                    {"--robots 9", "robots.count"});
 }
 
 TEST(CliErrors, UnknownSetKey) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --set learner.alpah=0.1"),
                    {"learner.alpah", "did you mean 'learner.alpha'"});
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --set learner.alpha"),
@@ -257,23 +256,23 @@ TEST(CliErrors, UnknownSetKey) {
 }
 
 TEST(CliErrors, MissingScenarioFile) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "validate " + quote(dir / "nowhere.toml")), {"nowhere.toml"});
 }
 
 TEST(CliErrors, UnknownFlag) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --bogus"), {"--bogus"});
 }
 
 TEST(CliErrors, UnknownWorld) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --world bogus"), {"--world", "bogus"});
 }
 
 TEST(CliErrors, NegativeSeed) {
   // Would otherwise wrap to 2^64 - 1 without a word.
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --seed -1"), {"--seed", "'-1'"});
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --seed 18446744073709551616"), {"--seed"});
 }
@@ -286,7 +285,7 @@ fs::path trained_policy(const fs::path& dir, const std::string& extra = "") {
 }
 
 TEST(CliErrors, CorruptPolicyFile) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   std::string bytes = slurp(trained_policy(dir));
   ASSERT_GT(bytes.size(), 100u);
   bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
@@ -296,7 +295,7 @@ TEST(CliErrors, CorruptPolicyFile) {
 }
 
 TEST(CliErrors, TruncatedPolicyFile) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const std::string bytes = slurp(trained_policy(dir));
   for (std::size_t keep : {std::size_t{0}, std::size_t{20}, bytes.size() / 2, bytes.size() - 1}) {
     spit(dir / "short.bin", bytes.substr(0, keep));
@@ -306,7 +305,7 @@ TEST(CliErrors, TruncatedPolicyFile) {
 }
 
 TEST(CliErrors, PolicyRadiusMismatch) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const fs::path policy = trained_policy(dir, "--delta 3");
   expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy " + quote(policy) + " --delta 2"),
                    {"qtable.bin", "delta", "got 3"});
@@ -318,13 +317,13 @@ TEST(CliErrors, PolicyRadiusMismatch) {
 }
 
 TEST(CliErrors, MissingPolicyFile) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "none.bin")),
                    {"none.bin"});
 }
 
 TEST(CliErrors, ReplayUnknownAction) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "acts.csv", "step,robot,action\n1,1,left\n1,2,jump\n1,3,up\n");
   expect_bad_input(run(dir, "replay " + quote(kPaper) + " --actions " + quote(dir / "acts.csv") +
                                 " --out " + quote(dir / "trace.csv")),
@@ -335,7 +334,7 @@ TEST(CliErrors, ReplayUnknownAction) {
 // --- validate, help, replay ---
 
 TEST(CliValidate, PaperField) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r = run(dir, "validate " + quote(kPaper));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(free cells +85\b)"))) << r.out;
@@ -344,7 +343,7 @@ TEST(CliValidate, PaperField) {
 }
 
 TEST(CliHelp, EverySubcommand) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   for (const char* cmd :
        {"", "train", "eval", "render", "validate", "replay", "sweep", "paper", "bench"}) {
     const Result r = run(dir, std::string(cmd) + " --help");
@@ -358,7 +357,7 @@ TEST(CliHelp, EverySubcommand) {
 }
 
 TEST(CliReplay, WritesTheTrace) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "acts.csv",
        "step,robot,action\n1,1,left\n1,2,up\n1,3,right\n2,1,left\n2,2,up\n2,3,right\n");
   const Result r = run(dir, "replay " + quote(kPaper) + " --actions " + quote(dir / "acts.csv") +

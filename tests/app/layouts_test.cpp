@@ -24,14 +24,13 @@ using testing::fields;
 using testing::kPaper;
 using testing::lines;
 using testing::quote;
+using testing::read_json;
 using testing::Result;
 using testing::run;
 using testing::slurp;
+using testing::TestDir;
 
 const std::string kRandom = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/random-12x12.toml";
-
-fs::path test_dir() { return testing::test_dir("fieldcov-layouts"); }
-json read_json(const fs::path& p) { return json::parse(slurp(p)); }
 
 std::vector<discretizer::CellClass> cells_of(const env::GridWorld& w) { return w.map().cells; }
 
@@ -81,7 +80,7 @@ TEST(LayoutCycle, DirectionKeysFollowTheCurrentLayout) {
 }
 
 TEST(LayoutsCli, TunedLearnerTrainsAcrossLayouts) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const std::string args =
       "train " + quote(kRandom) + " --learner tuned --layouts 3 --episodes 6 --quiet --out ";
   ASSERT_EQ(run(dir, args + quote(dir / "a")).status, 0);
@@ -98,7 +97,7 @@ TEST(LayoutsCli, TunedLearnerTrainsAcrossLayouts) {
 }
 
 TEST(LayoutsCli, TrainAcrossLayoutsIsDeterministicAndDiffersFromOneLayout) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   auto train = [&](const std::string& name, const std::string& extra) {
     const Result r = run(dir, "train " + quote(kRandom) + " --episodes 6 --quiet --out " +
                                   quote(dir / name) + " " + extra);
@@ -117,7 +116,7 @@ TEST(LayoutsCli, TrainAcrossLayoutsIsDeterministicAndDiffersFromOneLayout) {
 }
 
 TEST(LayoutsCli, EvalCyclesThroughUnseenLayouts) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const std::string base = "eval " + quote(kRandom) + " --policy frontier --quiet --out ";
   ASSERT_EQ(run(dir, base + quote(dir / "e") + " --layout-seed 777 --layouts 5").status, 0);
   ASSERT_EQ(run(dir, base + quote(dir / "f") + " --layout-seed 777 --layouts 5").status, 0);
@@ -138,7 +137,7 @@ TEST(LayoutsCli, EvalCyclesThroughUnseenLayouts) {
 }
 
 TEST(LayoutsCli, EvalEpsilonExploresAndStaysSeeded) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   ASSERT_EQ(run(dir, "train " + quote(kPaper) + " --episodes 20 --quiet --out " + quote(dir / "t"))
                 .status,
             0);
@@ -156,7 +155,7 @@ TEST(LayoutsCli, EvalEpsilonExploresAndStaysSeeded) {
 }
 
 TEST(LayoutsCli, BadInputExitsTwoWithOneLine) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --layouts 3"),
                    {"field.random", "--layouts 3"});
   expect_bad_input(run(dir, "train " + quote(kRandom) + " --layouts 0"), {"--layouts", "0"});

@@ -17,15 +17,14 @@ using nlohmann::json;
 using testing::expect_bad_input;
 using testing::kPaper;
 using testing::quote;
+using testing::read_json;
 using testing::Result;
 using testing::run;
 using testing::slurp;
-
-fs::path test_dir() { return testing::test_dir("fieldcov-learner-cli"); }
-json read_json(const fs::path& p) { return json::parse(slurp(p)); }
+using testing::TestDir;
 
 TEST(LearnerCli, TunedRunRecordsItsVariantAndEvaluatesInBothWorlds) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   Result r = run(dir, "train " + quote(kPaper) + " --learner tuned --episodes 40 --quiet --out " +
                           quote(dir / "t"));
   ASSERT_EQ(r.status, 0) << r.err;
@@ -52,7 +51,7 @@ TEST(LearnerCli, TunedRunRecordsItsVariantAndEvaluatesInBothWorlds) {
 TEST(LearnerCli, LocationStateHasOneStatePerCell) {
   // learner.state = "location": the authors' location-based variant; one shared table, so at most
   // one state per free cell (85 on the paper field) whatever the robot count.
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r = run(dir, "train " + quote(kPaper) +
                                 " --set learner.state=location --set learner.max_steps=2000 "
                                 "--episodes 20 --quiet --out " +
@@ -67,12 +66,13 @@ TEST(LearnerCli, LocationStateHasOneStatePerCell) {
 // Tables of every state design replay in the drawing loop: the coverage map after training and
 // eval's frames, one per state of the very episode eval runs.
 TEST(LearnerCli, EveryStateDesignDrawsItsCoverageMapAndFrames) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   struct Run {
     std::string name, args;
-  } runs[] = {{"tuned", "--learner tuned --episodes 200"},
-              {"location", "--set learner.state=location --set learner.max_steps=2000 --episodes 20"},
-              {"direction", "--set learner.state=observation+direction --episodes 50"}};
+  } runs[] = {
+      {"tuned", "--learner tuned --episodes 200"},
+      {"location", "--set learner.state=location --set learner.max_steps=2000 --episodes 20"},
+      {"direction", "--set learner.state=observation+direction --episodes 50"}};
   for (const Run& t : runs) {
     const fs::path out = dir / t.name;
     Result r = run(dir, "train " + quote(kPaper) + " " + t.args + " --quiet --out " + quote(out));
@@ -92,7 +92,7 @@ TEST(LearnerCli, EveryStateDesignDrawsItsCoverageMapAndFrames) {
 }
 
 TEST(LearnerCli, BadInputExitsTwoWithOneLine) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --learner fancy"), {"--learner", "fancy"});
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --set learner.state=locaton"),
                    {"learner.state", "locaton", "observation+direction"});

@@ -17,12 +17,12 @@ using testing::quote;
 using testing::Result;
 using testing::run;
 using testing::slurp;
+using testing::TestDir;
 
-fs::path test_dir() { return testing::test_dir("fieldcov-paper-cli"); }
 const std::string kScenario = " --scenario " + quote(testing::kPaper);
 
 TEST(PaperCli, TablesFiguresAndJobsIndependence) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   Result r = run(dir, "paper --seeds 2 --jobs 2 --quiet --out " + quote(dir / "a") + kScenario);
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(
@@ -47,7 +47,7 @@ TEST(PaperCli, TablesFiguresAndJobsIndependence) {
 }
 
 TEST(PaperCli, BadInputExitsTwoWithOneLine) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(run(dir, "paper --seeds 0" + kScenario), {"--seeds", "0"});
   expect_bad_input(run(dir, "paper --jobs 0" + kScenario), {"--jobs", "0"});
   expect_bad_input(run(dir, "paper --scenario " + quote(dir / "none.toml")), {"none.toml"});

@@ -22,13 +22,12 @@ using testing::fields;
 using testing::kPaper;
 using testing::lines;
 using testing::quote;
+using testing::read_json;
 using testing::Result;
 using testing::run;
 using testing::slurp;
 using testing::spit;
-
-fs::path test_dir() { return testing::test_dir("fieldcov-physics-cli"); }
-json read_json(const fs::path& p) { return json::parse(slurp(p)); }
+using testing::TestDir;
 
 // Short physics episodes: two robots, a cap far below the thousand-odd joint steps an untrained
 // team needs, so each run takes a fraction of a second.
@@ -39,7 +38,8 @@ Result train_physics(const fs::path& dir, const fs::path& out, const std::string
 }
 
 TEST(PhysicsCli, TrainWritesPhysicsColumnsAndTotals) {
-  const fs::path dir = test_dir(), out = dir / "run";
+  const TestDir dir;
+  const fs::path out = dir / "run";
   const Result r = train_physics(dir, out, "--episodes 4 --seed 3");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> rows = lines(slurp(out / "episodes.csv"));
@@ -81,14 +81,14 @@ TEST(PhysicsCli, TrainWritesPhysicsColumnsAndTotals) {
 }
 
 TEST(PhysicsCli, DefaultRunDirectoryNamesTheWorld) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r = run(dir, "train " + quote(kPaper) + kShort + " --episodes 1 --seed 4", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "runs/paper-12x12-physics-N2-d2-s4/episodes.csv"));
 }
 
 TEST(PhysicsCli, SameSeedSameFiles) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   ASSERT_EQ(train_physics(dir, dir / "a", "--episodes 3 --seed 7").status, 0);
   ASSERT_EQ(train_physics(dir, dir / "b", "--episodes 3 --seed 7").status, 0);
   ASSERT_EQ(train_physics(dir, dir / "c", "--episodes 3 --seed 8").status, 0);
@@ -98,7 +98,7 @@ TEST(PhysicsCli, SameSeedSameFiles) {
 }
 
 TEST(PhysicsCli, GridPolicyRunsInThePhysicsWorldAndBack) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   ASSERT_EQ(run(dir, "train " + quote(kPaper) + " --episodes 200 --seed 2 --quiet --out " +
                          quote(dir / "grid"))
                 .status,
@@ -131,7 +131,7 @@ TEST(PhysicsCli, GridPolicyRunsInThePhysicsWorldAndBack) {
 }
 
 TEST(PhysicsCli, VideoFramesFollowSimulatedTime) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r =
       run(dir, "eval " + quote(kPaper) +
                    " --world physics --robots 2 --policy random --episodes 1 --max-steps 4 "
@@ -154,7 +154,7 @@ TEST(PhysicsCli, VideoFramesFollowSimulatedTime) {
 TEST(PhysicsCli, ReplayOfAFreeWalkMatchesTheGridTrace) {
   // One robot walking through free cells and once into a wall: both worlds give the same cells,
   // rewards and done flags (the wall move fails and the robot stays, as in the grid world).
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "acts.csv",
        "step,robot,action\n1,1,left\n2,1,left\n3,1,up\n4,1,right\n5,1,down\n6,1,down\n");
   const std::string base =
@@ -169,7 +169,7 @@ TEST(PhysicsCli, ReplayOfAFreeWalkMatchesTheGridTrace) {
 }
 
 TEST(PhysicsCli, ValidateAndRenderInThePhysicsWorld) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result v = run(dir, "validate " + quote(kPaper) + " --world physics");
   ASSERT_EQ(v.status, 0) << v.err;
   EXPECT_NE(v.out.find("robot radius 0.3 m"), std::string::npos) << v.out;
@@ -181,7 +181,7 @@ TEST(PhysicsCli, ValidateAndRenderInThePhysicsWorld) {
 }
 
 TEST(PhysicsCli, BadInputExitsTwoWithOneLine) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(
       run(dir, "eval " + quote(kPaper) + " --world physics --policy random --speed -2 --frames " +
                    quote(dir / "f")),

@@ -25,18 +25,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using testing::expect_bad_input;
 using testing::kPaper;
 using testing::quote;
 using testing::Result;
 using testing::run;
 using testing::slurp;
-
-fs::path test_dir() { return testing::test_dir("fieldcov-render-cli"); }
-
-// Exit status 2 with exactly one line on stderr containing `needle`.
-void expect_bad_input(const Result& r, const std::string& needle) {
-  testing::expect_bad_input(r, {needle});
-}
+using testing::TestDir;
 
 struct Png {
   int width = 0, height = 0;
@@ -61,7 +56,7 @@ Png load_png(const fs::path& p) {
 std::string probe(const fs::path& file) { return testing::ffprobe_summary(file); }
 
 TEST(RenderCli, RenderDrawsTheScenarioAsLoaded) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r = run(
       dir, "render " + quote(kPaper) + " --out " + quote(dir / "f/field.png") + " --size 600x640");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -77,29 +72,29 @@ TEST(RenderCli, RenderDrawsTheScenarioAsLoaded) {
 }
 
 TEST(RenderCli, BadSizesAndPathsExitTwoWithOneLine) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   expect_bad_input(
       run(dir, "render " + quote(kPaper) + " --out " + quote(dir / "a.png") + " --size 0x5"),
-      "--size");
+      {"--size"});
   expect_bad_input(
       run(dir, "render " + quote(kPaper) + " --out " + quote(dir / "a.png") + " --size 640"),
-      "--size");
-  expect_bad_input(run(dir, "render " + quote(kPaper) + " --out /proc/fieldcov/a.png"), "--out");
-  expect_bad_input(run(dir, "render " + quote(kPaper) + " --out " + quote(dir)), "--out");
+      {"--size"});
+  expect_bad_input(run(dir, "render " + quote(kPaper) + " --out /proc/fieldcov/a.png"), {"--out"});
+  expect_bad_input(run(dir, "render " + quote(kPaper) + " --out " + quote(dir.path())), {"--out"});
   expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy random --episodes 1 --video " +
                                 quote(dir / "v.mp4") + " --size 161x120"),
-                   "even");
+                   {"even"});
   expect_bad_input(run(dir, "eval " + quote(kPaper) + " --policy random --episodes 1 --video " +
                                 quote(dir / "v.mp4") + " --fps 0"),
-                   "--fps");
+                   {"--fps"});
   expect_bad_input(run(dir, "eval " + quote(kPaper) +
                                 " --policy random --episodes 1 --video /proc/fieldcov/v.mp4"),
-                   "--video");
+                   {"--video"});
   EXPECT_FALSE(fs::exists(dir / "v.mp4"));
 }
 
 TEST(RenderCli, EvalWritesVideoAndFramesOfTheFirstEpisode) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r =
       run(dir, "eval " + quote(kPaper) +
                    " --policy random --episodes 2 --max-steps 20 --fps 8 --size 160x120 --video " +
@@ -118,7 +113,7 @@ TEST(RenderCli, EvalWritesVideoAndFramesOfTheFirstEpisode) {
 }
 
 TEST(RenderCli, RecordingDoesNotChangeTheEpisodes) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const std::string args =
       "eval " + quote(kPaper) + " --policy random --episodes 3 --max-steps 60 --seed 5 --out ";
   ASSERT_EQ(run(dir, args + quote(dir / "plain")).status, 0);
@@ -128,7 +123,7 @@ TEST(RenderCli, RecordingDoesNotChangeTheEpisodes) {
 }
 
 TEST(RenderCli, TrainWritesFiguresAndSummary) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   const Result r =
       run(dir, "train " + quote(kPaper) + " --episodes 40 --quiet --out " + quote(dir / "run"));
   ASSERT_EQ(r.status, 0) << r.err;

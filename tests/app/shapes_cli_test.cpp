@@ -19,14 +19,13 @@ using testing::Result;
 using testing::run;
 using testing::slurp;
 using testing::spit;
-
-fs::path test_dir() { return testing::test_dir("fieldcov-shapes"); }
+using testing::TestDir;
 
 constexpr const char* kMap =
     "type octile\r\nheight 4\r\nwidth 6\r\nmap\r\n@@@@@@\r\n@..T.@\r\n@.S..@  \r\n@@@@@@\r\n";
 
 TEST(ShapesCli, MovingAiMapIsAScenario) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "tiny.map", kMap);  // CRLF and a trailing blank, both tolerated
   Result r = run(dir, "validate " + quote(dir / "tiny.map") + " --robots 2");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -35,7 +34,7 @@ TEST(ShapesCli, MovingAiMapIsAScenario) {
   r = run(dir, "train " + quote(dir / "tiny.map") + " --robots 2 --episodes 5 --quiet --out " +
                    quote(dir / "t"));
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(slurp(dir / "t/summary.json"));
+  const auto j = testing::read_json(dir / "t/summary.json");
   EXPECT_EQ(j["scenario"], "tiny");
   EXPECT_EQ(j["free_cells"], 7);
   r = run(dir, "eval " + quote(dir / "tiny.map") + " --robots 2 --policy planner --world physics");
@@ -43,7 +42,7 @@ TEST(ShapesCli, MovingAiMapIsAScenario) {
 }
 
 TEST(ShapesCli, BrokenMapNamesFileAndLine) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "bad.map", "type octile\nheight 3\nwidth 4\nmap\n@@@@\n@..@@\n@@@@\n");
   expect_bad_input(run(dir, "validate " + quote(dir / "bad.map")), {"bad.map:6"});
   spit(dir / "hdr.map", "type hex\nheight 1\nwidth 1\nmap\n.\n");
@@ -51,7 +50,7 @@ TEST(ShapesCli, BrokenMapNamesFileAndLine) {
 }
 
 TEST(ShapesCli, ValidateReportsUnreachableFreeCells) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "pocket.toml",
        "name = \"pocket\"\n[field]\nmap = \"\"\"\n######\n#1.#.#\n#..#.#\n######\n\"\"\"\n");
   const Result r = run(dir, "validate " + quote(dir / "pocket.toml"));

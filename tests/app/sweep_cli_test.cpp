@@ -19,11 +19,10 @@ using testing::Result;
 using testing::run;
 using testing::slurp;
 using testing::spit;
-
-fs::path test_dir() { return testing::test_dir("fieldcov-sweep-cli"); }
+using testing::TestDir;
 
 TEST(SweepCli, WritesResultsIndependentOfJobsAndResumes) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "s.toml", "scenario = " + std::string("\"") + kPaper +
                            "\"\nseeds = 2\n[vary]\n\"robots.count\" = [2, 3]\n"
                            "policy = [\"qlearning\", \"frontier\"]\n[set]\n"
@@ -46,7 +45,7 @@ TEST(SweepCli, WritesResultsIndependentOfJobsAndResumes) {
 }
 
 TEST(SweepCli, KilledHalfwayAndRerunGivesTheUninterruptedResults) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "s.toml", "scenario = \"" + kPaper +
                            "\"\nseeds = 3\n[vary]\n\"robots.count\" = [1, 2, 3]\n"
                            "\"sensing.radius\" = [1, 2]\n[set]\n\"learner.episodes\" = 300\n");
@@ -55,8 +54,8 @@ TEST(SweepCli, KilledHalfwayAndRerunGivesTheUninterruptedResults) {
       0);
   // SIGKILL once three trials are done: no chance to clean up, as when a machine goes down.
   const std::string cut = quote(dir / "cut");
-  const std::string cmd = "cd " + quote(dir) + " && (" + quote(testing::kBinary) + " sweep " +
-                          quote(dir / "s.toml") + " --quiet --out " + cut +
+  const std::string cmd = "cd " + quote(dir.path()) + " && (" + quote(testing::kBinary) +
+                          " sweep " + quote(dir / "s.toml") + " --quiet --out " + cut +
                           " >/dev/null 2>&1 & pid=$!; while kill -0 $pid 2>/dev/null; do "
                           "n=$(ls " +
                           cut +
@@ -78,7 +77,7 @@ TEST(SweepCli, KilledHalfwayAndRerunGivesTheUninterruptedResults) {
 }
 
 TEST(SweepCli, BadInputExitsTwoWithOneLine) {
-  const fs::path dir = test_dir();
+  const TestDir dir;
   spit(dir / "s.toml",
        "scenario = \"" + kPaper + "\"\nseeds = 1\n[vary]\npolicy = [\"frontir\"]\n");
   expect_bad_input(run(dir, "sweep " + quote(dir / "s.toml")), {"s.toml:4", "policy", "frontir"});

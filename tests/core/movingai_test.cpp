@@ -1,7 +1,6 @@
 #include "core/movingai.h"
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -9,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/scenario.h"
+#include "support/tmpdir.h"
 
 namespace fieldcov::core {
 namespace {
@@ -24,25 +24,6 @@ std::string parse_error(const std::string& text) {
   ADD_FAILURE() << "expected an InputError for:\n" << text;
   return "";
 }
-
-// A temporary folder removed at the end of the test.
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    path =
-        std::filesystem::temp_directory_path() /
-        ("fieldcov_movingai_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const auto p = path / name;
-    std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-};
 
 constexpr const char* kRoom =
     "type octile\n"
@@ -159,8 +140,8 @@ TEST(MovingAi, LooksLikeMovingAi) {
 // ---- .map files as scenarios and as field.map_file ----
 
 TEST(MovingAiScenario, BareMapFileIsAScenarioWithDefaults) {
-  const TempDir dir;
-  const std::string path = dir.write("room-4-3.map", kRoom);
+  const testing::TestDir dir;
+  const std::string path = testing::spit(dir / "room-4-3.map", kRoom);
   const Scenario s = load_scenario(path);
   EXPECT_EQ(s.name, "room-4-3");
   EXPECT_EQ(s.source, path);
@@ -175,8 +156,8 @@ TEST(MovingAiScenario, BareMapFileIsAScenarioWithDefaults) {
 }
 
 TEST(MovingAiScenario, OverridesApplyToAMapScenario) {
-  const TempDir dir;
-  const std::string path = dir.write("room.map", kRoom);
+  const testing::TestDir dir;
+  const std::string path = testing::spit(dir / "room.map", kRoom);
   const Scenario s = load_scenario(
       path, {parse_override("robots.count=3"), parse_override("learner.alpha=0.5"),
              parse_override("robots.min_separation=2"), parse_override("field.cell_size=2")});
@@ -215,8 +196,9 @@ TEST(MovingAiScenario, MapTextInMemoryIsDetected) {
 }
 
 TEST(MovingAiScenario, ErrorInAMapFileNamesTheMapFileAndLine) {
-  const TempDir dir;
-  const std::string path = dir.write("bad.map", "type octile\nheight 1\nwidth 2\nmap\n.X\n");
+  const testing::TestDir dir;
+  const std::string path =
+      testing::spit(dir / "bad.map", "type octile\nheight 1\nwidth 2\nmap\n.X\n");
   try {
     load_scenario(path);
     FAIL() << "no error";
@@ -224,7 +206,7 @@ TEST(MovingAiScenario, ErrorInAMapFileNamesTheMapFileAndLine) {
     EXPECT_THAT(e.what(), HasSubstr(path + ":5:2: map: expected"));
   }
   // A .map with a TOML inside is a MovingAI error, not a TOML one.
-  const std::string toml = dir.write("toml.map", "[field]\nmap = \".\"\n");
+  const std::string toml = testing::spit(dir / "toml.map", "[field]\nmap = \".\"\n");
   try {
     load_scenario(toml);
     FAIL() << "no error";
@@ -234,23 +216,24 @@ TEST(MovingAiScenario, ErrorInAMapFileNamesTheMapFileAndLine) {
 }
 
 TEST(MovingAiScenario, MapFileIsRelativeToTheScenarioFolder) {
-  const TempDir dir;
-  dir.write("maps/room.map", kRoom);
-  const std::string scenario = dir.write("studies/../room.toml",
-                                         "[field]\nmap_file = \"maps/room.map\"\ncell_size = 0.5\n"
-                                         "[robots]\ncount = 2\nradius = 0.25\n");
+  const testing::TestDir dir;
+  testing::spit(dir / "maps/room.map", kRoom);
+  const std::string scenario =
+      testing::spit(dir / "studies/../room.toml",
+                    "[field]\nmap_file = \"maps/room.map\"\ncell_size = 0.5\n"
+                    "[robots]\ncount = 2\nradius = 0.25\n");
   const Scenario s = load_scenario(scenario);
   EXPECT_EQ(s.field.cols, 4);
   EXPECT_EQ(s.field.rows, 3);
   EXPECT_DOUBLE_EQ(s.field.cell_size, 0.5);
   EXPECT_EQ(s.robots.count, 2);
   EXPECT_EQ(std::filesystem::path(s.field.map_file).lexically_normal(),
-            (dir.path / "maps" / "room.map").lexically_normal());
+            (dir.path() / "maps" / "room.map").lexically_normal());
   EXPECT_EQ(s.name, "room");
 
   // An error inside the map names the .map file.
-  dir.write("maps/bad.map", "type octile\nheight 2\nwidth 2\nmap\n..\n.\n");
-  const std::string bad = dir.write("bad.toml", "[field]\nmap_file = \"maps/bad.map\"\n");
+  testing::spit(dir / "maps/bad.map", "type octile\nheight 2\nwidth 2\nmap\n..\n.\n");
+  const std::string bad = testing::spit(dir / "bad.toml", "[field]\nmap_file = \"maps/bad.map\"\n");
   try {
     load_scenario(bad);
     FAIL() << "no error";
@@ -258,10 +241,10 @@ TEST(MovingAiScenario, MapFileIsRelativeToTheScenarioFolder) {
     EXPECT_THAT(e.what(), HasSubstr("bad.map:6: map: expected rows of 2 characters"));
   }
   // map_file with holes is refused; map_file must be a string.
-  const std::string holes = dir.write(
-      "holes.toml", "[field]\nmap_file = \"maps/room.map\"\nholes = [[[0,0],[1,0],[0,1]]]\n");
+  const std::string holes = testing::spit(
+      dir / "holes.toml", "[field]\nmap_file = \"maps/room.map\"\nholes = [[[0,0],[1,0],[0,1]]]\n");
   EXPECT_THROW(load_scenario(holes), InputError);
-  const std::string number = dir.write("number.toml", "[field]\nmap_file = 3\n");
+  const std::string number = testing::spit(dir / "number.toml", "[field]\nmap_file = 3\n");
   try {
     load_scenario(number);
     FAIL() << "no error";
@@ -271,9 +254,10 @@ TEST(MovingAiScenario, MapFileIsRelativeToTheScenarioFolder) {
 }
 
 TEST(MovingAiScenario, TooLargeFileIsRefused) {
-  const TempDir dir;
-  const std::string path = dir.write("huge.map", "type octile\nheight 1\nwidth 1\nmap\n" +
-                                                     std::string(limits::kMaxFileBytes + 10, '.'));
+  const testing::TestDir dir;
+  const std::string path =
+      testing::spit(dir / "huge.map", "type octile\nheight 1\nwidth 1\nmap\n" +
+                                          std::string(limits::kMaxFileBytes + 10, '.'));
   try {
     load_scenario(path);
     FAIL() << "no error";

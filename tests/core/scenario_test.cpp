@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -11,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "support/tmpdir.h"
 
 namespace fieldcov::core {
 namespace {
@@ -267,14 +267,10 @@ radius = 0.25  # a robot fits in a 0.5 m cell
 }
 
 TEST(Scenario, LoadsFromAFile) {
-  const auto path = std::filesystem::temp_directory_path() / "fieldcov_scenario_test_file.toml";
-  {
-    std::ofstream out(path);
-    out << kFull;
-  }
-  const Scenario s = load_scenario(path.string());
-  std::filesystem::remove(path);
-  EXPECT_EQ(s.source, path.string());
+  const testing::TestDir dir;
+  const std::string path = testing::spit(dir / "scenario.toml", kFull);
+  const Scenario s = load_scenario(path);
+  EXPECT_EQ(s.source, path);
   EXPECT_EQ(s.field.map_starts.size(), 5u);
 }
 

@@ -9,6 +9,7 @@
 #include <zlib.h>
 
 #include "core/io.h"
+#include "support/tmpdir.h"
 
 namespace fieldcov::learner {
 namespace {
@@ -88,7 +89,8 @@ TEST(QTableFile, RoundTripDelta3EightActionsThroughAFile) {
   QTable<2, 8> t(3);
   (*t.find_or_insert({{3, 9}}))[7] = -1.25;
   (*t.find_or_insert({{1, 2}}))[0] = 0.5;
-  const std::string path = ::testing::TempDir() + "/fieldcov_qtable_rt.bin";
+  const testing::TestDir dir;
+  const std::string path = (dir / "qtable.bin").string();
   save_qtable(AnyQTable(std::move(t)), path);
   const AnyQTable back = load_qtable(path);
   const auto& q = std::get<QTable<2, 8>>(back);

@@ -19,6 +19,7 @@
 #include "render/svg.h"
 #include "render/video.h"
 #include "support/ffprobe.h"
+#include "support/tmpdir.h"
 
 namespace fieldcov::render {
 namespace {
@@ -29,13 +30,6 @@ namespace fs = std::filesystem;
 Renderer& renderer() {
   static Renderer r;
   return r;
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("fieldcov-render-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 // A 4 x 3 field: row 0 (top) = obstacle, covered by robot 2, outside, free; rows 1-2 free;
@@ -149,7 +143,8 @@ TEST(Render, RobotIdsAndOverlayTextAreDrawn) {
 
 TEST(Render, PngDecodesWithTheRightSizeAndPixels) {
   const Image img = renderer().render(known_scene(), 200, 150);
-  const fs::path file = temp_dir("png") / "scene.png";
+  const testing::TestDir dir;
+  const fs::path file = dir / "scene.png";
   write_png(file.string(), img);
   int w = 0, h = 0, n = 0;
   unsigned char* data = stbi_load(file.c_str(), &w, &h, &n, 4);
@@ -261,7 +256,8 @@ TEST(Figure, LogTicksLabelDecades) {
 std::string probe(const fs::path& file) { return testing::ffprobe_summary(file); }
 
 TEST(Video, FfprobeSeesTheRequestedSizeAndFrameCount) {
-  const fs::path file = temp_dir("video") / "clip.mp4";
+  const testing::TestDir dir;
+  const fs::path file = dir / "clip.mp4";
   VideoConfig config;
   config.width = 160;
   config.height = 120;
@@ -280,7 +276,7 @@ TEST(Video, FfprobeSeesTheRequestedSizeAndFrameCount) {
 }
 
 TEST(Video, OddSizeAndMissingFfmpegAreClearErrors) {
-  const fs::path dir = temp_dir("video-errors");
+  const testing::TestDir dir;
   VideoConfig odd;
   odd.width = 161;
   odd.height = 120;

@@ -102,11 +102,10 @@ TEST_P(LibraryScenario, LoadsWithItsOwnName) {
 }
 
 TEST_P(LibraryScenario, ValidatesInBothWorldsFromTheCommandLine) {
-  const fs::path dir = testing::test_dir("library");
+  const testing::TestDir dir;
   for (const std::string world : {"grid", "physics"}) {
-    const testing::Result r =
-        testing::run(dir, "validate " + testing::quote(scenario_path(GetParam())) + " --world " +
-                              world);
+    const testing::Result r = testing::run(
+        dir, "validate " + testing::quote(scenario_path(GetParam())) + " --world " + world);
     EXPECT_EQ(r.status, 0) << world << ": " << r.err;
     EXPECT_NE(r.out.find("ok"), std::string::npos) << r.out;
     // The library's fields are connected: nothing a robot cannot reach.

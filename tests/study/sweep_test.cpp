@@ -2,7 +2,7 @@
 // an interrupted sweep resumed without recomputing finished trials, a changed sweep file, and
 // the table statistics on a hand-checked case.
 #include <gtest/gtest.h>
-#include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -13,36 +13,28 @@
 #include <vector>
 
 #include "core/error.h"
-#include "core/io.h"
 #include "study/sweep.h"
 #include "study/sweep_file.h"
 #include "study/table.h"
 #include "study/trial.h"
+#include "support/tmpdir.h"
 
 namespace fieldcov::study {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh folder for one test, holding a copy of the paper scenario as paper.toml.
-fs::path test_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::temp_directory_path() / ("fieldcov-study-" + std::string(info->test_suite_name()) + "-" +
-                                   info->name() + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+using testing::slurp;
+using testing::spit;
+
+// A fresh folder for one test (removed at its end), holding a copy of the paper scenario as
+// paper.toml.
+testing::TestDir test_dir() {
+  testing::TestDir dir;
   fs::copy_file(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios" / "paper-12x12.toml",
                 dir / "paper.toml");
   return dir;
 }
-
-std::string write(const fs::path& path, const std::string& text) {
-  core::write_file_atomic(path.string(), text);
-  return path.string();
-}
-
-std::string slurp(const fs::path& path) { return core::read_file(path.string(), "test"); }
 
 // The message of the InputError `f` throws ("" when it throws none).
 template <class F>
@@ -57,17 +49,17 @@ std::string input_error(F&& f) {
 
 // Parses `text` as sweep.toml in a test folder and returns the InputError's message.
 std::string parse_error(const std::string& text) {
-  const fs::path dir = test_dir();
-  const std::string path = write(dir / "sweep.toml", text);
+  const testing::TestDir dir = test_dir();
+  const std::string path = spit(dir / "sweep.toml", text);
   return input_error([&] { parse_sweep(path); });
 }
 
 // Runs `text` as sweep.toml in a test folder (validation only: no trial is computed) and
 // returns the InputError's message.
 std::string sweep_error(const std::string& text) {
-  const fs::path dir = test_dir();
+  const testing::TestDir dir = test_dir();
   SweepOptions o;
-  o.path = write(dir / "sweep.toml", text);
+  o.path = spit(dir / "sweep.toml", text);
   o.out = (dir / "out").string();
   o.max_trials = 0;
   return input_error([&] { sweep(o); });
@@ -111,20 +103,20 @@ std::map<std::string, std::string> trial_files(const fs::path& out) {
 // --- the sweep file ------------------------------------------------------------------------
 
 TEST(SweepFile, ReadsKeysInFileOrderAndBuildsTheCrossProduct) {
-  const fs::path dir = test_dir();
-  const std::string path = write(dir / "s.toml",
-                                 "scenario = \"paper.toml\"\n"
-                                 "seeds = [3, 1, 7]\n"
-                                 "[vary]\n"
-                                 "\"sensing.radius\" = [1, 2]\n"
-                                 "world = [\"grid\"]\n"
-                                 "robots.count = [1, 2, 3]\n"  // nested form of the dotted key
-                                 "policy = [\"random\", \"planner\"]\n"
-                                 "[set]\n"
-                                 "\"learner.alpha\" = 0.1\n"
-                                 "\"reward.new_cell\" = 10.0\n"
-                                 "[eval]\n"
-                                 "episodes = 2\n");
+  const testing::TestDir dir = test_dir();
+  const std::string path = spit(dir / "s.toml",
+                                "scenario = \"paper.toml\"\n"
+                                "seeds = [3, 1, 7]\n"
+                                "[vary]\n"
+                                "\"sensing.radius\" = [1, 2]\n"
+                                "world = [\"grid\"]\n"
+                                "robots.count = [1, 2, 3]\n"  // nested form of the dotted key
+                                "policy = [\"random\", \"planner\"]\n"
+                                "[set]\n"
+                                "\"learner.alpha\" = 0.1\n"
+                                "\"reward.new_cell\" = 10.0\n"
+                                "[eval]\n"
+                                "episodes = 2\n");
   const SweepSpec spec = parse_sweep(path);
   EXPECT_EQ(spec.name, "s");
   EXPECT_EQ(spec.scenario_path, (dir / "paper.toml").lexically_normal().string());
@@ -161,9 +153,9 @@ TEST(SweepFile, ReadsKeysInFileOrderAndBuildsTheCrossProduct) {
 }
 
 TEST(SweepFile, SeedsCountMeansOneToN) {
-  const fs::path dir = test_dir();
+  const testing::TestDir dir = test_dir();
   const SweepSpec spec =
-      parse_sweep(write(dir / "s.toml", "scenario = \"paper.toml\"\nseeds = 4\n"));
+      parse_sweep(spit(dir / "s.toml", "scenario = \"paper.toml\"\nseeds = 4\n"));
   EXPECT_EQ(spec.seeds, (std::vector<std::uint64_t>{1, 2, 3, 4}));
   EXPECT_EQ(configurations(spec).size(), 1u);
   EXPECT_EQ(configurations(spec)[0].policy, PolicyKind::QLearning);
@@ -171,17 +163,18 @@ TEST(SweepFile, SeedsCountMeansOneToN) {
 
   // world and policy may be fixed in [set].
   const SweepSpec fixed = parse_sweep(
-      write(dir / "f.toml",
-            "scenario = \"paper.toml\"\n[set]\nworld = \"physics\"\npolicy = \"planner\"\n"));
+      spit(dir / "f.toml",
+           "scenario = \"paper.toml\"\n[set]\nworld = \"physics\"\npolicy = \"planner\"\n"));
   EXPECT_EQ(configurations(fixed)[0].world, WorldKind::Physics);
   EXPECT_EQ(configurations(fixed)[0].policy, PolicyKind::Planner);
   EXPECT_TRUE(configurations(fixed)[0].overrides.empty());
 }
 
 TEST(SweepFile, TheExampleLoadsEveryConfiguration) {
+  const testing::TestDir dir;
   SweepOptions o;
   o.path = std::string(FIELDCOV_SOURCE_DIR) + "/study/examples/robots-delta.toml";
-  o.out = (test_dir() / "out").string();
+  o.out = (dir / "out").string();
   o.quiet = true;
   o.max_trials = 0;  // load and check everything, compute nothing
   const SweepReport r = sweep(o);
@@ -280,9 +273,9 @@ TEST(SweepErrors, SeedsBelowOne) {
 }
 
 TEST(SweepErrors, JobsBelowOne) {
-  const fs::path dir = test_dir();
+  const testing::TestDir dir = test_dir();
   SweepOptions o;
-  o.path = write(dir / "sweep.toml", "scenario = \"paper.toml\"\n");
+  o.path = spit(dir / "sweep.toml", "scenario = \"paper.toml\"\n");
   o.jobs = 0;
   EXPECT_HAS(input_error([&] { sweep(o); }),
              "--jobs: jobs: expected at least 1 worker thread, got 0");
@@ -304,8 +297,8 @@ TEST(SweepErrors, InvalidTomlAndMissingFile) {
 // --- running -------------------------------------------------------------------------------
 
 TEST(Sweep, ResultsDoNotDependOnJobs) {
-  const fs::path dir = test_dir();
-  const std::string path = write(dir / "small.toml", kSmall);
+  const testing::TestDir dir = test_dir();
+  const std::string path = spit(dir / "small.toml", kSmall);
   const SweepReport one = run(path, dir / "j1", 1);
   const SweepReport two = run(path, dir / "j2", 2);
   ASSERT_TRUE(one.complete);
@@ -315,7 +308,16 @@ TEST(Sweep, ResultsDoNotDependOnJobs) {
   const std::string csv = slurp(dir / "j1" / "results.csv");
   EXPECT_EQ(csv, slurp(dir / "j2" / "results.csv"));
   // Same trial files apart from the timing.
-  EXPECT_EQ(trial_files(dir / "j1").size(), 12u);
+  const auto j1 = trial_files(dir / "j1"), j2 = trial_files(dir / "j2");
+  EXPECT_EQ(j1.size(), 12u);
+  ASSERT_EQ(j1.size(), j2.size());
+  for (const auto& [name, text] : j1) {
+    ASSERT_EQ(j2.count(name), 1u) << name;
+    nlohmann::json a = nlohmann::json::parse(text), b = nlohmann::json::parse(j2.at(name));
+    a.erase("timing");
+    b.erase("timing");
+    EXPECT_EQ(a, b) << name;
+  }
 
   // Header and a look at the rows.
   std::istringstream in(csv);
@@ -333,7 +335,7 @@ TEST(Sweep, ResultsDoNotDependOnJobs) {
   EXPECT_NE(rows[2].find(",1,1,,,,,"), std::string::npos) << rows[2];
   // Trial 5: config 2 (robots 1, qlearning), seed 2: training figures and table states.
   EXPECT_EQ(rows[5].rfind("5,2,1,grid,qlearning,2,85,", 0), 0u) << rows[5];
-  EXPECT_EQ(rows[5].back() == ',', true) << rows[5];  // no sim_time_s in the grid world
+  EXPECT_EQ(rows[5].back(), ',') << rows[5];  // no sim_time_s in the grid world
   EXPECT_EQ(rows[11].rfind("11,5,3,grid,qlearning,2,85,", 0), 0u) << rows[11];
 
   const std::string table = slurp(dir / "j1" / "table.md");
@@ -344,8 +346,8 @@ TEST(Sweep, ResultsDoNotDependOnJobs) {
 }
 
 TEST(Sweep, InterruptedSweepResumesWithoutRecomputing) {
-  const fs::path dir = test_dir();
-  const std::string path = write(dir / "small.toml", kSmall);
+  const testing::TestDir dir = test_dir();
+  const std::string path = spit(dir / "small.toml", kSmall);
   const SweepReport full = run(path, dir / "full", 2);
   ASSERT_TRUE(full.complete);
 
@@ -360,7 +362,7 @@ TEST(Sweep, InterruptedSweepResumesWithoutRecomputing) {
   for (const auto& [name, text] : before)
     mtimes[name] = fs::last_write_time(dir / "resumed" / "trials" / name);
   // A leftover temporary file of a killed write is ignored.
-  write(dir / "resumed" / "trials" / "0123456789abcdef.json.tmp", "{\"trunc");
+  spit(dir / "resumed" / "trials" / "0123456789abcdef.json.tmp", "{\"trunc");
 
   const SweepReport rest = run(path, dir / "resumed", 1);
   EXPECT_TRUE(rest.complete);
@@ -388,14 +390,14 @@ TEST(Sweep, InterruptedSweepResumesWithoutRecomputing) {
 }
 
 TEST(Sweep, ChangedSweepFileNeverMixesResults) {
-  const fs::path dir = test_dir();
-  const std::string path = write(dir / "small.toml", kSmall);
+  const testing::TestDir dir = test_dir();
+  const std::string path = spit(dir / "small.toml", kSmall);
   ASSERT_TRUE(run(path, dir / "out", 2).complete);
 
   // One more seed: the old trials are the same trials, only the new seed is computed.
   std::string three = kSmall;
   three.replace(three.find("seeds = 2"), 9, "seeds = 3");
-  write(dir / "small.toml", three);
+  spit(dir / "small.toml", three);
   const SweepReport more = run(path, dir / "out", 2);
   EXPECT_EQ(more.trials, 18);
   EXPECT_EQ(more.reused, 12);
@@ -406,7 +408,7 @@ TEST(Sweep, ChangedSweepFileNeverMixesResults) {
   // as stale and not read.
   std::string other = three;
   other.replace(other.find("= 20"), 4, "= 21");
-  write(dir / "small.toml", other);
+  spit(dir / "small.toml", other);
   const SweepReport changed = run(path, dir / "out", 2);
   EXPECT_EQ(changed.reused, 0);
   EXPECT_EQ(changed.computed, 18);
@@ -420,7 +422,7 @@ TEST(Sweep, ChangedSweepFileNeverMixesResults) {
   // An edited scenario changes every trial's description too.
   std::string scenario = slurp(dir / "paper.toml");
   scenario.replace(scenario.find("alpha = 0.01"), 12, "alpha = 0.02");
-  write(dir / "paper.toml", scenario);
+  spit(dir / "paper.toml", scenario);
   EXPECT_EQ(run(path, dir / "out", 2).computed, 18);
 
   // A trial file whose description does not match (tampered, or a hash collision) is recomputed.
@@ -430,20 +432,20 @@ TEST(Sweep, ChangedSweepFileNeverMixesResults) {
   const auto at = text.find("\"seed\": ");
   ASSERT_NE(at, std::string::npos);
   text.insert(at + 8, "9");
-  write(victim, text);
+  spit(victim, text);
   EXPECT_EQ(run(path, dir / "fresh", 2).computed, 1);
   EXPECT_NE(slurp(victim), text);
 }
 
 TEST(Sweep, PhysicsWorldTrialRecordsSimulatedTime) {
-  const fs::path dir = test_dir();
-  const std::string path = write(dir / "phys.toml",
-                                 "scenario = \"paper.toml\"\n"
-                                 "[vary]\n"
-                                 "world = [\"physics\"]\n"
-                                 "policy = [\"planner\"]\n"
-                                 "[set]\n"
-                                 "\"robots.count\" = 3\n");
+  const testing::TestDir dir = test_dir();
+  const std::string path = spit(dir / "phys.toml",
+                                "scenario = \"paper.toml\"\n"
+                                "[vary]\n"
+                                "world = [\"physics\"]\n"
+                                "policy = [\"planner\"]\n"
+                                "[set]\n"
+                                "\"robots.count\" = 3\n");
   const SweepReport r = run(path, dir / "out", 1);
   ASSERT_TRUE(r.complete);
   std::istringstream in(slurp(dir / "out" / "results.csv"));
@@ -455,10 +457,10 @@ TEST(Sweep, PhysicsWorldTrialRecordsSimulatedTime) {
 }
 
 TEST(Sweep, RunSweepReturnsTheExitStatus) {
-  const fs::path dir = test_dir();
+  const testing::TestDir dir = test_dir();
   SweepOptions o;
-  o.path = write(dir / "s.toml",
-                 "scenario = \"paper.toml\"\n[vary]\npolicy = [\"frontier\", \"planner\"]\n");
+  o.path = spit(dir / "s.toml",
+                "scenario = \"paper.toml\"\n[vary]\npolicy = [\"frontier\", \"planner\"]\n");
   o.out = (dir / "out").string();
   o.quiet = true;
   o.max_trials = 1;
@@ -563,22 +565,6 @@ TEST(Trial, FileRoundTripsExactly) {
   TrialSpec other = t;
   other.description["seed"] = 10;
   EXPECT_FALSE(read_trial_json(nlohmann::json::parse(trial_json(t, r).dump()), other).has_value());
-}
-
-}  // namespace
-}  // namespace fieldcov::study
-
-namespace fieldcov::study {
-namespace {
-
-// The documented example, in full (a few seconds on two cores): run with
-//   test_study --gtest_also_run_disabled_tests --gtest_filter='*Example*'
-TEST(SweepExample, DISABLED_RunsUnderAMinute) {
-  SweepOptions o;
-  o.path = std::string(FIELDCOV_SOURCE_DIR) + "/study/examples/robots-delta.toml";
-  o.out = (test_dir() / "out").string();
-  o.jobs = 2;
-  EXPECT_EQ(run_sweep(o), 0);
 }
 
 }  // namespace

@@ -1,18 +1,20 @@
 #pragma once
-// Running the built `fieldcov` binary from tests: each test in its own folder, stdout and
-// stderr captured, and the one-line bad-input contract checked.
+// Running the built `fieldcov` binary from tests (each in its own TestDir, support/tmpdir.h),
+// stdout and stderr captured, and the one-line bad-input contract checked.
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/tmpdir.h"
 
 namespace fieldcov::testing {
 
@@ -29,19 +31,8 @@ inline std::string quote(const std::string& s) {
   return out + "'";
 }
 
-/// A whole file ("" when it cannot be read).
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Writes `text` to the file `p`.
-inline void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+/// A JSON file (summary.json, ...), parsed; a missing file fails the test (see slurp) and throws.
+inline nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
 /// The lines of `text`, without their line ends.
 inline std::vector<std::string> lines(const std::string& text) {
@@ -64,16 +55,6 @@ inline std::vector<std::string> fields(const std::string& row) {
   return out;
 }
 
-/// A fresh folder for the running test, so that ctest -j can run tests side by side.
-inline fs::path test_dir(const std::string& prefix) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       (prefix + "-" + std::string(info->test_suite_name()) + "-" + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 /// Exit status and output of one run.
 struct Result {
   int status = -1;
@@ -81,11 +62,12 @@ struct Result {
 };
 
 /// Runs `fieldcov ARGS` (ARGS already quoted where needed) in `cwd`, capturing stdout and stderr
-/// into `dir`.
+/// into `dir`. `cwd` defaults to `dir`, so that whatever a command writes to its default place
+/// (runs/..., sweeps/...) lands in the test's folder and goes with it.
 inline Result run(const fs::path& dir, const std::string& args, const fs::path& cwd = {}) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  std::string cmd = quote(kBinary) + " " + args + " >" + quote(out) + " 2>" + quote(err);
-  if (!cwd.empty()) cmd = "cd " + quote(cwd) + " && " + cmd;
+  const std::string cmd = "cd " + quote(cwd.empty() ? dir : cwd) + " && " + quote(kBinary) + " " +
+                          args + " >" + quote(out) + " 2>" + quote(err);
   const int raw = std::system(cmd.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
