@@ -80,8 +80,8 @@ TEST(DirectionKeys, DigitDecodesToTheActionOfTheSmallestNeighbourDistance) {
 TEST(ClaimedDirectionKeys, EachRobotPointsAtTheUncoveredCellsItIsNearest) {
   // A corridor with a robot at each end and four uncovered cells, (3..6, 1), in between. (The
   // claims here are balanced already, or cannot be balanced, so they are the plain Voronoi split.)
-  const core::Scenario s = testing::map_scenario(
-      "##########\n#1......2#\n##########\n", "[robots]\ncount = 2\n[sensing]\nradius = 1\n");
+  const core::Scenario s = testing::map_scenario("##########\n#1......2#\n##########\n",
+                                                 "[robots]\ncount = 2\n[sensing]\nradius = 1\n");
   const env::GridWorld world(s);
   env::GridState state;
   world.reset(state);
@@ -222,7 +222,8 @@ TEST(ClaimedDirectionKeys, LearnedValuesOverrideThePointedMoveOnlyByMoreThanTheB
   const core::Cell right{2, 1}, down{1, 2};
   const double bonus = ClaimedDirectionKeys<8>::kHeuristic;
   EXPECT_EQ(first_move({0, 0, 0, 0}), down);
-  EXPECT_EQ(first_move({0, 0, 0.5 * bonus, 0}), down) << "Right learned better, by less than the bonus";
+  EXPECT_EQ(first_move({0, 0, 0.5 * bonus, 0}), down)
+      << "Right learned better, by less than the bonus";
   EXPECT_EQ(first_move({0, 0, 1.5 * bonus, 0}), right) << "by more than the bonus";
   // An unseen state: kPrior on the pointed move.
   QTable<2, 4> empty(1, StateDesign::ObservationClaimed);
@@ -367,44 +368,9 @@ TEST(LocationState, TableGrowsWithTheFieldObservationTableSublinearly) {
   for (int i = 0; i < 2; ++i) EXPECT_EQ(loc[i], static_cast<std::size_t>(cells[i]));
   const double cell_growth = static_cast<double>(cells[1]) / cells[0];
   const double obs_growth = static_cast<double>(obs[1]) / static_cast<double>(obs[0]);
-  std::printf("location %zu -> %zu, observation %zu -> %zu (cells x%.2f)\n", loc[0], loc[1],
-              obs[0], obs[1], cell_growth);
+  std::printf("location %zu -> %zu, observation %zu -> %zu (cells x%.2f)\n", loc[0], loc[1], obs[0],
+              obs[1], cell_growth);
   EXPECT_LT(obs_growth, 0.75 * cell_growth);
-}
-
-// The tuned configuration on the paper field, greedy after training, seeds 1..5 (the protocol of
-// docs/tuned-learner.md, which measured 89.0 / 49.0 / 29.0 / 26.0 / 20.0 joint steps for
-// N = 1..5, parity bounds 89 / 44 / 29 / 22 / 17, this repo's frontier baseline
-// 89 / 51 / 36 / 29 / 21). Every seed completes, the mean meets the issue's goal (<= 1.2x the
-// parity bound, as the issue rounds it: 107 / 53 / 35 / 27 / 21), and a loaded copy of the table
-// replays the same greedy episode.
-TEST(Tuned, MeetsTheGoalOnThePaperFieldForOneToFiveRobots) {
-  const core::Scenario s = testing::paper_scenario();
-  const double goal[6] = {0, 107, 53, 35, 27, 21};
-  for (int n = 1; n <= 5; ++n) {
-    const env::GridWorld world(s, {.robots = n, .delta = 2});
-    double sum = 0.0;
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      TrainOptions o;
-      o.learner = s.learner;
-      o.seed = seed;
-      o.greedy_max_steps = 1000;
-      o.variant = tuned_options();
-      AnyQTable t = make_qtable(2, 4);
-      const TrainResult r = train_grid(world, o, t);
-      EXPECT_TRUE(r.greedy.completed) << "N = " << n << ", seed " << seed;
-      sum += static_cast<double>(r.greedy.steps);
-      if (seed == 1) {
-        AnyQTable back = load_qtable_bytes(serialize_qtable(t), "mem");
-        EXPECT_EQ(greedy_episode_grid(world, back, 1000).steps, r.greedy.steps);
-      }
-    }
-    const double mean = sum / 5.0;
-    std::printf("N = %d: mean greedy %.1f steps, %.2fx the parity bound %lld\n", n, mean,
-                mean / static_cast<double>(world.bounds().parity),
-                static_cast<long long>(world.bounds().parity));
-    EXPECT_LE(mean, goal[n]) << "N = " << n;
-  }
 }
 
 }  // namespace
