@@ -1,5 +1,5 @@
 #pragma once
-// The paper's grid world with the authors' exact rules (shared/docs/paper-facts.md):
+// The paper's grid world with the authors' exact rules (docs/rules.md):
 // sequential moves in robot order, refused moves into walls, obstacles and occupied cells,
 // rewards by visit count, coverage, termination, observation after the joint step.
 //

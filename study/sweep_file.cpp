@@ -190,8 +190,6 @@ const char* policy_name(PolicyKind p) {
   }
 }
 
-const char* learner_name(LearnerKind l) { return l == LearnerKind::Tuned ? "tuned" : "paper"; }
-
 SweepSpec parse_sweep(const std::string& path) {
   return parse_sweep_string(core::read_file(path, "sweep"), path);
 }
@@ -393,7 +391,7 @@ std::vector<Configuration> configurations(const SweepSpec& spec) {
         const auto p = std::find(kPolicies.begin(), kPolicies.end(), v->display);
         c.policy = static_cast<PolicyKind>(p - kPolicies.begin());
       } else if (v->key == "learner") {
-        c.learner = v->display == "tuned" ? LearnerKind::Tuned : LearnerKind::Paper;
+        c.learner = *learner::parse_learner_name(v->display);  // checked when parsed
       } else {
         c.overrides.push_back({v->key, v->text, core::format_location(v->where)});
       }

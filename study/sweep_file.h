@@ -34,6 +34,7 @@
 
 #include "core/error.h"
 #include "core/scenario.h"
+#include "learner/options.h"
 
 namespace fieldcov::study {
 
@@ -42,15 +43,15 @@ enum class WorldKind : std::uint8_t { Grid, Physics };
 /// The policy a trial evaluates.
 enum class PolicyKind : std::uint8_t { QLearning, Random, Frontier, Planner };
 /// The learner a Q-learning trial trains: the paper's, or the tuned one (`fieldcov train
-/// --learner tuned`).
-enum class LearnerKind : std::uint8_t { Paper, Tuned };
+/// --learner tuned`): the learner's own names (learner/options.h).
+using LearnerKind = learner::LearnerName;
 
 /// "grid" / "physics".
 const char* world_name(WorldKind w);
 /// "qlearning" / "random" / "frontier" / "planner".
 const char* policy_name(PolicyKind p);
 /// "paper" / "tuned".
-const char* learner_name(LearnerKind l);
+using learner::learner_name;
 
 /// One value of a key, as written in the sweep file.
 struct KeyValue {

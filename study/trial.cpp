@@ -23,11 +23,6 @@ EvalEpisode to_episode(const learner::EpisodeStats& s) {
   return {s.steps, s.completed, s.covered, s.target, s.physics ? s.sim_time_s : 0.0};
 }
 
-learner::LearnerName learner_of(const Configuration& config) {
-  return config.learner == LearnerKind::Tuned ? learner::LearnerName::Tuned
-                                              : learner::LearnerName::Paper;
-}
-
 // The keys a configuration sets: as `fieldcov train --set KEY=...`, they win over the named
 // learner configuration.
 std::vector<std::string> set_keys(const Configuration& config) {
@@ -38,7 +33,7 @@ std::vector<std::string> set_keys(const Configuration& config) {
 
 // The learner's options of a qlearning trial: as `fieldcov train --learner NAME --set ...`.
 learner::LearnerOptions trial_learner(const core::Scenario& scenario, const Configuration& config) {
-  return learner::learner_options(scenario.learner, learner_of(config), set_keys(config));
+  return learner::learner_options(scenario.learner, config.learner, set_keys(config));
 }
 
 template <class World>
@@ -56,7 +51,7 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
   switch (config.policy) {
     case PolicyKind::QLearning: {
       const learner::TrainOptions options = learner::make_train_options(
-          scenario.learner, learner_of(config), set_keys(config), seed, cap);
+          scenario.learner, config.learner, set_keys(config), seed, cap);
       learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
       const learner::TrainResult t = learner::train_on(world, options, table);
       TrainFigures f;
@@ -169,7 +164,7 @@ ordered_json trial_description(const SweepSpec& spec, const Configuration& confi
   if (config.policy == PolicyKind::QLearning) {
     const learner::LearnerOptions l = trial_learner(scenario, config);
     if (config.learner != LearnerKind::Paper || l.state != learner::StateDesign::Observation) {
-      d["learner"] = {{"name", learner::learner_name(learner_of(config))},
+      d["learner"] = {{"name", learner::learner_name(config.learner)},
                       {"state", learner::state_design_name(l.state)}};
     }
   }
