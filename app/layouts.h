@@ -28,7 +28,7 @@ void check_layouts(const core::Scenario& scenario, int layouts, const std::strin
 
 /// K worlds of generated layouts, cycled by reset(). The cycle position is the one mutable part
 /// (a const world is reset by the learner); a LayoutCycle serves one training run at a time.
-template <class World>
+template <env::CoverageWorld World>
 class LayoutCycle {
  public:
   using State = typename World::State;

@@ -9,6 +9,7 @@
 #include "core/version.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
+#include "env/world.h"
 #include "learner/qtable.h"
 #include "learner/options.h"
 #include "learner/runner.h"
@@ -36,7 +37,7 @@ learner::LearnerOptions trial_learner(const core::Scenario& scenario, const Conf
   return learner::learner_options(scenario.learner, config.learner, set_keys(config));
 }
 
-template <class World>
+template <env::CoverageWorld World>
 TrialResult run_in(const World& world, const core::Scenario& scenario, const Configuration& config,
                    std::uint64_t seed, int eval_episodes,
                    std::optional<std::int64_t> eval_max_steps) {
