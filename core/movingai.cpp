@@ -10,6 +10,8 @@
 #include <iterator>
 #include <vector>
 
+#include "core/toml_diagnostics.h"
+
 namespace fieldcov::core {
 
 namespace {
@@ -51,14 +53,6 @@ std::string shown(std::string_view s) {
     }
   }
   return "\"" + out + (s.size() > kMax ? "...\"" : "\"");
-}
-
-std::string char_text(char c) {
-  const auto u = static_cast<unsigned char>(c);
-  if (u >= 0x21 && u < 0x7f) return std::string("'") + c + "'";
-  std::array<char, 16> buffer{};
-  std::snprintf(buffer.data(), buffer.size(), "byte 0x%02x", u);
-  return buffer.data();
 }
 
 // Splits "key value" at the first run of blanks; value is "" when there is none.
@@ -175,7 +169,7 @@ MovingAiMap parse_movingai(std::string_view text, const std::string& source_name
                            "'.', 'G', 'S' (passable), 'T', 'W' (obstacle) or '@', 'O' (out of "
                            "bounds) at row " +
                                std::to_string(r + 1) + ", column " + std::to_string(c + 1),
-                           char_text(line.text[static_cast<std::size_t>(c)]));
+                           diag::char_text(line.text[static_cast<std::size_t>(c)]));
       }
       map.cells[static_cast<std::size_t>(r) * width + c] = cell;
     }
