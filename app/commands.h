@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/visuals.h"
+#include "app/recording.h"
 #include "core/scenario.h"
 
 namespace fieldcov::app {
@@ -23,6 +23,7 @@ struct RunOptions {
   std::string out;                ///< --out DIR ("" = default run directory)
   bool quiet = false;             ///< --quiet: no progress bar
   std::string learner = "paper";  ///< --learner paper|tuned (train)
+  bool figures = true;            ///< train: false with --no-figures (summary.md still written)
   /// --layouts K: train: one table across K generated layouts (layout seeds from the scenario's
   /// seed on); eval: cycle through K layouts from --layout-seed.
   std::optional<int> layouts;
@@ -56,12 +57,5 @@ int cmd_validate(const RunOptions& o);
 
 /// `fieldcov replay`: plays `actions_csv`, writes the trace to `trace_out`.
 int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::string& trace_out);
-
-/// The physics section of `fieldcov bench`: joint steps/s, real-time factor and the share of time
-/// outside b2World::Step, on the paper field (N = 3 and 5) and a 64 x 64 m field with 32 robots.
-void bench_physics(const core::Scenario& paper, bool quick);
-
-/// `fieldcov bench`: training and rendering throughput on the paper field, printed as tables.
-int cmd_bench(const std::string& scenario, bool quick);
 
 }  // namespace fieldcov::app

@@ -16,4 +16,7 @@ inline std::string fmt_double(double v) {
 /// Fixed-point text with `digits` decimals, for human-facing tables.
 std::string fmt_fixed(double v, int digits);
 
+/// printf's text as a string, for report lines that tests can read before they are printed.
+std::string fmt_printf(const char* format, ...) __attribute__((format(printf, 1, 2)));
+
 }  // namespace fieldcov::app

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/bench.h"
 #include "app/commands.h"
 #include "app/paper.h"
 #include "app/progress.h"
@@ -66,6 +67,9 @@ int main(int argc, char** argv) {
   train->add_option("--layouts", train_o.layouts,
                     "train one table across K generated layouts ([field.random]), a new one "
                     "each episode: layout seeds from the scenario's seed on");
+  bool no_figures = false;
+  train->add_flag("--no-figures", no_figures,
+                  "skip learning-curve.png/.svg and coverage.png (summary.md is still written)");
   train->add_option("--out", train_o.out,
                     "run directory (default runs/<scenario>-<world>-N<n>-d<delta>-s<seed>)");
 
@@ -166,7 +170,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*train) return fieldcov::app::cmd_train(train_o);
+    if (*train) {
+      train_o.figures = !no_figures;
+      return fieldcov::app::cmd_train(train_o);
+    }
     if (*eval) return fieldcov::app::cmd_eval(eval_o, eval_e);
     if (*render) return fieldcov::app::cmd_render(render_o, render_out, render_size);
     if (*validate) return fieldcov::app::cmd_validate(validate_o);

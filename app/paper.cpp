@@ -12,7 +12,8 @@
 
 #include "app/format.h"
 #include "app/progress.h"
-#include "app/visuals.h"
+#include "app/recording.h"
+#include "app/train_figures.h"
 #include "baselines/baseline.h"
 #include "core/io.h"
 #include "env/grid_world.h"
@@ -93,10 +94,9 @@ TrialResult run_trial(const core::Scenario& base, const RunSpec& spec, int seed)
   const core::Scenario s = run_scenario(base, spec);
   const World world(s);
   // The paper's learner, on the scenario's learner.state (the paper's window by default).
-  const learner::TrainOptions options =
-      learner::make_train_options(s.learner, learner::LearnerName::Paper, {},
-                                  static_cast<std::uint64_t>(seed),
-                                  learner::default_eval_cap(world, s.learner));
+  const learner::TrainOptions options = learner::make_train_options(
+      s.learner, learner::LearnerName::Paper, {}, static_cast<std::uint64_t>(seed),
+      learner::default_eval_cap(world, s.learner));
   learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
   const learner::TrainResult r = learner::train_on(world, options, table);
   TrialResult t;

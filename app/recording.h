@@ -1,19 +1,18 @@
 #pragma once
-// The CLI's pictures: figures after training, eval videos and frames, `fieldcov render`, and the
-// render benchmark. Bad flags throw core::InputError; a missing GL context, font or ffmpeg throws
-// render::RenderError.
+// eval's recordings: the first episode as an MP4 video (--video) or PNG frames (--frames), and
+// the checks of their flags and output paths. Bad flags throw core::InputError; a missing GL
+// context, font or ffmpeg throws render::RenderError.
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "baselines/baseline.h"
+#include "core/rng.h"
 #include "core/scenario.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
 #include "learner/qlearning.h"
 #include "learner/qtable.h"
-#include "render/figure.h"
-#include "render/scene.h"
 
 namespace fieldcov::app {
 
@@ -78,49 +77,5 @@ learner::EpisodeStats record_episode(const core::Scenario& scenario,
                                      std::int64_t max_steps, const std::string& policy_name,
                                      const RecordOptions& options, PixelSize size,
                                      int* frames = nullptr);
-
-/// The last state of one greedy episode of `table` (at most `max_steps` joint steps) as a
-/// coverage map: cells coloured by the robot that covered them first, a robot legend, `overlay`.
-render::Scene greedy_coverage_scene(const env::GridWorld& world, double cell_size,
-                                    learner::AnyQTable& table, std::int64_t max_steps,
-                                    const std::vector<std::string>& overlay);
-render::Scene greedy_coverage_scene(const env::PhysicsCoverageWorld& world, double cell_size,
-                                    learner::AnyQTable& table, std::int64_t max_steps,
-                                    const std::vector<std::string>& overlay);
-
-/// Table I figures of a training run.
-struct TrainFigures {
-  std::int64_t steps_max = 0, steps_min = 0;
-  double steps_avg = 0.0;                      ///< mean after episode 500 (all episodes if fewer)
-  bool long_run = false;                       ///< more than 500 episodes
-  std::optional<std::array<double, 3>> paper;  ///< the paper's max, min, avg for this N, delta
-  std::uint64_t seed = 1;
-  std::int64_t greedy_max_steps = 100000;  ///< the cap the final greedy episode ran with
-};
-
-/// The learning-curve figure of a run: steps per episode, moving average, parity bound.
-render::Figure learning_curve(const core::Scenario& scenario, const env::GridWorld& world,
-                              const learner::TrainResult& result, std::uint64_t seed);
-render::Figure learning_curve(const core::Scenario& scenario,
-                              const env::PhysicsCoverageWorld& world,
-                              const learner::TrainResult& result, std::uint64_t seed);
-
-/// Writes learning-curve.png/.svg, coverage.png and summary.md into `dir`. summary.md and the
-/// SVG are written first, so they exist even when no GL context can be made.
-void write_train_figures(const std::string& dir, const core::Scenario& scenario,
-                         const env::GridWorld& world, const learner::TrainResult& result,
-                         learner::AnyQTable& table, const TrainFigures& figures);
-void write_train_figures(const std::string& dir, const core::Scenario& scenario,
-                         const env::PhysicsCoverageWorld& world, const learner::TrainResult& result,
-                         learner::AnyQTable& table, const TrainFigures& figures);
-
-/// `fieldcov render`: the scenario as loaded, with its raster, starts and windows.
-int cmd_render(const core::Scenario& scenario, const env::GridWorld& world, const std::string& out,
-               const std::optional<std::string>& size);
-int cmd_render(const core::Scenario& scenario, const env::PhysicsCoverageWorld& world,
-               const std::string& out, const std::optional<std::string>& size);
-
-/// The render section of `fieldcov bench`: frames/s at 640x640 and seconds for a 1000-frame MP4.
-void bench_render(const core::Scenario& scenario, bool quick);
 
 }  // namespace fieldcov::app

@@ -1,0 +1,67 @@
+#pragma once
+// The benchmark scenes, defined once: `fieldcov bench` (app/bench.cpp) and the Google Benchmark
+// programs in bench/ measure the same runs on the same fields.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/grid_scene.h"
+#include "core/scenario.h"
+#include "env/grid_world.h"
+#include "env/physics_world.h"
+#include "learner/qlearning.h"
+#include "learner/qtable.h"
+#include "render/scene.h"
+
+namespace fieldcov::app::bench {
+
+/// `paper` (the paper's field) with `robots` robots, radius `delta` and `episodes` training
+/// episodes.
+core::Scenario paper_training(const core::Scenario& paper, int robots, int delta, int episodes);
+
+/// Training options of a benchmark run: the scenario's learner, `seed`, the greedy episode after
+/// training capped at `greedy_max_steps` (0: learner.max_steps).
+learner::TrainOptions train_options(const core::Scenario& s, std::uint64_t seed,
+                                    std::int64_t greedy_max_steps = 0);
+
+/// A 64 x 64 m square, nothing inside, 1 m cells.
+core::Scenario open_field();
+/// Robots on the open field: 32 start cells on an 8 x 4 lattice, 8 cells apart across, 16 down.
+env::PhysicsCoverageConfig open_field_robots();
+/// Uniformly random joint steps per episode on the open field.
+inline constexpr int kOpenFieldSteps = 20;
+
+/// The render scenes: the paper field with 5 robots in the states of one uniformly random
+/// episode (at most 1000 joint steps), drawn as in eval videos (windows outlined, not filled).
+class RenderScenes {
+ public:
+  explicit RenderScenes(const core::Scenario& paper);
+  /// Frame i's scene (the states repeat when i passes the episode's end).
+  render::Scene scene(std::size_t i) const;
+  std::size_t states() const { return m_states.size(); }
+  const core::Scenario& scenario() const { return m_scenario; }
+
+ private:
+  core::Scenario m_scenario;
+  env::GridWorld m_world;
+  std::vector<env::GridState> m_states;
+};
+/// Frame size of the render scenes.
+inline constexpr int kRenderSide = 640;
+
+/// A finished training run to draw a train run's figures of: the paper field, N = 3, delta 2,
+/// 1000 episodes, seed 1, as `fieldcov train scenarios/paper-12x12.toml` trains it.
+struct TrainedPaperRun {
+  explicit TrainedPaperRun(const core::Scenario& paper);
+  core::Scenario scenario;
+  env::GridWorld world;
+  learner::AnyQTable table;
+  learner::TrainResult result;
+  std::int64_t greedy_max_steps = 0;
+};
+
+/// Writes the figures of `run` into `dir` as `fieldcov train` does (train_figures.h).
+void write_figures_of(TrainedPaperRun& run, const std::string& dir);
+
+}  // namespace fieldcov::app::bench

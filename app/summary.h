@@ -1,0 +1,187 @@
+#pragma once
+// The summary.json schemas of `train` and `eval`: one struct each, built from a run's results by
+// plain functions and serialised in one place (to_json below), so the key order and the value
+// types (an integer stays an integer, a missing value is null) are fixed by the struct.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scenario.h"
+#include "discretizer/grid_map.h"
+#include "env/episode.h"
+
+namespace fieldcov::app {
+
+/// What a summary needs to know of the world a run ended on.
+struct WorldFacts {
+  int robots = 0;
+  int delta = 0;
+  int actions = 0;
+  int free_cells = 0;  ///< target (reachable free) cells
+  discretizer::LowerBounds bounds;
+  bool physics = false;  ///< the physics world: the summaries get their physics keys
+};
+
+/// The facts of any coverage world.
+template <class World>
+WorldFacts world_facts(const World& w, bool physics) {
+  return {w.robots(), w.delta(), w.actions(), w.target_cells(), w.bounds(), physics};
+}
+
+/// Physics totals over episodes.
+struct PhysicsTotals {
+  double sim_time_s = 0.0;
+  std::int64_t collisions = 0;
+  double energy_j = 0.0;
+  std::int64_t failed_primitives = 0;
+  void add(const env::EpisodeStats& e);
+};
+PhysicsTotals physics_totals(std::span<const env::EpisodeStats> episodes);
+
+/// The physics settings of a scenario, as train's summary.json states them.
+struct PhysicsSettings {
+  double dt = 0.0;
+  int velocity_iterations = 0;
+  int position_iterations = 0;
+  double robot_radius = 0.0;
+  double max_speed = 0.0;
+  double max_accel = 0.0;
+  std::string sensing_shape;  ///< "square" or "disc"
+  bool occlusion = false;
+  std::string memory;  ///< "none" or "shared"
+};
+PhysicsSettings physics_settings(const core::Scenario& scenario);
+
+/// train's physics keys: training totals, then the final greedy episode's own figures.
+struct TrainPhysics {
+  PhysicsTotals totals;
+  double real_time_factor = 0.0;
+  double joint_steps_per_second = 0.0;
+  PhysicsTotals final_greedy;
+  PhysicsSettings settings;
+};
+
+/// train's "learner" object.
+struct LearnerSummary {
+  std::string name;   ///< --learner
+  std::string state;  ///< the state design
+  double alpha = 0.0, gamma = 0.0, epsilon = 0.0, decay = 0.0;
+  std::int64_t max_steps = 0;
+};
+
+/// train's summary.json, in key order.
+struct TrainSummary {
+  std::string scenario, scenario_file, world;
+  int robots = 0, delta = 0, actions = 0, episodes = 0;
+  std::uint64_t seed = 0, layout_seed = 0;
+  int layouts = 1;
+  std::uint64_t final_greedy_layout_seed = 0;
+  int free_cells = 0;
+  std::int64_t bound_counting = 0, bound_parity = 0;
+  std::int64_t steps_max = 0, steps_min = 0;
+  double steps_avg_after_500 = 0.0;
+  bool long_run = false;  ///< more than 500 episodes (not serialised: the report's wording)
+  std::optional<std::int64_t> final_greedy_steps;  ///< null: the greedy episode did not finish
+  double final_greedy_coverage = 0.0;
+  std::int64_t moves = 0;
+  double train_seconds = 0.0, moves_per_second = 0.0;
+  std::size_t q_states = 0;
+  std::int64_t greedy_max_steps = 0;
+  std::optional<TrainPhysics> physics;  ///< physics world only
+  LearnerSummary learner;
+  std::string version;
+};
+
+/// What a training run produced, for its summary.
+struct TrainOutcome {
+  std::string learner_name;  ///< --learner
+  core::LearnerSpec spec;    ///< the learner settings the run trained with
+  std::string state_design;  ///< learner::state_design_name of the run's design
+  std::int64_t greedy_max_steps = 0;
+  std::uint64_t seed = 1;
+  int layouts = 1;
+  std::uint64_t final_greedy_layout_seed = 0;
+  std::span<const env::EpisodeStats> episodes;
+  env::EpisodeStats greedy;
+  std::int64_t moves = 0;
+  double train_seconds = 0.0;
+  std::size_t q_states = 0;
+};
+
+/// train's summary of a run of `scenario` (loaded from `scenario_file`) ending on `world`.
+TrainSummary make_train_summary(const core::Scenario& scenario, const std::string& scenario_file,
+                                const std::string& world_name, const WorldFacts& world,
+                                const TrainOutcome& run);
+
+/// eval's aggregate over its episodes. Steps figures are of the completed episodes (null when
+/// none completed); ratio_parity is each completed episode's steps over its own layout's parity
+/// bound, averaged.
+struct EvalAggregate {
+  int episodes = 0;
+  int completed = 0;
+  std::optional<double> steps_mean, steps_std;
+  std::optional<std::int64_t> steps_min, steps_max;
+  std::optional<double> ratio_parity;
+  double completed_fraction = 0.0;
+  double coverage_mean = 0.0;
+};
+/// `parity[i]` is the parity bound of the layout episode i ran on.
+EvalAggregate eval_aggregate(std::span<const env::EpisodeStats> episodes,
+                             std::span<const std::int64_t> parity);
+
+/// eval's physics keys: means per episode, and the failed primitives in all.
+struct EvalPhysics {
+  double sim_time_s_mean = 0.0;
+  double collisions_mean = 0.0;
+  double energy_j_mean = 0.0;
+  std::int64_t failed_primitives = 0;
+};
+
+/// eval's summary.json, in key order.
+struct EvalSummary {
+  std::string policy;                      ///< "qtable" or the baseline's name
+  std::optional<std::string> policy_file;  ///< the qtable.bin; null for a baseline
+  double epsilon = 0.0;
+  std::string scenario, world;
+  int robots = 0, delta = 0, episodes = 0;
+  std::uint64_t seed = 0;
+  std::int64_t max_steps = 0;
+  int free_cells = 0;
+  EvalAggregate aggregate;
+  std::int64_t bound_counting = 0, bound_parity = 0;  ///< the first layout's
+  std::optional<int> layouts;                         ///< with --layouts / --layout-seed
+  std::uint64_t layout_seed = 0;                      ///< the first layout's (with `layouts`)
+  std::optional<EvalPhysics> physics;                 ///< physics world only
+  std::string version;
+};
+
+/// What an eval ran, for its summary.
+struct EvalRun {
+  std::string policy;    ///< --policy as given
+  bool builtin = false;  ///< a baseline or random, not a qtable.bin
+  double epsilon = 0.0;
+  std::uint64_t seed = 1;
+  std::int64_t max_steps = 0;
+  std::optional<int> layouts;  ///< set when episodes cycle through layouts
+  std::uint64_t layout_seed = 0;
+  std::span<const env::EpisodeStats> episodes;
+  std::vector<std::int64_t> parity;  ///< per episode: its layout's parity bound
+};
+
+/// eval's summary of `run` on `scenario`, the first episode's world being `world`.
+EvalSummary make_eval_summary(const core::Scenario& scenario, const std::string& world_name,
+                              const WorldFacts& world, const EvalRun& run);
+
+void to_json(nlohmann::ordered_json& j, const TrainSummary& s);
+void to_json(nlohmann::ordered_json& j, const EvalSummary& s);
+
+/// summary.json's text: the JSON indented by 2, and a line end.
+std::string summary_json_text(const TrainSummary& s);
+std::string summary_json_text(const EvalSummary& s);
+
+}  // namespace fieldcov::app
