@@ -1,4 +1,4 @@
-// Replays: a trace worked out by hand from the authors' rules (shared/docs/paper-facts.md), and
+// Replays: a trace worked out by hand from the authors' rules (docs/rules.md), and
 // the action CSV's error messages, each naming file:line:column and the column.
 #include "app/replay.h"
 

@@ -22,7 +22,7 @@ namespace {
 constexpr std::int64_t kCap = 5000;
 constexpr BaselineKind kKinds[] = {BaselineKind::Frontier, BaselineKind::Planner};
 
-// The authors' second field (shared/docs/paper-facts.md): 13 x 13, 21 obstacles, 100 free cells.
+// The authors' second field (docs/rules.md): 13 x 13, 21 obstacles, 100 free cells.
 const char* const kAuthors13 =
     "#############\n"
     "##.....#..#.#\n"

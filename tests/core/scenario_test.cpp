@@ -45,7 +45,7 @@ map = """
 """
 )";
 
-// The field of interface.md, with every other key at a value different from its default.
+// The paper's field (docs/rules.md), with every other key at a value different from its default.
 constexpr const char* kFull = R"(name = "full"
 description = "every key set"
 seed = 42
@@ -456,9 +456,10 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"learner", "episodes = 0", ">= 1, got 0"},
         RangeCase{"learner", "episodes = 3000000000", "at most 2147483647"},
         RangeCase{"learner", "max_steps = 0", ">= 1, got 0"},
-        RangeCase{"learner", "state = \"cell\"",
-                  "\"observation\", \"location\", \"observation+direction\" or \"observation+claimed\", "
-                  "got \"cell\""},
+        RangeCase{
+            "learner", "state = \"cell\"",
+            "\"observation\", \"location\", \"observation+direction\" or \"observation+claimed\", "
+            "got \"cell\""},
         RangeCase{"reward", "new_cell = -1", ">= 0, got -1"},
         RangeCase{"reward", "revisit = -0.5", ">= 0, got -0.5"},
         RangeCase{"physics", "dt = 0", "> 0, got 0"},

@@ -12,7 +12,7 @@ TEST(GridMap, PaperFieldIsTheAuthorsLayout) {
   const GridMap map = rasterize(s);
   ASSERT_EQ(map.cols, 12);
   ASSERT_EQ(map.rows, 12);
-  // The 15 obstacle cells of paper-facts.md, (x right, y down), plus the wall ring.
+  // The paper field's 15 obstacle cells (docs/rules.md), (x right, y down), plus the wall ring.
   const int obstacles[15][2] = {{1, 1}, {1, 10}, {2, 1}, {2, 3}, {2, 7}, {3, 7}, {5, 4}, {6, 1},
                                 {6, 7}, {6, 10}, {7, 1}, {7, 4}, {8, 4}, {8, 9}, {10, 1}};
   int interior_obstacles = 0;

@@ -1,4 +1,4 @@
-// The authors' rules (shared/docs/paper-facts.md), one by one, on hand-built situations.
+// The authors' rules (docs/rules.md), one by one, on hand-built situations.
 #include "env/grid_world.h"
 
 #include <gtest/gtest.h>
