@@ -1,4 +1,4 @@
-// The built `fieldcov` binary against the contract of shared/docs/interface.md: run directory
+// The built `fieldcov` binary against the contract of docs/cli.md: run directory
 // files, determinism, default paths, exit statuses and one-line errors.
 #include <sys/wait.h>
 
@@ -108,14 +108,16 @@ TEST(CliTrain, WritesTheRunDirectory) {
   EXPECT_GT(seconds, 0.0);
   EXPECT_NEAR(j["moves_per_second"].get<double>(), static_cast<double>(3 * total) / seconds,
               1e-6 * j["moves_per_second"].get<double>());
-  EXPECT_GT(j["q_states"].get<std::int64_t>(), 0);
-  if (j["final_greedy_steps"].is_null()) {
-    ASSERT_TRUE(j.contains("final_greedy_coverage"));
-    EXPECT_GE(j["final_greedy_coverage"].get<double>(), 0.0);
-    EXPECT_LT(j["final_greedy_coverage"].get<double>(), 1.0);
-  } else {
-    EXPECT_GE(j["final_greedy_steps"].get<std::int64_t>(), 29);
-  }
+  // The table's size after the last training episode (the episodes.csv column): the greedy
+  // episode after training looks states up without adding any.
+  EXPECT_EQ(j["q_states"], std::stoll(testing::fields(rows.back())[6])) << rows.back();
+  // 30 episodes are far too few for the paper's learner (its Table I runs 1000): with seed 5 the
+  // greedy episode after training falls into a cycle once it has covered 22 of the 85 cells and
+  // runs to its step cap, so the summary has no greedy steps (null, docs/cli.md) and that
+  // coverage. Same binary, scenario and seed, same episode: this is the one outcome.
+  EXPECT_TRUE(j["final_greedy_steps"].is_null()) << j["final_greedy_steps"];
+  EXPECT_EQ(j["greedy_max_steps"], 100000);
+  EXPECT_DOUBLE_EQ(j["final_greedy_coverage"].get<double>(), 22.0 / 85.0);
 }
 
 json without_timing(json j) {
@@ -179,19 +181,48 @@ TEST(CliEval, QTablePolicyWritesItsSummary) {
   EXPECT_EQ(j["episodes"], 3);
   EXPECT_EQ(j["bound_counting"], 28);
   EXPECT_EQ(j["bound_parity"], 29);
-  const double done = j["completed_fraction"];
-  EXPECT_GE(done, 0.0);
-  EXPECT_LE(done, 1.0);
-  EXPECT_GT(j["coverage_mean"].get<double>(), 0.0);
-  EXPECT_LE(j["coverage_mean"].get<double>(), 1.0);
-  if (done == 0.0) {
-    // No greedy episode finished within the cap: no step figures, but the coverage is reported.
-    EXPECT_TRUE(j["steps_mean"].is_null());
-    EXPECT_TRUE(j["ratio_parity"].is_null());
-    EXPECT_LT(j["coverage_mean"].get<double>(), 1.0);
-  } else {
-    EXPECT_LE(j["steps_min"].get<double>(), j["steps_mean"].get<double>());
-    EXPECT_LE(j["steps_mean"].get<double>(), j["steps_max"].get<double>());
+  // Trained as in CliTrain.WritesTheRunDirectory (30 episodes, seed 5): the greedy episode
+  // cycles after covering 22 of the 85 cells. Evaluation is greedy too, from the same starts, so
+  // each of the 3 episodes is that episode, cut at --max-steps: none completes, no step figures
+  // (null), and the coverage is the training's final greedy coverage.
+  EXPECT_EQ(j["completed_fraction"], 0.0);
+  EXPECT_DOUBLE_EQ(j["coverage_mean"].get<double>(), 22.0 / 85.0);
+  EXPECT_DOUBLE_EQ(j["coverage_mean"].get<double>(),
+                   read_json(dir / "run/summary.json")["final_greedy_coverage"].get<double>());
+  for (const char* key : {"steps_mean", "steps_std", "steps_min", "steps_max", "ratio_parity"})
+    EXPECT_TRUE(j[key].is_null()) << key << ": " << j[key];
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const std::vector<std::string> f = testing::fields(rows[k]);
+    EXPECT_EQ(f[1], "3000") << "runs to the cap: " << rows[k];
+    EXPECT_EQ(f[4], "22") << rows[k];
+    EXPECT_EQ(rows[k].substr(1), rows[1].substr(1)) << "greedy episodes are all alike";
+  }
+}
+
+TEST(CliEval, CompletingQTablePolicyReportsItsSteps) {
+  // 500 episodes with seed 5 are enough: the final greedy episode of training covers the field in
+  // 36 joint steps, and the greedy evaluation from the same starts is that episode, 3 times: all
+  // complete, 36 steps each (sd 0), 36 / 29 of the parity bound.
+  const TestDir dir;
+  ASSERT_EQ(train(dir, dir / "run", "--episodes 500 --seed 5").status, 0);
+  EXPECT_EQ(read_json(dir / "run/summary.json")["final_greedy_steps"], 36);
+  const Result r = run(dir, "eval " + quote(kPaper) + " --policy " + quote(dir / "run/qtable.bin") +
+                                " --episodes 3 --max-steps 3000 --out " + quote(dir / "eval"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = read_json(dir / "eval/summary.json");
+  EXPECT_EQ(j["completed_fraction"], 1.0);
+  EXPECT_EQ(j["coverage_mean"], 1.0);
+  EXPECT_EQ(j["steps_mean"], 36.0);
+  EXPECT_EQ(j["steps_std"], 0.0);
+  EXPECT_EQ(j["steps_min"], 36);
+  EXPECT_EQ(j["steps_max"], 36);
+  EXPECT_DOUBLE_EQ(j["ratio_parity"].get<double>(), 36.0 / 29.0);
+  const std::vector<std::string> rows = lines(slurp(dir / "eval/episodes.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const std::vector<std::string> f = testing::fields(rows[k]);
+    EXPECT_EQ(f[1], "36") << rows[k];
+    EXPECT_EQ(f[4], "85") << rows[k];
   }
 }
 

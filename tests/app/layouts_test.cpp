@@ -89,11 +89,29 @@ TEST(LayoutsCli, TunedLearnerTrainsAcrossLayouts) {
   const json j = read_json(dir / "a/summary.json");
   EXPECT_EQ(j["layouts"], 3);
   EXPECT_EQ(j["learner"]["state"], "observation+claimed");
-  // Its table evaluates on unseen layouts.
-  EXPECT_EQ(run(dir, "eval " + quote(kRandom) + " --policy " + quote(dir / "a/qtable.bin") +
-                         " --layout-seed 900 --layouts 2 --max-steps 200 --quiet")
-                .status,
-            0);
+  // Its table covers two layouts it never saw (seeds 900 and 901; it trained on 1111..1113), each
+  // within the cap: 38 and 35 joint steps against a parity bound of 28 on both, so ratio_parity
+  // is their mean over 28. The greedy policy and the layouts are fixed by the seeds: these are
+  // the exact episodes.
+  const Result e = run(dir, "eval " + quote(kRandom) + " --policy " + quote(dir / "a/qtable.bin") +
+                                " --layout-seed 900 --layouts 2 --max-steps 200 --quiet --out " +
+                                quote(dir / "e"));
+  ASSERT_EQ(e.status, 0) << e.err;
+  const json s = read_json(dir / "e/summary.json");
+  EXPECT_EQ(s["layouts"], 2);
+  EXPECT_EQ(s["layout_seed"], 900);
+  EXPECT_EQ(s["episodes"], 2) << "one episode per layout";
+  EXPECT_EQ(s["completed_fraction"], 1.0);
+  EXPECT_EQ(s["coverage_mean"], 1.0);
+  EXPECT_EQ(s["bound_parity"], 28);
+  EXPECT_EQ(s["steps_min"], 35);
+  EXPECT_EQ(s["steps_max"], 38);
+  EXPECT_DOUBLE_EQ(s["ratio_parity"].get<double>(), (38.0 / 28.0 + 35.0 / 28.0) / 2.0);
+  const std::vector<std::string> rows = lines(slurp(dir / "e/episodes.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(fields(rows[1])[1], "38") << "layout 900";
+  EXPECT_EQ(fields(rows[2])[1], "35") << "layout 901";
+  for (std::size_t k = 1; k < rows.size(); ++k) EXPECT_EQ(fields(rows[k])[4], "85") << rows[k];
 }
 
 TEST(LayoutsCli, TrainAcrossLayoutsIsDeterministicAndDiffersFromOneLayout) {

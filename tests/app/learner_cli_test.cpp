@@ -41,11 +41,38 @@ TEST(LearnerCli, TunedRunRecordsItsVariantAndEvaluatesInBothWorlds) {
   }());
   EXPECT_EQ(p["learner"]["name"], "paper");
   EXPECT_EQ(p["learner"]["state"], "observation");
+  // 40 episodes are enough for the tuned learner on the paper field: its greedy episode covers
+  // the field in 29 joint steps, the parity bound, so no policy can do better. The table runs
+  // that same episode in either world (the physics world executes the grid moves as motion
+  // primitives, none of which fails here): 29 steps, complete, the same rewards and cells.
+  EXPECT_EQ(j["final_greedy_steps"], 29);
+  EXPECT_EQ(j["bound_parity"], 29);
+  std::string grid_row;
   for (const char* world : {"grid", "physics"}) {
+    const fs::path out = dir / (std::string("e-") + world);
     r = run(dir, "eval " + quote(kPaper) + " --world " + world + " --policy " +
-                     quote(dir / "t/qtable.bin") + " --episodes 1 --max-steps 300");
-    EXPECT_EQ(r.status, 0) << world << ": " << r.err;
+                     quote(dir / "t/qtable.bin") + " --episodes 1 --max-steps 300 --out " +
+                     quote(out));
+    ASSERT_EQ(r.status, 0) << world << ": " << r.err;
+    const json e = read_json(out / "summary.json");
+    EXPECT_EQ(e["world"], world);
+    EXPECT_EQ(e["completed_fraction"], 1.0) << world;
+    EXPECT_EQ(e["steps_mean"], 29.0) << world;
+    EXPECT_EQ(e["ratio_parity"], 1.0) << world;
+    const auto rows = testing::lines(slurp(out / "episodes.csv"));
+    ASSERT_EQ(rows.size(), 2u) << world;
+    // episode,steps,reward,epsilon,covered,free,q_states: the physics-only columns follow.
+    const auto f = testing::fields(rows[1]);
+    ASSERT_GE(f.size(), 7u) << rows[1];
+    const std::string row = f[0] + "," + f[1] + "," + f[2] + "," + f[3] + "," + f[4] + "," + f[5];
+    if (grid_row.empty()) {
+      grid_row = row;
+    } else {
+      EXPECT_EQ(row, grid_row) << "the physics episode is the grid's";
+      EXPECT_EQ(e["failed_primitives"], 0);
+    }
   }
+  EXPECT_EQ(grid_row, "1,29,815,0,85,85");
 }
 
 TEST(LearnerCli, LocationStateHasOneStatePerCell) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
@@ -120,6 +121,12 @@ TEST(RenderCli, RecordingDoesNotChangeTheEpisodes) {
   ASSERT_EQ(
       run(dir, args + quote(dir / "rec") + " --size 64x64 --frames " + quote(dir / "f")).status, 0);
   EXPECT_EQ(slurp(dir / "plain/episodes.csv"), slurp(dir / "rec/episodes.csv"));
+  // And the frames are those of the first of these episodes: its reset state and every joint step.
+  const std::vector<std::string> rows = testing::lines(slurp(dir / "rec/episodes.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(dir / "f")) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, std::stoi(testing::fields(rows[1])[1]) + 1);
 }
 
 TEST(RenderCli, TrainWritesFiguresAndSummary) {

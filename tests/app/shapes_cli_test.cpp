@@ -37,8 +37,23 @@ TEST(ShapesCli, MovingAiMapIsAScenario) {
   const auto j = testing::read_json(dir / "t/summary.json");
   EXPECT_EQ(j["scenario"], "tiny");
   EXPECT_EQ(j["free_cells"], 7);
-  r = run(dir, "eval " + quote(dir / "tiny.map") + " --robots 2 --policy planner --world physics");
-  EXPECT_EQ(r.status, 0) << r.err;
+  // The planner in the physics world: 7 free cells, 2 of them covered at the start, and a parity
+  // bound of 3 joint steps, which the planner's routes meet in every one of the 10 (alike)
+  // episodes, without a failed primitive.
+  r = run(dir, "eval " + quote(dir / "tiny.map") +
+                   " --robots 2 --policy planner --world physics --out " + quote(dir / "e"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto e = testing::read_json(dir / "e/summary.json");
+  EXPECT_EQ(e["world"], "physics");
+  EXPECT_EQ(e["free_cells"], 7);
+  EXPECT_EQ(e["bound_parity"], 3);
+  EXPECT_EQ(e["episodes"], 10);
+  EXPECT_EQ(e["completed_fraction"], 1.0);
+  EXPECT_EQ(e["steps_mean"], 3.0);
+  EXPECT_EQ(e["steps_std"], 0.0);
+  EXPECT_EQ(e["ratio_parity"], 1.0);
+  EXPECT_EQ(e["failed_primitives"], 0);
+  EXPECT_EQ(testing::lines(slurp(dir / "e/episodes.csv")).size(), 11u);
 }
 
 TEST(ShapesCli, BrokenMapNamesFileAndLine) {

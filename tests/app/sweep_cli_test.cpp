@@ -1,5 +1,9 @@
 // `fieldcov sweep` through the built binary: the output folder, --jobs independence, resume, and
 // one-line errors (the sweep engine itself is tested in tests/study/).
+#include <sys/wait.h>
+
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -46,13 +50,19 @@ TEST(SweepCli, WritesResultsIndependentOfJobsAndResumes) {
 
 TEST(SweepCli, KilledHalfwayAndRerunGivesTheUninterruptedResults) {
   const TestDir dir;
+  // With 1000 episodes the 18 trials take about 1.2 s of computing (with 300, 0.4 s), most of it
+  // after the third trial file appears, so the watcher below always kills the sweep well before
+  // its end, even on a loaded machine: the kill finds 4 to 6 trials done (with 300 episodes, up
+  // to 12 of the 18, too close to the end).
   spit(dir / "s.toml", "scenario = \"" + kPaper +
                            "\"\nseeds = 3\n[vary]\n\"robots.count\" = [1, 2, 3]\n"
-                           "\"sensing.radius\" = [1, 2]\n[set]\n\"learner.episodes\" = 300\n");
+                           "\"sensing.radius\" = [1, 2]\n[set]\n\"learner.episodes\" = 1000\n");
   ASSERT_EQ(
       run(dir, "sweep " + quote(dir / "s.toml") + " --quiet --out " + quote(dir / "whole")).status,
       0);
-  // SIGKILL once three trials are done: no chance to clean up, as when a machine goes down.
+  // SIGKILL once three trials are done: no chance to clean up, as when a machine goes down. The
+  // command's exit status is that of `wait`, the killed sweep's (the shell's "Killed" note is
+  // dropped).
   const std::string cut = quote(dir / "cut");
   const std::string cmd = "cd " + quote(dir.path()) + " && (" + quote(testing::kBinary) +
                           " sweep " + quote(dir / "s.toml") + " --quiet --out " + cut +
@@ -61,17 +71,24 @@ TEST(SweepCli, KilledHalfwayAndRerunGivesTheUninterruptedResults) {
                           cut +
                           "/trials/*.json 2>/dev/null | wc -l); "
                           "if [ \"$n\" -ge 3 ]; then kill -9 $pid; break; fi; sleep 0.02; done; "
-                          "wait $pid; true)";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+                          "wait $pid) 2>/dev/null";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw)) << raw;
+  // The shell reports a child killed by signal S as 128 + S: the sweep was killed, it did not
+  // finish first.
+  EXPECT_EQ(WEXITSTATUS(raw), 128 + SIGKILL);
   std::size_t finished = 0;
-  if (fs::exists(dir / "cut/trials"))
-    for (const auto& e : fs::directory_iterator(dir / "cut/trials"))
-      finished += e.path().extension() == ".json";
+  for (const auto& e : fs::directory_iterator(dir / "cut/trials"))
+    finished += e.path().extension() == ".json";
   EXPECT_GE(finished, 3u);
   EXPECT_LT(finished, 18u) << "killed before the end";
+  EXPECT_FALSE(fs::exists(dir / "cut/results.csv"))
+      << "results.csv is written after the last trial";
   const Result r = run(dir, "sweep " + quote(dir / "s.toml") + " --out " + quote(dir / "cut"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find(std::to_string(finished) + " reused"), std::string::npos)
+  EXPECT_NE(r.out.find(std::to_string(18 - finished) + " computed, " + std::to_string(finished) +
+                       " reused"),
+            std::string::npos)
       << "finished trials are not computed again: " << r.out;
   EXPECT_EQ(slurp(dir / "cut/results.csv"), slurp(dir / "whole/results.csv"));
 }

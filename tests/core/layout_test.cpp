@@ -193,13 +193,23 @@ TEST(RandomLayout, ConnectivityIsKeptInACorridor) {
   // A 1-cell corridor: with connectivity only an end can be taken (each cell is tried once, in
   // random order, so a middle cell drawn early is passed over).
   const std::string corridor = "[field]\nmap = \"\"\"\n#######\n#.....#\n#######\n\"\"\"\n";
+  int left_ends = 0;
   for (int seed = 0; seed < 20; ++seed) {
     const Scenario one = load_scenario_string(
         "seed = " + std::to_string(seed) + "\n" + corridor + "[field.random]\nobstacles = 1\n",
         "t");
-    EXPECT_TRUE(one.field.at(1, 1) == MapCell::Blocked || one.field.at(5, 1) == MapCell::Blocked);
+    // One obstacle, and taking a middle cell would split the corridor: exactly one end is
+    // blocked, never both and never neither.
+    const bool left = one.field.at(1, 1) == MapCell::Blocked;
+    const bool right = one.field.at(5, 1) == MapCell::Blocked;
+    EXPECT_NE(left, right) << "seed " << seed;
+    EXPECT_EQ(count(one.field, MapCell::Free), 4) << "seed " << seed;
     EXPECT_EQ(connected_free(one.field), 4);
+    left_ends += left;
   }
+  // Which end is taken is the seed's draw, not a fixed choice: seeds 0..19 take the left end 12
+  // times and the right end 8 times (the layout stream of each seed is fixed).
+  EXPECT_EQ(left_ends, 12);
   EXPECT_THAT(load_error(corridor + "[field.random]\nobstacles = 10\n"),
               HasSubstr("test.toml:7:1: field.random.obstacles: expected at most"));
   EXPECT_THAT(load_error(corridor + "[field.random]\nobstacles = 10\n"),
