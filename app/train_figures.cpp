@@ -163,6 +163,10 @@ render::Scene greedy_coverage_scene(const World& world, double cell_size, learne
   return coverage_scene_any(world, cell_size, table, max_steps, so, nullptr);
 }
 
+// Figures are written once per run: fast compression (render/image.h) keeps a train run's cost
+// beyond its training loop low; no test pins their bytes.
+constexpr render::PngCompression kFigurePng = render::PngCompression::Fast;
+
 template <class World>
 void write_train_figures(const std::string& dir, const core::Scenario& scenario, const World& world,
                          const learner::TrainResult& result, learner::AnyQTable& table,
@@ -170,7 +174,7 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
   const render::Figure curve = learning_curve(scenario, world, result, tf.seed);
   render::Renderer renderer;  // throws RenderError without GL or font
   core::write_file_atomic(dir + "/learning-curve.svg", render::figure_svg(curve, &renderer.font()));
-  render::write_png(dir + "/learning-curve.png", renderer.render(curve));
+  render::write_png(dir + "/learning-curve.png", renderer.render(curve), kFigurePng);
 
   // The final greedy episode again (deterministic), drawn in its last state.
   GridSceneOptions so;
@@ -181,7 +185,7 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
   const render::Scene scene =
       coverage_scene_any(world, scenario.field.cell_size, table, tf.greedy_max_steps, so, &steps);
   FIELDCOV_ASSERT(steps == result.greedy.steps);
-  render::write_png(dir + "/coverage.png", renderer.render(scene, 800, 880));
+  render::write_png(dir + "/coverage.png", renderer.render(scene, 800, 880), kFigurePng);
 }
 
 #define FIELDCOV_TRAIN_FIGURES(World)                                                          \

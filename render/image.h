@@ -21,9 +21,20 @@ struct Image {
   }
 };
 
-/// Encodes `image` as PNG bytes (stb_image_write).
-std::string encode_png(const Image& image);
+/// How a PNG is compressed.
+enum class PngCompression : unsigned char {
+  /// stb_image_write's encoder: every row tried with all five filters, its own deflate at level
+  /// 8. Slow (about 0.1 s for an 800 x 880 picture) but the bytes every frame has always had.
+  Standard,
+  /// No row filter and zlib's fastest deflate: about ten times faster, files about as small
+  /// for fieldcov's flat-coloured pictures. The train figures use it (written once per run).
+  Fast,
+};
+
+/// Encodes `image` as PNG bytes.
+std::string encode_png(const Image& image, PngCompression compression = PngCompression::Standard);
 /// Writes `image` as a PNG file atomically; throws std::runtime_error when it cannot.
-void write_png(const std::string& path, const Image& image);
+void write_png(const std::string& path, const Image& image,
+               PngCompression compression = PngCompression::Standard);
 
 }  // namespace fieldcov::render
