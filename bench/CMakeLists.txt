@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
+# The scenes are app/bench_scenes.h's (in fieldcov_app_lib), shared with `fieldcov bench`.
 add_executable(bench_grid bench_grid.cpp)
-target_link_libraries(bench_grid PRIVATE fieldcov_learner benchmark::benchmark)
+target_link_libraries(bench_grid PRIVATE fieldcov_app_lib benchmark::benchmark)
 target_compile_definitions(bench_grid PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(bench_render bench_render.cpp)
@@ -8,5 +9,5 @@ target_link_libraries(bench_render PRIVATE fieldcov_app_lib benchmark::benchmark
 target_compile_definitions(bench_render PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(bench_physics bench_physics.cpp)
-target_link_libraries(bench_physics PRIVATE fieldcov_learner benchmark::benchmark)
+target_link_libraries(bench_physics PRIVATE fieldcov_app_lib benchmark::benchmark)
 target_compile_definitions(bench_physics PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

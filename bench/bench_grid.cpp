@@ -1,11 +1,12 @@
 // Grid-world training throughput (robot-moves per second) on the paper field, N = 3.
-// The same measurement is printed by `fieldcov bench`.
+// The same measurement, on the same scenes (app/bench_scenes.h), is printed by `fieldcov bench`.
 #include <benchmark/benchmark.h>
 
 #include <array>
 #include <string>
 #include <unordered_map>
 
+#include "app/bench_scenes.h"
 #include "core/scenario.h"
 #include "env/grid_world.h"
 #include "learner/runner.h"
@@ -14,12 +15,9 @@ namespace {
 
 // The paper field with N = 3, the given radius and the paper's 1000 episodes.
 fieldcov::core::Scenario paper_run(int delta) {
-  fieldcov::core::Scenario s =
-      fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
-  s.robots.count = 3;
-  s.sensing.radius = delta;
-  s.learner.episodes = 1000;
-  return s;
+  return fieldcov::app::bench::paper_training(
+      fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml"), 3, delta,
+      1000);
 }
 
 void BM_TrainPaperField(benchmark::State& st) {
@@ -29,9 +27,7 @@ void BM_TrainPaperField(benchmark::State& st) {
   std::int64_t moves = 0;
   std::uint64_t seed = 1;
   for (auto _ : st) {
-    fieldcov::learner::TrainOptions options;
-    options.learner = s.learner;
-    options.seed = seed++;
+    const auto options = fieldcov::app::bench::train_options(s, seed++);
     auto table = fieldcov::learner::make_qtable(delta, world.actions());
     const auto r = fieldcov::learner::train_grid(world, options, table);
     moves += r.moves;
@@ -48,8 +44,7 @@ void BM_TrainWarmTable(benchmark::State& st) {
   const int delta = static_cast<int>(st.range(0));
   const fieldcov::core::Scenario s = paper_run(delta);
   const fieldcov::env::GridWorld world(s);
-  fieldcov::learner::TrainOptions options;
-  options.learner = s.learner;
+  auto options = fieldcov::app::bench::train_options(s, 1);
   auto table = fieldcov::learner::make_qtable(delta, world.actions());
   fieldcov::learner::train_grid(world, options, table);
   std::int64_t moves = 0;

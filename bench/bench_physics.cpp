@@ -1,12 +1,14 @@
 // Physics-world throughput: joint steps per second and real-time factor (simulated seconds per
 // wall second) on the paper field with 3 and 5 robots (epsilon-greedy training with the paper's
-// schedule, and uniformly random moves) and on an open 64 x 64 m metric field with 32 robots.
+// schedule, and uniformly random moves) and on an open 64 x 64 m metric field with 32 robots:
+// the scenes of app/bench_scenes.h, which `fieldcov bench` measures too.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "app/bench_scenes.h"
 #include "core/rng.h"
 #include "core/scenario.h"
 #include "env/physics_world.h"
@@ -15,35 +17,13 @@
 namespace {
 
 using fieldcov::core::Scenario;
-using fieldcov::env::PhysicsCoverageConfig;
 using fieldcov::env::PhysicsCoverageWorld;
 
-Scenario paper_run(int robots) {
-  Scenario s = fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
-  s.robots.count = robots;
-  return s;
-}
-
-// A 64 x 64 m square, nothing inside, 1 m cells.
-Scenario open_field() {
-  return fieldcov::core::load_scenario_string(R"(
-name = "open-64x64"
-[field]
-cell_size = 1.0
-boundary = [[0, 0], [64, 0], [64, 64], [0, 64]]
-[robots]
-count = 1
-)",
-                                              "open-64x64.toml");
-}
-
-// 32 start cells spread over the open field: an 8 x 4 lattice, 8 cells apart across and 16 down.
-std::vector<fieldcov::core::Cell> lattice_starts() {
-  std::vector<fieldcov::core::Cell> starts;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 8; ++c) starts.push_back({4 + 8 * c, 8 + 16 * r});
-  }
-  return starts;
+// The paper field with `robots` robots and a short training schedule.
+Scenario paper_run(int robots, int episodes = 20) {
+  const Scenario paper =
+      fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
+  return fieldcov::app::bench::paper_training(paper, robots, paper.sensing.radius, episodes);
 }
 
 void set_counters(benchmark::State& st, std::int64_t joint_steps, double sim_seconds) {
@@ -57,16 +37,13 @@ void set_counters(benchmark::State& st, std::int64_t joint_steps, double sim_sec
 // 200 joint steps: mostly exploring, as most of a 1000-episode run's joint steps are.
 void BM_PhysicsTrainPaperField(benchmark::State& st) {
   Scenario s = paper_run(static_cast<int>(st.range(0)));
-  s.learner.episodes = 20;
   s.learner.max_steps = 200;
   const PhysicsCoverageWorld world(s);
   std::int64_t steps = 0;
   double sim = 0.0;
   std::uint64_t seed = 1;
   for (auto _ : st) {
-    fieldcov::learner::TrainOptions options;
-    options.learner = s.learner;
-    options.seed = seed++;
+    const auto options = fieldcov::app::bench::train_options(s, seed++);
     auto table = fieldcov::learner::make_qtable(world.delta(), world.actions());
     const auto r = fieldcov::learner::train_physics(world, options, table);
     for (const auto& e : r.episodes) {
@@ -95,15 +72,14 @@ BENCHMARK(BM_PhysicsRandomPaperField)->Arg(3)->Arg(5)->Unit(benchmark::kMillisec
 
 // 32 robots taking uniformly random joint steps on the open 64 x 64 m field, 20 per episode.
 void BM_PhysicsRandomOpenField(benchmark::State& st) {
-  PhysicsCoverageConfig config;
-  config.robots = 32;
-  config.starts = lattice_starts();
-  const PhysicsCoverageWorld world(open_field(), config);
+  const PhysicsCoverageWorld world(fieldcov::app::bench::open_field(),
+                                   fieldcov::app::bench::open_field_robots());
   fieldcov::core::Rng rng(1, "exploration");
   std::int64_t steps = 0;
   double sim = 0.0;
   for (auto _ : st) {
-    const auto e = fieldcov::learner::random_episode_physics(world, rng, 20);
+    const auto e = fieldcov::learner::random_episode_physics(world, rng,
+                                                             fieldcov::app::bench::kOpenFieldSteps);
     steps += e.steps;
     sim += e.sim_time_s;
   }

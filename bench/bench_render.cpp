@@ -1,51 +1,47 @@
 // Rendering throughput at 640x640 on the paper field with 5 robots: frames rendered to RGBA per
-// second (no encoding; target >= 500), PNG encoding, and the MP4 pipe to ffmpeg.
-// `fieldcov bench` prints the same render and MP4 figures.
+// second (no encoding; target >= 500), PNG encoding (stb's and the figures' fast one), the MP4
+// pipe to ffmpeg, and the figures of a train run. The scenes are app/bench_scenes.h's, which
+// `fieldcov bench` measures too.
 #include <benchmark/benchmark.h>
+
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "app/grid_scene.h"
+#include "app/bench_scenes.h"
 #include "core/scenario.h"
-#include "env/grid_world.h"
 #include "render/renderer.h"
 #include "render/video.h"
 
 namespace {
 
 namespace fr = fieldcov::render;
+namespace fb = fieldcov::app::bench;
 
-// Scenes of a 5-robot walk on the paper field: robots shift one cell a frame where they can.
-std::vector<fr::Scene> paper_scenes() {
-  fieldcov::core::Scenario s =
-      fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
-  s.robots.count = 5;
-  const fieldcov::env::GridWorld world(s);
-  fieldcov::env::GridState state;
-  world.reset(state);
-  std::vector<fr::Scene> scenes;
-  std::vector<fieldcov::env::Action> act(5);
-  std::vector<double> reward(5);
-  fieldcov::app::GridSceneOptions options;
-  options.sensing_fill = false;  // as in eval videos
-  for (int i = 0; i < 64; ++i) {
-    for (int r = 0; r < 5; ++r) act[r] = static_cast<fieldcov::env::Action>((i / 3 + r) % 4);
-    world.step(state, act, reward);
-    options.overlay = {"paper-12x12 · N = 5", "step " + std::to_string(i)};
-    scenes.push_back(fieldcov::app::grid_scene(world, state, s.field.cell_size, options));
-  }
+fieldcov::core::Scenario paper() {
+  return fieldcov::core::load_scenario(FIELDCOV_SOURCE_DIR "/scenarios/paper-12x12.toml");
+}
+
+// The render scenes, built once (the benchmark times drawing, not scene building).
+const std::vector<fr::Scene>& paper_scenes() {
+  static const std::vector<fr::Scene> scenes = [] {
+    const fb::RenderScenes source(paper());
+    std::vector<fr::Scene> out;
+    for (std::size_t i = 0; i < source.states(); ++i) out.push_back(source.scene(i));
+    return out;
+  }();
   return scenes;
 }
 
 void BM_RenderPaperField640(benchmark::State& st) {
-  const std::vector<fr::Scene> scenes = paper_scenes();
+  const std::vector<fr::Scene>& scenes = paper_scenes();
   fr::Renderer renderer;
   fr::Image frame;
   std::size_t i = 0;
   for (auto _ : st) {
-    renderer.render(scenes[i++ % scenes.size()], 640, 640, frame);
+    renderer.render(scenes[i++ % scenes.size()], fb::kRenderSide, fb::kRenderSide, frame);
     benchmark::DoNotOptimize(frame.rgba.data());
   }
   st.counters["frames_per_s"] =
@@ -53,25 +49,31 @@ void BM_RenderPaperField640(benchmark::State& st) {
 }
 BENCHMARK(BM_RenderPaperField640)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
+// Arg 0: stb's encoder (frames); 1: the fast one (train figures).
 void BM_EncodePng640(benchmark::State& st) {
   fr::Renderer renderer;
-  const fr::Image frame = renderer.render(paper_scenes()[10], 640, 640);
-  for (auto _ : st) benchmark::DoNotOptimize(fr::encode_png(frame));
+  const fr::Image frame =
+      renderer.render(paper_scenes()[10 % paper_scenes().size()], fb::kRenderSide, fb::kRenderSide);
+  const auto compression =
+      st.range(0) == 0 ? fr::PngCompression::Standard : fr::PngCompression::Fast;
+  for (auto _ : st) benchmark::DoNotOptimize(fr::encode_png(frame, compression));
 }
-BENCHMARK(BM_EncodePng640)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodePng640)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Mp4OfFrames640(benchmark::State& st) {
   const int frames = static_cast<int>(st.range(0));
-  const std::vector<fr::Scene> scenes = paper_scenes();
+  const std::vector<fr::Scene>& scenes = paper_scenes();
   fr::Renderer renderer;
   fr::Image frame;
-  const auto file = std::filesystem::temp_directory_path() / "fieldcov-bench-render.mp4";
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("fieldcov-bench-render-" + std::to_string(::getpid()) + ".mp4");
   for (auto _ : st) {
     fr::VideoConfig config;
     config.fps = 30;
     fr::VideoWriter video(file.string(), config);
     for (int i = 0; i < frames; ++i) {
-      renderer.render(scenes[static_cast<std::size_t>(i) % scenes.size()], 640, 640, frame);
+      renderer.render(scenes[static_cast<std::size_t>(i) % scenes.size()], fb::kRenderSide,
+                      fb::kRenderSide, frame);
       video.write(frame);
     }
     video.close();
@@ -79,6 +81,18 @@ void BM_Mp4OfFrames640(benchmark::State& st) {
   std::filesystem::remove(file);
 }
 BENCHMARK(BM_Mp4OfFrames640)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The figures `fieldcov train scenarios/paper-12x12.toml` writes (learning curve PNG and SVG,
+// coverage map PNG), each time with a fresh renderer (GL context and font), as a train run does.
+void BM_TrainFigures(benchmark::State& st) {
+  fb::TrainedPaperRun run(paper());
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fieldcov-bench-figures-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (auto _ : st) fb::write_figures_of(run, dir.string());
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_TrainFigures)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
