@@ -18,6 +18,7 @@
 #include "core/io.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
+#include "env/world.h"
 #include "learner/runner.h"
 #include "render/color.h"
 #include "render/renderer.h"
@@ -27,7 +28,7 @@ namespace fieldcov::app {
 
 namespace {
 
-// The authors' own result files (shared/docs/paper-facts.md). They published no δ = 1 run (they
+// The authors' own result files (docs/rules.md). They published no δ = 1 run (they
 // stopped it after 300 episodes).
 constexpr PaperRow kPaperRows[] = {
     {1, 2, 3180, 124, 133.1}, {2, 2, 1644, 55, 72.6}, {3, 2, 1172, 37, 46.2},
@@ -89,7 +90,7 @@ core::Scenario run_scenario(const core::Scenario& base, const RunSpec& r) {
   return s;
 }
 
-template <class World>
+template <env::CoverageWorld World>
 TrialResult run_trial(const core::Scenario& base, const RunSpec& spec, int seed) {
   const core::Scenario s = run_scenario(base, spec);
   const World world(s);
@@ -114,7 +115,7 @@ TrialResult run_trial(const core::Scenario& base, const RunSpec& spec, int seed)
   return t;
 }
 
-template <class World>
+template <env::CoverageWorld World>
 Baselines run_baselines(const core::Scenario& base, const RunSpec& spec, int seeds) {
   const core::Scenario s = run_scenario(base, spec);
   const World world(s);
@@ -180,24 +181,32 @@ render::Figure curves(const std::string& title, const std::vector<int>& runs,
   return f;
 }
 
-template <class World>
-int paper_in(const PaperOptions& o, const core::Scenario& base) {
+// Every run's trials (one per seed) and baselines, and the wall time they took.
+struct PaperResults {
+  std::vector<std::vector<TrialResult>> trials;  // per run, per seed
+  std::vector<Baselines> baselines;              // per run
+  double seconds = 0.0;
+};
+
+// Runs every (run, seed) trial, then one baseline item per run, on `o.jobs` threads; each item
+// writes only its own slot, so the results do not depend on the number of threads.
+template <env::CoverageWorld World>
+PaperResults run_all(const PaperOptions& o, const core::Scenario& base) {
   const int seeds = o.seeds;
   const int total = kRunCount * seeds;
-  std::vector<std::vector<TrialResult>> results(kRunCount, std::vector<TrialResult>(seeds));
-  std::vector<Baselines> base_results(kRunCount);
+  PaperResults out;
+  out.trials.assign(kRunCount, std::vector<TrialResult>(seeds));
+  out.baselines.resize(kRunCount);
   Progress progress(total + kRunCount, !o.quiet && Progress::stderr_is_terminal(), "paper");
   std::mutex lock;
   std::atomic<int> next{0}, done{0};
   const auto t0 = std::chrono::steady_clock::now();
-  // Work items: every (run, seed) trial, then one baseline item per run; each writes only its
-  // own slot, so the results do not depend on the number of threads.
   auto worker = [&] {
     for (int i = next++; i < total + kRunCount; i = next++) {
       if (i < total) {
-        results[i / seeds][i % seeds] = run_trial<World>(base, kRuns[i / seeds], i % seeds + 1);
+        out.trials[i / seeds][i % seeds] = run_trial<World>(base, kRuns[i / seeds], i % seeds + 1);
       } else {
-        base_results[i - total] = run_baselines<World>(base, kRuns[i - total], seeds);
+        out.baselines[i - total] = run_baselines<World>(base, kRuns[i - total], seeds);
       }
       const std::lock_guard<std::mutex> g(lock);
       const int d = ++done;
@@ -209,122 +218,150 @@ int paper_in(const PaperOptions& o, const core::Scenario& base) {
   worker();
   for (std::thread& t : pool) t.join();
   progress.finish();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
 
-  // runs.csv: every trial (no timing, so the file is identical run to run).
+// runs.csv: every trial (no timing, so the file is identical run to run).
+std::string runs_csv(const PaperResults& r) {
   std::string csv =
       "robots,delta,seed,steps_max,steps_min,steps_avg_after_500,final_greedy_steps,"
       "final_greedy_coverage,q_states\n";
-  for (int r = 0; r < kRunCount; ++r) {
-    for (int k = 0; k < seeds; ++k) {
-      const TrialResult& t = results[r][k];
-      csv += std::to_string(kRuns[r].robots) + "," + std::to_string(kRuns[r].delta) + "," +
+  for (int run = 0; run < kRunCount; ++run) {
+    for (std::size_t k = 0; k < r.trials[run].size(); ++k) {
+      const TrialResult& t = r.trials[run][k];
+      csv += std::to_string(kRuns[run].robots) + "," + std::to_string(kRuns[run].delta) + "," +
              std::to_string(k + 1) + "," + std::to_string(t.smax) + "," + std::to_string(t.smin) +
              "," + fmt_double(t.avg_after) + "," +
              (t.greedy_done ? std::to_string(t.greedy_steps) : std::string()) + "," +
              fmt_double(t.greedy_coverage) + "," + std::to_string(t.q_states) + "\n";
     }
   }
-  core::write_file_atomic(o.out + "/runs.csv", csv);
+  return csv;
+}
 
-  // tables.md
-  auto row = [&](int r) {
-    const RunSpec& spec = kRuns[r];
-    std::vector<double> mx, mn, av, greedy;
-    for (const TrialResult& t : results[r]) {
-      mx.push_back(static_cast<double>(t.smax));
-      mn.push_back(static_cast<double>(t.smin));
-      av.push_back(t.avg_after);
-      if (t.greedy_done) greedy.push_back(static_cast<double>(t.greedy_steps));
-    }
-    const Baselines& b = base_results[r];
-    const PaperRow* authors = paper_row(base, spec.robots, spec.delta);
-    auto paper = [&](double PaperRow::*v, int digits) {
-      return authors ? fmt_fixed(authors->*v, digits) : "–";
-    };
-    const Stat g = stat(greedy);
-    return "| " + std::to_string(spec.robots) + " | " + std::to_string(spec.delta) + " | " +
-           pm(stat(mx), 0) + " | " + paper(&PaperRow::max, 0) + " | " + pm(stat(mn), 1) + " | " +
-           paper(&PaperRow::min, 0) + " | " + pm(stat(av), 1) + " | " + paper(&PaperRow::avg, 1) +
-           " | " + (g.n > 0 ? fmt_fixed(g.mean, 1) : "–") + " (" + std::to_string(g.n) + "/" +
-           std::to_string(seeds) + ") | " + std::to_string(b.bounds.counting) + " | " +
-           std::to_string(b.bounds.parity) + " | " +
-           (b.random_done > 0 ? fmt_fixed(b.random_mean, 0) : "–") + " | " +
-           (b.frontier ? std::to_string(*b.frontier) : "–") + " | " +
-           (b.planner ? std::to_string(*b.planner) : "–") + " |\n";
+// One row of tables.md: run `run`'s figures over its seeds beside the authors' and the baselines.
+std::string table_row(const core::Scenario& base, const PaperResults& r, int run) {
+  const RunSpec& spec = kRuns[run];
+  std::vector<double> mx, mn, av, greedy;
+  for (const TrialResult& t : r.trials[run]) {
+    mx.push_back(static_cast<double>(t.smax));
+    mn.push_back(static_cast<double>(t.smin));
+    av.push_back(t.avg_after);
+    if (t.greedy_done) greedy.push_back(static_cast<double>(t.greedy_steps));
+  }
+  const Baselines& b = r.baselines[run];
+  const PaperRow* authors = paper_row(base, spec.robots, spec.delta);
+  auto paper = [&](double PaperRow::*v, int digits) {
+    return authors ? fmt_fixed(authors->*v, digits) : "–";
   };
+  const Stat g = stat(greedy);
+  return "| " + std::to_string(spec.robots) + " | " + std::to_string(spec.delta) + " | " +
+         pm(stat(mx), 0) + " | " + paper(&PaperRow::max, 0) + " | " + pm(stat(mn), 1) + " | " +
+         paper(&PaperRow::min, 0) + " | " + pm(stat(av), 1) + " | " + paper(&PaperRow::avg, 1) +
+         " | " + (g.n > 0 ? fmt_fixed(g.mean, 1) : "–") + " (" + std::to_string(g.n) + "/" +
+         std::to_string(r.trials[run].size()) + ") | " + std::to_string(b.bounds.counting) +
+         " | " + std::to_string(b.bounds.parity) + " | " +
+         (b.random_done > 0 ? fmt_fixed(b.random_mean, 0) : "–") + " | " +
+         (b.frontier ? std::to_string(*b.frontier) : "–") + " | " +
+         (b.planner ? std::to_string(*b.planner) : "–") + " |\n";
+}
+
+std::string world_title(const PaperOptions& o) {
+  return o.world == "physics" ? "physics world" : "grid world";
+}
+
+// tables.md: Table I and Table II beside the authors' numbers.
+std::string tables_md(const PaperOptions& o, const core::Scenario& base, const PaperResults& r) {
   const std::string header =
       "| N | δ | max, ours | max, paper | min, ours | min, paper | avg after ep. 500, ours | "
       "avg after ep. 500, paper | final greedy, ours (completed) | counting bound | parity "
       "bound | random | frontier | planner |\n"
       "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  const std::string world_name = o.world == "physics" ? "physics world" : "grid world";
-  std::string md = "# The paper's experiments, " + world_name + "\n\n" + base.name + ", " +
+  std::string md = "# The paper's experiments, " + world_title(o) + "\n\n" + base.name + ", " +
                    std::to_string(base.learner.episodes) +
                    " training episodes per run with the paper's hyperparameters (α " +
                    fmt_double(base.learner.alpha) + ", γ " + fmt_double(base.learner.gamma) +
                    ", ε " + fmt_double(base.learner.epsilon) + " decayed by " +
                    fmt_double(base.learner.decay) + " before each episode), seeds 1–" +
-                   std::to_string(seeds) +
+                   std::to_string(o.seeds) +
                    ". Ours: mean ± standard deviation over the seeds. Paper: the authors' "
                    "single unseeded run (their result files). Final greedy: one ε = 0 episode "
                    "after training, mean over the seeds whose episode completed. Baselines: "
                    "random (mean over the seeds), frontier and planner (deterministic), each "
                    "one evaluation episode.\n\n";
   md += "## Table I: robots (δ = 2)\n\n" + header;
-  for (int r : kTable1) md += row(r);
+  for (int run : kTable1) md += table_row(base, r, run);
   md += "\n## Table II: observation radius (N = 3)\n\n" + header;
-  for (int r : kTable2) md += row(r);
+  for (int run : kTable2) md += table_row(base, r, run);
   md +=
       "\nThe authors ran δ = 1 only for 300 episodes and stopped it (the last 100 averaged 851 "
       "steps): the paper's divergence. Figures: fig3-robots.png, fig5-delta.png (learning "
       "curves, mean over seeds with the min–max band), fig4-coverage-N*.png and "
       "fig6-coverage-d*.png (final greedy episode of seed 1, cells by the robot that covered "
       "them first).\n";
+  return md;
+}
+
+// The figures: Fig. 3 and 5 (learning curves, .png and .svg), Fig. 4 and 6 (coverage maps of
+// seed 1's final greedy episode). Throws render::RenderError.
+template <env::CoverageWorld World>
+void write_figures(const PaperOptions& o, const core::Scenario& base, PaperResults& r) {
+  render::Renderer renderer;
+  const std::string world_name = world_title(o);
+  const std::string seeds = std::to_string(o.seeds) + " seeds";
+  const std::vector<int> t1(std::begin(kTable1), std::end(kTable1));
+  const std::vector<int> t2(std::begin(kTable2), std::end(kTable2));
+  const render::Figure fig3 = curves(base.name + ", " + world_name + ": robots (δ = 2), " + seeds,
+                                     t1, r.trials, {"N = 1", "N = 2", "N = 3", "N = 4", "N = 5"});
+  const render::Figure fig5 =
+      curves(base.name + ", " + world_name + ": observation radius (N = 3), " + seeds, t2,
+             r.trials, {"δ = 1", "δ = 2", "δ = 3"});
+  for (const auto& [name, fig] : {std::pair{"fig3-robots", &fig3}, {"fig5-delta", &fig5}}) {
+    core::write_file_atomic(o.out + "/" + name + ".svg",
+                            render::figure_svg(*fig, &renderer.font()));
+    render::write_png(o.out + "/" + name + ".png", renderer.render(*fig));
+  }
+  auto coverage = [&](int run, const std::string& file) {
+    const core::Scenario s = run_scenario(base, kRuns[run]);
+    const World world(s);
+    TrialResult& t = r.trials[run][0];
+    const std::string how =
+        t.greedy_done ? "covered in " + std::to_string(t.greedy_steps) + " joint steps"
+                      : "did not complete (" + fmt_fixed(100.0 * t.greedy_coverage, 1) + " %)";
+    const render::Scene scene = greedy_coverage_scene(
+        world, s.field.cell_size, *t.table, learner::default_eval_cap(world, s.learner),
+        {s.name + " · N = " + std::to_string(kRuns[run].robots) +
+             ", δ = " + std::to_string(kRuns[run].delta) + " · seed 1 · " + world_name,
+         "final greedy episode " + how});
+    render::write_png(o.out + "/" + file, renderer.render(scene, 640, 720));
+  };
+  for (int run : kTable1) {
+    coverage(run, "fig4-coverage-N" + std::to_string(kRuns[run].robots) + ".png");
+  }
+  for (int run : kTable2) {
+    coverage(run, "fig6-coverage-d" + std::to_string(kRuns[run].delta) + ".png");
+  }
+}
+
+// fieldcov paper in one world: run, write runs.csv and tables.md, print, draw the figures.
+template <env::CoverageWorld World>
+int paper_in(const PaperOptions& o, const core::Scenario& base) {
+  PaperResults results = run_all<World>(o, base);
+  core::write_file_atomic(o.out + "/runs.csv", runs_csv(results));
+  const std::string md = tables_md(o, base, results);
   core::write_file_atomic(o.out + "/tables.md", md);
   std::printf("%s", md.c_str());
-
-  // Figures.
   try {
-    render::Renderer renderer;
-    const std::vector<int> t1(std::begin(kTable1), std::end(kTable1));
-    const std::vector<int> t2(std::begin(kTable2), std::end(kTable2));
-    const render::Figure fig3 = curves(
-        base.name + ", " + world_name + ": robots (δ = 2), " + std::to_string(seeds) + " seeds", t1,
-        results, {"N = 1", "N = 2", "N = 3", "N = 4", "N = 5"});
-    const render::Figure fig5 =
-        curves(base.name + ", " + world_name + ": observation radius (N = 3), " +
-                   std::to_string(seeds) + " seeds",
-               t2, results, {"δ = 1", "δ = 2", "δ = 3"});
-    for (const auto& [name, fig] : {std::pair{"fig3-robots", &fig3}, {"fig5-delta", &fig5}}) {
-      core::write_file_atomic(o.out + "/" + name + ".svg",
-                              render::figure_svg(*fig, &renderer.font()));
-      render::write_png(o.out + "/" + name + ".png", renderer.render(*fig));
-    }
-    auto coverage = [&](int r, const std::string& file) {
-      const core::Scenario s = run_scenario(base, kRuns[r]);
-      const World world(s);
-      TrialResult& t = results[r][0];
-      const std::string how =
-          t.greedy_done ? "covered in " + std::to_string(t.greedy_steps) + " joint steps"
-                        : "did not complete (" + fmt_fixed(100.0 * t.greedy_coverage, 1) + " %)";
-      const render::Scene scene = greedy_coverage_scene(
-          world, s.field.cell_size, *t.table, learner::default_eval_cap(world, s.learner),
-          {s.name + " · N = " + std::to_string(kRuns[r].robots) +
-               ", δ = " + std::to_string(kRuns[r].delta) + " · seed 1 · " + world_name,
-           "final greedy episode " + how});
-      render::write_png(o.out + "/" + file, renderer.render(scene, 640, 720));
-    };
-    for (int r : kTable1) coverage(r, "fig4-coverage-N" + std::to_string(kRuns[r].robots) + ".png");
-    for (int r : kTable2) coverage(r, "fig6-coverage-d" + std::to_string(kRuns[r].delta) + ".png");
+    write_figures<World>(o, base, results);
   } catch (const render::RenderError& e) {
     std::fprintf(stderr, "fieldcov: figures not drawn (tables.md and runs.csv are written): %s\n",
                  e.what());
     return 1;
   }
   std::printf("\n%d training runs and %d baseline sets in %.1f s on %d thread%s; results in %s/\n",
-              total, kRunCount, seconds, o.jobs, o.jobs == 1 ? "" : "s", o.out.c_str());
+              kRunCount * o.seeds, kRunCount, results.seconds, o.jobs, o.jobs == 1 ? "" : "s",
+              o.out.c_str());
   return 0;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // `fieldcov paper`: the paper's experiments in one command. Table I (N = 1..5, delta = 2) and
 // Table II (delta = 1, 2, 3 with N = 3) with the paper's hyperparameters over K seeds, beside the
-// authors' own numbers (shared/docs/paper-facts.md), the lower bounds and the three baselines;
+// authors' own numbers (docs/rules.md), the lower bounds and the three baselines;
 // figures like the paper's Fig. 3 and 5 (learning curves, mean over seeds with a min-max band)
 // and Fig. 4 and 6 (coverage maps by robot of the final greedy episode of seed 1).
 #include <cstdint>
@@ -13,7 +13,7 @@ struct Scenario;
 
 namespace fieldcov::app {
 
-/// One result of the authors' own result files (shared/docs/paper-facts.md): max, min and
+/// One result of the authors' own result files (docs/rules.md): max, min and
 /// average after episode 500 of the joint steps per training episode.
 struct PaperRow {
   int robots, delta;
