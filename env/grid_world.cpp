@@ -11,18 +11,10 @@ using discretizer::CellClass;
 using discretizer::CellType;
 
 GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
-    : m_map(discretizer::rasterize(scenario)) {
-  const Team team = resolve_team(scenario, config.robots, config.delta);
-  m_robots = team.robots;
-  m_delta = team.delta;
-  m_actions = team.actions;
-  m_new_cell = team.new_cell;
-  m_revisit = team.revisit;
+    : CoverageTask(discretizer::rasterize(scenario)) {
+  set_team(resolve_team(scenario, config.robots, config.delta));
   m_starts = discretizer::start_cells(scenario, m_robots);
-  Targets targets = find_targets(m_map, m_starts, m_actions);
-  m_target = std::move(targets.mask);
-  m_target_cells = targets.cells;
-  m_bounds = targets.bounds;
+  find_targets_of_starts();
 
   m_stride = m_map.cols + 2 * m_delta;
   const int padded_rows = m_map.rows + 2 * m_delta;

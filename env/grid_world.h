@@ -17,6 +17,7 @@
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
+#include "env/task.h"
 #include "env/world.h"
 
 namespace fieldcov::env {
@@ -49,25 +50,12 @@ struct GridWorldConfig {
 };
 
 /// The fixed part of a grid world.
-class GridWorld {
+class GridWorld : public CoverageTask {
  public:
   using State = GridState;
 
   /// Builds the world; throws core::InputError when the scenario cannot be run in the grid world.
   explicit GridWorld(const core::Scenario& scenario, GridWorldConfig config = {});
-
-  int robots() const { return m_robots; }
-  int delta() const { return m_delta; }
-  int actions() const { return m_actions; }
-  const discretizer::GridMap& map() const { return m_map; }
-  const std::vector<core::Cell>& starts() const { return m_starts; }
-  /// Reachable free cells: the cells an episode must cover.
-  int target_cells() const { return m_target_cells; }
-  /// Free cells of the raster, reachable or not.
-  int free_cells() const { return m_map.free_count(); }
-  const discretizer::LowerBounds& bounds() const { return m_bounds; }
-  /// Mask over map cells of the target (reachable free) cells.
-  const std::vector<std::uint8_t>& target_mask() const { return m_target; }
 
   /// Puts `state` at the start of an episode: robots on their start cells, starts covered with
   /// visit count 1, everything else uncovered.
@@ -170,17 +158,7 @@ class GridWorld {
   /// Recomputes every strip from the codes (the initial state).
   void build_strips(GridState& state) const;
 
-  discretizer::GridMap m_map;
-  std::vector<core::Cell> m_starts;
-  std::vector<std::uint8_t> m_target;
-  discretizer::LowerBounds m_bounds;
-  int m_robots = 0;
-  int m_delta = 0;
-  int m_actions = 4;
   int m_stride = 0;
-  int m_target_cells = 0;
-  double m_new_cell = 10.0;
-  double m_revisit = 1.0;
   std::vector<std::int32_t> m_window;   ///< padded offsets of the key cells, centre skipped
   std::vector<std::uint64_t> m_weight;  ///< power of 6 of each key cell within its word
   std::array<std::int32_t, kMaxActions> m_move{};  ///< padded offset of each action

@@ -36,12 +36,7 @@ double entry_parameter(const core::Point& a, const core::Point& b, const core::P
 PhysicsCoverageWorld::PhysicsCoverageWorld(const core::Scenario& scenario,
                                            PhysicsCoverageConfig config)
     : m_scenario(scenario), m_config(std::move(config)) {
-  const Team team = resolve_team(scenario, m_config.robots, m_config.delta);
-  m_robots = team.robots;
-  m_delta = team.delta;
-  m_actions = team.actions;
-  m_new_cell = team.new_cell;
-  m_revisit = team.revisit;
+  set_team(resolve_team(scenario, m_config.robots, m_config.delta));
   m_occlusion = scenario.sensing.occlusion;
   m_shared = scenario.sensing.memory == core::SensingMemory::Shared;
   m_all_seen = scenario.sensing.shape == core::SensingShape::Square && !m_occlusion;
@@ -74,10 +69,7 @@ PhysicsCoverageWorld::PhysicsCoverageWorld(const core::Scenario& scenario,
                                  "] for robot " + std::to_string(i + 1));
     }
   }
-  Targets targets = find_targets(m_map, m_starts, m_actions);
-  m_target = std::move(targets.mask);
-  m_target_cells = targets.cells;
-  m_bounds = targets.bounds;
+  find_targets_of_starts();
 
   m_stride = m_map.cols + 2 * m_delta;
   m_padded_rows = m_map.rows + 2 * m_delta;

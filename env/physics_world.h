@@ -47,6 +47,7 @@
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
+#include "env/task.h"
 #include "env/world.h"
 #include "physics/world.h"
 
@@ -90,36 +91,17 @@ struct PhysicsCoverageConfig {
 };
 
 /// The fixed part of a physics coverage world.
-class PhysicsCoverageWorld {
+class PhysicsCoverageWorld : public CoverageTask {
  public:
   using State = PhysicsCoverageState;
 
   /// Builds the world; throws core::InputError when the scenario cannot be run here.
   explicit PhysicsCoverageWorld(const core::Scenario& scenario, PhysicsCoverageConfig config = {});
 
-  /// Number of robots.
-  int robots() const { return m_robots; }
-  /// Observation radius delta, in cells.
-  int delta() const { return m_delta; }
-  /// Action count: 4 (cardinal) or 8 (with diagonals).
-  int actions() const { return m_actions; }
   /// The scenario the world was built from.
   const core::Scenario& scenario() const { return m_scenario; }
   /// Where the grid lies in the plane (metres per cell, origin).
   const discretizer::GridFrame& frame() const { return m_frame; }
-  /// The raster the physics world uses (map cells or the C-space raster of a metric field).
-  const discretizer::GridMap& map() const { return m_map; }
-  /// Start cell of each robot.
-  const std::vector<core::Cell>& starts() const { return m_starts; }
-  /// Reachable free cells: the cells an episode must cover.
-  int target_cells() const { return m_target_cells; }
-  /// Free cells of the raster, reachable or not.
-  int free_cells() const { return m_map.free_count(); }
-  /// Lower bounds on joint steps to full coverage.
-  const discretizer::LowerBounds& bounds() const { return m_bounds; }
-  /// Mask over map cells of the target (reachable free) cells.
-  const std::vector<std::uint8_t>& target_mask() const { return m_target; }
-
   /// Puts `state` at the start of an episode: a fresh Box2D world with every robot at rest on
   /// its start cell's centre, start cells covered with visit count 1, nothing else covered or
   /// remembered, metrics zero, and the first sensing done.
@@ -181,18 +163,8 @@ class PhysicsCoverageWorld {
   core::Scenario m_scenario;
   PhysicsCoverageConfig m_config;
   discretizer::GridFrame m_frame;
-  discretizer::GridMap m_map;
-  std::vector<core::Cell> m_starts;
-  std::vector<std::uint8_t> m_target;
-  discretizer::LowerBounds m_bounds;
-  int m_robots = 0;
-  int m_delta = 0;
-  int m_actions = 4;
   int m_stride = 0;
   int m_padded_rows = 0;
-  int m_target_cells = 0;
-  double m_new_cell = 10.0;
-  double m_revisit = 1.0;
   bool m_all_seen = true;  ///< square without occlusion: every window cell is seen
   bool m_occlusion = false;
   bool m_shared = true;

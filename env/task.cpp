@@ -34,4 +34,19 @@ Targets find_targets(const discretizer::GridMap& map, const std::vector<core::Ce
   return t;
 }
 
+void CoverageTask::set_team(const Team& team) {
+  m_robots = team.robots;
+  m_delta = team.delta;
+  m_actions = team.actions;
+  m_new_cell = team.new_cell;
+  m_revisit = team.revisit;
+}
+
+void CoverageTask::find_targets_of_starts() {
+  Targets targets = find_targets(m_map, m_starts, m_actions);
+  m_target = std::move(targets.mask);
+  m_target_cells = targets.cells;
+  m_bounds = targets.bounds;
+}
+
 }  // namespace fieldcov::env

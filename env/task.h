@@ -2,6 +2,7 @@
 // What every world of the coverage task shares: the team (size, radius, move set, rewards) and
 // the targets (the reachable free cells to cover and the lower bounds on doing it).
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/scenario.h"
@@ -32,5 +33,48 @@ struct Targets {
 /// Targets of `map` for robots starting at `starts` with `actions` moves.
 Targets find_targets(const discretizer::GridMap& map, const std::vector<core::Cell>& starts,
                      int actions);
+
+/// The part of a world both worlds share: the team, the raster, the start cells and the
+/// targets, with their accessors (a world derives from it and fills it in its constructor).
+class CoverageTask {
+ public:
+  /// Number of robots.
+  int robots() const { return m_robots; }
+  /// Observation radius delta, in cells.
+  int delta() const { return m_delta; }
+  /// Action count: 4 (cardinal) or 8 (with diagonals).
+  int actions() const { return m_actions; }
+  /// The raster the world runs on (map cells or the C-space raster of a metric field).
+  const discretizer::GridMap& map() const { return m_map; }
+  /// Start cell of each robot.
+  const std::vector<core::Cell>& starts() const { return m_starts; }
+  /// Reachable free cells: the cells an episode must cover.
+  int target_cells() const { return m_target_cells; }
+  /// Free cells of the raster, reachable or not.
+  int free_cells() const { return m_map.free_count(); }
+  /// Lower bounds on joint steps to full coverage.
+  const discretizer::LowerBounds& bounds() const { return m_bounds; }
+  /// Mask over map cells of the target (reachable free) cells.
+  const std::vector<std::uint8_t>& target_mask() const { return m_target; }
+
+ protected:
+  CoverageTask() = default;
+  explicit CoverageTask(discretizer::GridMap map) : m_map(std::move(map)) {}
+  /// Takes the team's sizes and rewards.
+  void set_team(const Team& team);
+  /// Finds the targets of the map for the start cells (m_map, m_starts, m_actions set).
+  void find_targets_of_starts();
+
+  discretizer::GridMap m_map;
+  std::vector<core::Cell> m_starts;
+  std::vector<std::uint8_t> m_target;
+  discretizer::LowerBounds m_bounds;
+  int m_robots = 0;
+  int m_delta = 0;
+  int m_actions = 4;
+  int m_target_cells = 0;
+  double m_new_cell = 10.0;
+  double m_revisit = 1.0;
+};
 
 }  // namespace fieldcov::env
