@@ -40,21 +40,64 @@ long parse_positive(const Field& f, const std::string& name, int line, const cha
   return v;
 }
 
+// Non-blank lines after the header. A valid file gives every step at least one row, so no step
+// exceeds it: checking that first keeps a typo such as step 999999999 from allocating a script
+// of that length.
+long data_rows(const std::string& text) {
+  long rows = -1;
+  std::istringstream count(text);
+  for (std::string l; std::getline(count, l);) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    if (l.find_first_not_of(" \t") != std::string::npos) ++rows;
+  }
+  return rows;
+}
+
+// The action of a row's third field, refused with the move set's names when unknown.
+env::Action parse_action_field(const Field& f, const std::string& name, int line_no, int actions) {
+  const auto action = env::parse_action(f.text, actions);
+  if (action) return *action;
+  throw core::InputError(
+      {name, line_no, f.column}, "action",
+      actions == 8 ? "one of left, up, right, down, up_left, up_right, "
+                     "down_left, down_right"
+                   : "one of left, up, right, down",
+      "'" + f.text + "'" +
+          (actions == 4 && env::parse_action(f.text, 8) ? " (diagonals need robots.actions = 8)"
+                                                        : ""));
+}
+
+// Every (step, robot) must have been given (line_of: the line that gave it, 0 when none).
+void check_complete(const std::vector<std::vector<int>>& line_of, const std::string& name,
+                    int robots) {
+  // The first line that gives step `s`, or (for a step with no rows at all) a later step.
+  const auto line_of_step = [&](std::size_t s) {
+    for (; s < line_of.size(); ++s) {
+      int first = 0;
+      for (int l : line_of[s]) {
+        if (l != 0 && (first == 0 || l < first)) first = l;
+      }
+      if (first != 0) return first;
+    }
+    return 0;
+  };
+  for (std::size_t s = 0; s < line_of.size(); ++s) {
+    for (int r = 0; r < robots; ++r) {
+      if (line_of[s][r] == 0) {
+        throw core::InputError::message({name, line_of_step(s), 1}, "step",
+                                        "step " + std::to_string(s + 1) +
+                                            " has no action for robot " + std::to_string(r + 1) +
+                                            " (every robot needs one row per step)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 ActionScript parse_action_csv(const std::string& text, const std::string& name, int robots,
                               int actions) {
-  // A valid file gives every step at least one row, so no step exceeds the row count: checking
-  // that first keeps a typo such as step 999999999 from allocating a script of that length.
-  long data_rows = -1;  // non-blank lines after the header
-  {
-    std::istringstream count(text);
-    std::string l;
-    while (std::getline(count, l)) {
-      if (!l.empty() && l.back() == '\r') l.pop_back();
-      if (l.find_first_not_of(" \t") != std::string::npos) ++data_rows;
-    }
-  }
+  const long rows = data_rows(text);
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -84,20 +127,10 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
       throw core::InputError({name, line_no, f[1].column}, "robot", "1.." + std::to_string(robots),
                              f[1].text);
     }
-    const auto action = env::parse_action(f[2].text, actions);
-    if (!action) {
-      throw core::InputError({name, line_no, f[2].column}, "action",
-                             actions == 8 ? "one of left, up, right, down, up_left, up_right, "
-                                            "down_left, down_right"
-                                          : "one of left, up, right, down",
-                             "'" + f[2].text + "'" +
-                                 (actions == 4 && env::parse_action(f[2].text, 8)
-                                      ? " (diagonals need robots.actions = 8)"
-                                      : ""));
-    }
-    if (step > data_rows) {
+    const env::Action action = parse_action_field(f[2], name, line_no, actions);
+    if (step > rows) {
       throw core::InputError({name, line_no, f[0].column}, "step",
-                             "at most " + std::to_string(data_rows) + " (the file's row count)",
+                             "at most " + std::to_string(rows) + " (the file's row count)",
                              f[0].text);
     }
     if (step > static_cast<long>(script.size())) {
@@ -114,31 +147,11 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
                                           std::to_string(seen) + ")");
     }
     seen = line_no;
-    script[step - 1][robot - 1] = *action;
+    script[step - 1][robot - 1] = action;
   }
   if (!header)
     throw core::InputError({name, 1, 1}, "header", "'step,robot,action'", "an empty file");
-  // The first line that gives step `s`, or (for a step with no rows at all) a later step.
-  const auto line_of_step = [&](std::size_t s) {
-    for (; s < line_of.size(); ++s) {
-      int first = 0;
-      for (int l : line_of[s]) {
-        if (l != 0 && (first == 0 || l < first)) first = l;
-      }
-      if (first != 0) return first;
-    }
-    return 0;
-  };
-  for (std::size_t s = 0; s < line_of.size(); ++s) {
-    for (int r = 0; r < robots; ++r) {
-      if (line_of[s][r] == 0) {
-        throw core::InputError::message({name, line_of_step(s), 1}, "step",
-                                        "step " + std::to_string(s + 1) +
-                                            " has no action for robot " + std::to_string(r + 1) +
-                                            " (every robot needs one row per step)");
-      }
-    }
-  }
+  check_complete(line_of, name, robots);
   return script;
 }
 
