@@ -8,7 +8,7 @@
 #include "app/physics_scene.h"
 #include "app/world_text.h"
 #include "core/io.h"
-#include "render/renderer.h"
+#include "render/raster_canvas.h"
 #include "render/svg.h"
 
 namespace fieldcov::app {
@@ -172,9 +172,11 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
                          const learner::TrainResult& result, learner::AnyQTable& table,
                          const TrainFigures& tf) {
   const render::Figure curve = learning_curve(scenario, world, result, tf.seed);
-  render::Renderer renderer;  // throws RenderError without GL or font
-  core::write_file_atomic(dir + "/learning-curve.svg", render::figure_svg(curve, &renderer.font()));
-  render::write_png(dir + "/learning-curve.png", renderer.render(curve), kFigurePng);
+  // Drawn on the CPU: a GL context (OSMesa's start-up and shader compiles) would cost more than
+  // the two pictures themselves. Throws RenderError without the font.
+  render::Font font;
+  core::write_file_atomic(dir + "/learning-curve.svg", render::figure_svg(curve, &font));
+  render::write_png(dir + "/learning-curve.png", render::raster_figure(curve, font), kFigurePng);
 
   // The final greedy episode again (deterministic), drawn in its last state.
   GridSceneOptions so;
@@ -185,7 +187,7 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
   const render::Scene scene =
       coverage_scene_any(world, scenario.field.cell_size, table, tf.greedy_max_steps, so, &steps);
   FIELDCOV_ASSERT(steps == result.greedy.steps);
-  render::write_png(dir + "/coverage.png", renderer.render(scene, 800, 880), kFigurePng);
+  render::write_png(dir + "/coverage.png", render::raster_scene(scene, 800, 880, font), kFigurePng);
 }
 
 #define FIELDCOV_TRAIN_FIGURES(World)                                                          \

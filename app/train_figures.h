@@ -1,7 +1,7 @@
 #pragma once
 // The figures and summary.md of a training run: the learning curve (PNG and SVG), the coverage
-// map of the final greedy episode, and the Table I style summary. A missing GL context or font
-// throws render::RenderError.
+// map of the final greedy episode, and the Table I style summary. The PNGs are drawn on the CPU
+// (render::RasterCanvas, no GL context); a missing font throws render::RenderError.
 #include <array>
 #include <cstdint>
 #include <optional>
