@@ -111,6 +111,82 @@ PixelSize check_record_options(const RecordOptions& r) {
 
 namespace {
 
+// Where a recording's frames go: an MP4 (an ffmpeg pipe) and/or numbered PNGs, drawn by one
+// renderer into one frame buffer.
+class FrameSink {
+ public:
+  FrameSink(const RecordOptions& options, PixelSize size) : m_frames(options.frames), m_size(size) {
+    if (!options.video.empty()) {
+      render::VideoConfig vc;
+      vc.width = size.width;
+      vc.height = size.height;
+      vc.fps = options.fps;
+      m_video.emplace(options.video, vc);
+    }
+  }
+  void add(const render::Scene& scene) {
+    m_renderer.render(scene, m_size.width, m_size.height, m_frame);
+    if (m_video) m_video->write(m_frame);
+    if (!m_frames.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%05d.png", m_count);
+      render::write_png((fs::path(m_frames) / name).string(), m_frame);
+    }
+    ++m_count;
+  }
+  /// Frames added so far.
+  int count() const { return m_count; }
+  void close() {
+    if (m_video) m_video->close();
+  }
+
+ private:
+  render::Renderer m_renderer;
+  std::optional<render::VideoWriter> m_video;
+  std::string m_frames;
+  PixelSize m_size;
+  render::Image m_frame;
+  int m_count = 0;
+};
+
+// One episode of `policy` (a baseline, a table, or random moves) with on_state(state) after the
+// reset and every joint step, and on_physics(state) after every physics step (physics world).
+template <class World, class OnState, class OnPhysics>
+learner::EpisodeStats recorded_episode(const World& world, const PolicyRef& policy, core::Rng& rng,
+                                       std::int64_t max_steps, OnState& on_state,
+                                       OnPhysics& on_physics) {
+  using State = typename World::State;
+  if (policy.baseline) {
+    // The baseline's own loop, with the physics steps observed for the frames.
+    baselines::Baseline b(*policy.baseline);
+    State state;
+    auto step = [&](State& s, std::span<const env::Action> a, std::span<double> r) {
+      if (s.steps == 0) on_state(s);  // the reset state, before the first joint step
+      if constexpr (std::is_same_v<World, env::PhysicsCoverageWorld>) {
+        return world.step(s, a, r, [&](const State& st) { on_physics(st); });
+      } else {
+        return world.step(s, a, r);
+      }
+    };
+    const learner::EpisodeStats stats = baselines::run_episode(
+        world, b, state, max_steps, std::function<void(const State&)>(on_state), step);
+    if (stats.steps == 0) on_state(state);
+    return stats;
+  }
+  // Random: epsilon 1 on an empty table, the same draws as learner::random_episode_*.
+  std::optional<learner::AnyQTable> empty;
+  if (!policy.table) empty.emplace(learner::make_qtable(world.delta(), world.actions()));
+  learner::AnyQTable* table = policy.table ? policy.table : &*empty;
+  const double epsilon = policy.table ? policy.epsilon : 1.0;
+  core::Rng unused(0, "greedy");
+  core::Rng* draws = policy.table && policy.epsilon == 0.0 ? &unused : &rng;
+  if constexpr (std::is_same_v<World, env::PhysicsCoverageWorld>) {
+    return observed_episode(world, *table, *draws, epsilon, max_steps, on_state, &on_physics);
+  } else {
+    return observed_episode(world, *table, *draws, epsilon, max_steps, on_state);
+  }
+}
+
 template <class World>
 learner::EpisodeStats record_any(const core::Scenario& scenario, const World& world,
                                  const PolicyRef& policy, core::Rng& rng, std::int64_t max_steps,
@@ -118,20 +194,10 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
                                  PixelSize size, int* frames_out) {
   constexpr bool kPhysics = std::is_same_v<World, env::PhysicsCoverageWorld>;
   using State = typename World::State;
-  render::Renderer renderer;
-  std::optional<render::VideoWriter> video;
-  if (!options.video.empty()) {
-    render::VideoConfig vc;
-    vc.width = size.width;
-    vc.height = size.height;
-    vc.fps = options.fps;
-    video.emplace(options.video, vc);
-  }
+  FrameSink sink(options, size);
   TrailRecorder trails;
-  render::Image frame;
   GridSceneOptions so;
   so.sensing_fill = false;
-  int index = 0;
   const std::string title =
       scenario.name + " · " + policy_name + " · " + team_text(world) + " · " + world_name<World>();
   const double cs = scenario.field.cell_size;
@@ -147,14 +213,7 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
     so.overlay = {title, line};
     render::Scene scene = scene_of(world, s, cs, so);
     scene.trails = trails.trails();
-    renderer.render(scene, size.width, size.height, frame);
-    if (video) video->write(frame);
-    if (!options.frames.empty()) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "frame_%05d.png", index);
-      render::write_png((fs::path(options.frames) / name).string(), frame);
-    }
-    ++index;
+    sink.add(scene);
   };
   // Grid world: one frame per joint step. Physics world: one frame per 1/fps simulated seconds
   // (the video plays in real time), taken between physics steps, plus the first and last state.
@@ -174,38 +233,10 @@ learner::EpisodeStats record_any(const core::Scenario& scenario, const World& wo
     add_trail(trails, world, s, cs);
     if (++physics_steps % every == 0) draw(s, false);
   };
-  learner::EpisodeStats stats;
-  if (policy.baseline) {
-    // The baseline's own loop, with the physics steps observed for the frames.
-    baselines::Baseline b(*policy.baseline);
-    State state;
-    auto step = [&](State& s, std::span<const env::Action> a, std::span<double> r) {
-      if (s.steps == 0) on_state(s);  // the reset state, before the first joint step
-      if constexpr (kPhysics) {
-        return world.step(s, a, r, [&](const State& st) { on_physics(st); });
-      } else {
-        return world.step(s, a, r);
-      }
-    };
-    stats = baselines::run_episode(world, b, state, max_steps,
-                                   std::function<void(const State&)>(on_state), step);
-    if (stats.steps == 0) on_state(state);
-  } else {
-    // Random: epsilon 1 on an empty table, the same draws as learner::random_episode_*.
-    std::optional<learner::AnyQTable> empty;
-    if (!policy.table) empty.emplace(learner::make_qtable(world.delta(), world.actions()));
-    learner::AnyQTable* table = policy.table ? policy.table : &*empty;
-    const double epsilon = policy.table ? policy.epsilon : 1.0;
-    core::Rng unused(0, "greedy");
-    core::Rng* draws = policy.table && policy.epsilon == 0.0 ? &unused : &rng;
-    if constexpr (kPhysics) {
-      stats = observed_episode(world, *table, *draws, epsilon, max_steps, on_state, &on_physics);
-    } else {
-      stats = observed_episode(world, *table, *draws, epsilon, max_steps, on_state);
-    }
-  }
-  if (video) video->close();
-  if (frames_out) *frames_out = index;
+  const learner::EpisodeStats stats =
+      recorded_episode(world, policy, rng, max_steps, on_state, on_physics);
+  sink.close();
+  if (frames_out) *frames_out = sink.count();
   return stats;
 }
 
