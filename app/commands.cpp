@@ -23,6 +23,7 @@
 #include "core/io.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
+#include "env/world.h"
 #include "learner/designs.h"
 #include "learner/runner.h"
 #include "render/gl_context.h"
@@ -48,7 +49,7 @@ int with_world(const RunOptions& o, const core::Scenario& s, F&& f) {
   return f(world);
 }
 
-template <class World>
+template <env::CoverageWorld World>
 constexpr bool is_physics() {
   return std::is_same_v<World, env::PhysicsCoverageWorld>;
 }
@@ -57,7 +58,7 @@ std::string scenario_stem(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }
 
-template <class World>
+template <env::CoverageWorld World>
 std::string default_run_dir(const RunOptions& o, const World& w) {
   return "runs/" + scenario_stem(o.scenario) + "-" + o.world + "-N" + std::to_string(w.robots()) +
          "-d" + std::to_string(w.delta()) + "-s" + std::to_string(o.seed);
@@ -92,7 +93,7 @@ core::Scenario load_with_flags(const RunOptions& o) {
 namespace {
 
 // summary.md is written even when no figures are drawn (--no-figures, or no GL context).
-template <class World>
+template <env::CoverageWorld World>
 TrainFigures train_figures_of(const TrainSummary& s, const core::Scenario& scenario,
                               const World& world) {
   TrainFigures figures;
@@ -108,7 +109,7 @@ TrainFigures train_figures_of(const TrainSummary& s, const core::Scenario& scena
 }
 
 // summary.md, then (unless --no-figures) the figures; 1 when they could not be drawn.
-template <class World>
+template <env::CoverageWorld World>
 int write_train_pictures(const RunOptions& o, const std::string& dir,
                          const core::Scenario& scenario, const World& world, TrainRun<World>& run,
                          const TrainSummary& summary) {
@@ -127,7 +128,7 @@ int write_train_pictures(const RunOptions& o, const std::string& dir,
   return 0;
 }
 
-template <class World>
+template <env::CoverageWorld World>
 int train_in(const RunOptions& o, const core::Scenario& scenario, const World& base) {
   const std::string dir = o.out.empty() ? default_run_dir(o, base) : o.out;
   TrainRun<World> run = run_training(o, scenario, base);
@@ -167,7 +168,7 @@ void check_epsilon(const EvalOptions& e, const EvalPolicy& p) {
 }
 
 // A table fits a world of its radius and move set.
-template <class World>
+template <env::CoverageWorld World>
 void check_table_fits(const RunOptions& o, const EvalOptions& e, const EvalPolicy& p,
                       const World& world) {
   if (!p.table) return;
@@ -186,7 +187,7 @@ void check_table_fits(const RunOptions& o, const EvalOptions& e, const EvalPolic
 
 // The worlds eval's episodes run on: `base`, or (--layout-seed S / --layouts K) episode k on
 // layout S + (k - 1) mod K.
-template <class World>
+template <env::CoverageWorld World>
 struct EvalWorlds {
   EvalWorlds(const RunOptions& o, const core::Scenario& scenario, const World& base)
       : base(base),
@@ -211,7 +212,7 @@ struct EvalSize {
   std::int64_t cap = 0;
 };
 
-template <class World>
+template <env::CoverageWorld World>
 EvalSize eval_size(const RunOptions& o, const EvalOptions& e, const core::Scenario& scenario,
                    const EvalWorlds<World>& worlds) {
   const EvalSize n{o.episodes.value_or(worlds.on_layouts ? worlds.layouts : 10),
@@ -224,14 +225,14 @@ EvalSize eval_size(const RunOptions& o, const EvalOptions& e, const core::Scenar
 }
 
 // eval's episodes, the first one recorded when --video or --frames asks.
-template <class World>
+template <env::CoverageWorld World>
 struct EvalEpisodes {
   std::vector<learner::EpisodeStats> episodes;
   int frames = 0;  ///< frames recorded of episode 1
   PixelSize frame_size;
 };
 
-template <class World>
+template <env::CoverageWorld World>
 EvalEpisodes<World> run_eval_episodes(const RunOptions& o, const EvalOptions& e,
                                       const core::Scenario& scenario, EvalPolicy& p,
                                       const EvalWorlds<World>& worlds, const EvalSize& n) {
@@ -269,7 +270,7 @@ EvalEpisodes<World> run_eval_episodes(const RunOptions& o, const EvalOptions& e,
   return out;
 }
 
-template <class World>
+template <env::CoverageWorld World>
 EvalSummary eval_summary(const RunOptions& o, const EvalOptions& e, const core::Scenario& scenario,
                          const EvalPolicy& p, const EvalWorlds<World>& worlds, const EvalSize& n,
                          const std::vector<learner::EpisodeStats>& episodes) {
@@ -298,7 +299,7 @@ std::string recording_report(const RecordOptions& r, int frames, PixelSize size)
   return out;
 }
 
-template <class World>
+template <env::CoverageWorld World>
 int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& scenario,
             const World& base, EvalPolicy& policy) {
   const EvalWorlds<World> worlds(o, scenario, base);
@@ -347,7 +348,7 @@ int cmd_render(const RunOptions& o, const std::string& out,
 
 namespace {
 
-template <class World>
+template <env::CoverageWorld World>
 int validate_in(const RunOptions& o, const core::Scenario& s, const World& world) {
   const auto& map = world.map();
   std::printf("scenario     %s (%s)\n", s.name.c_str(), o.scenario.c_str());

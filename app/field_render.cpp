@@ -9,13 +9,14 @@
 #include "app/physics_scene.h"
 #include "app/recording.h"
 #include "app/world_text.h"
+#include "env/world.h"
 #include "render/renderer.h"
 
 namespace fieldcov::app {
 
 namespace {
 
-template <class World>
+template <env::CoverageWorld World>
 int render_any(const core::Scenario& scenario, const World& world, const std::string& out,
                const std::optional<std::string>& size_text) {
   const discretizer::GridMap& map = world.map();

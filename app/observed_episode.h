@@ -19,7 +19,7 @@ namespace fieldcov::app {
 
 /// `world` with on_state(state) after reset and every joint step, and (physics world, when not
 /// null) on_physics_step(state) after every physics step.
-template <class World, class F, class G>
+template <env::CoverageWorld World, class F, class G>
 struct RecordingWorld {
   using State = typename World::State;
   const World& world;
@@ -70,7 +70,7 @@ struct NoHook {
 };
 
 // The recorder's world is a coverage world like any other (env/world.h).
-template <class World>
+template <env::CoverageWorld World>
 using StateHook = void (*)(const typename World::State&);
 static_assert(
     env::CoverageWorld<RecordingWorld<env::GridWorld, StateHook<env::GridWorld>, NoHook>>);
@@ -79,7 +79,7 @@ static_assert(env::MetricWorld<RecordingWorld<env::PhysicsCoverageWorld,
 
 // One episode of `table` at `epsilon` without learning, calling on_state(state) after reset and
 // after each joint step, and on_physics_step(state) after each physics step (physics world).
-template <class World, class F, class G = NoHook>
+template <env::CoverageWorld World, class F, class G = NoHook>
 learner::EpisodeStats observed_episode(const World& world, learner::AnyQTable& table,
                                        core::Rng& rng, double epsilon, std::int64_t max_steps,
                                        F&& on_state, G* on_physics_step = nullptr) {

@@ -11,6 +11,7 @@
 #include "app/observed_episode.h"
 #include "app/physics_scene.h"
 #include "app/world_text.h"
+#include "env/world.h"
 #include "render/renderer.h"
 #include "render/video.h"
 
@@ -151,7 +152,7 @@ class FrameSink {
 
 // One episode of `policy` (a baseline, a table, or random moves) with on_state(state) after the
 // reset and every joint step, and on_physics(state) after every physics step (physics world).
-template <class World, class OnState, class OnPhysics>
+template <env::CoverageWorld World, class OnState, class OnPhysics>
 learner::EpisodeStats recorded_episode(const World& world, const PolicyRef& policy, core::Rng& rng,
                                        std::int64_t max_steps, OnState& on_state,
                                        OnPhysics& on_physics) {
@@ -187,7 +188,7 @@ learner::EpisodeStats recorded_episode(const World& world, const PolicyRef& poli
   }
 }
 
-template <class World>
+template <env::CoverageWorld World>
 learner::EpisodeStats record_any(const core::Scenario& scenario, const World& world,
                                  const PolicyRef& policy, core::Rng& rng, std::int64_t max_steps,
                                  const std::string& policy_name, const RecordOptions& options,

@@ -4,6 +4,7 @@
 
 #include "app/format.h"
 #include "core/error.h"
+#include "env/world.h"
 
 namespace fieldcov::app {
 
@@ -157,7 +158,7 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
 
 namespace {
 
-template <class World>
+template <env::CoverageWorld World>
 std::string trace_any(const World& world, const ActionScript& script) {
   typename World::State state;
   world.reset(state);

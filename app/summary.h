@@ -14,6 +14,7 @@
 #include "core/scenario.h"
 #include "discretizer/grid_map.h"
 #include "env/episode.h"
+#include "env/world.h"
 
 namespace fieldcov::app {
 
@@ -28,7 +29,7 @@ struct WorldFacts {
 };
 
 /// The facts of any coverage world.
-template <class World>
+template <env::CoverageWorld World>
 WorldFacts world_facts(const World& w, bool physics) {
   return {w.robots(), w.delta(), w.actions(), w.target_cells(), w.bounds(), physics};
 }

@@ -11,13 +11,14 @@
 #include "app/progress.h"
 #include "app/summary.h"
 #include "app/train_figures.h"
+#include "env/world.h"
 #include "learner/designs.h"
 #include "learner/runner.h"
 
 namespace fieldcov::app {
 
 /// A training run: its options, the table it trained and what training returned.
-template <class World>
+template <env::CoverageWorld World>
 struct TrainRun {
   learner::TrainOptions options;
   learner::AnyQTable table;
@@ -41,7 +42,7 @@ struct TrainRun {
 
 /// The learner's options of `fieldcov train`: --learner and learner.state, with what the user
 /// set explicitly (--episodes, --set learner.KEY=...) winning over the named configuration.
-template <class World>
+template <env::CoverageWorld World>
 learner::TrainOptions train_options(const RunOptions& o, const core::Scenario& scenario,
                                     const World& world) {
   return learner::make_train_options(scenario.learner, *learner::parse_learner_name(o.learner),
@@ -51,7 +52,7 @@ learner::TrainOptions train_options(const RunOptions& o, const core::Scenario& s
 
 /// Trains a table on `base` (or on --layouts K generated layouts), with a progress bar unless
 /// --quiet or stderr is not a terminal.
-template <class World>
+template <env::CoverageWorld World>
 TrainRun<World> run_training(const RunOptions& o, const core::Scenario& scenario,
                              const World& base) {
   TrainRun<World> run{train_options(o, scenario, base),
@@ -76,7 +77,7 @@ TrainRun<World> run_training(const RunOptions& o, const core::Scenario& scenario
 }
 
 /// What the summary needs of a finished run.
-template <class World>
+template <env::CoverageWorld World>
 TrainOutcome train_outcome(const RunOptions& o, const core::Scenario& scenario,
                            const TrainRun<World>& run) {
   TrainOutcome out;
@@ -96,7 +97,7 @@ TrainOutcome train_outcome(const RunOptions& o, const core::Scenario& scenario,
 }
 
 /// train's summary of a finished run.
-template <class World>
+template <env::CoverageWorld World>
 TrainSummary train_summary(const RunOptions& o, const core::Scenario& scenario, const World& base,
                            const TrainRun<World>& run) {
   constexpr bool kPhysics = std::is_same_v<World, env::PhysicsCoverageWorld>;

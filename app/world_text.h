@@ -5,17 +5,18 @@
 
 #include "app/format.h"
 #include "env/grid_world.h"
+#include "env/world.h"
 
 namespace fieldcov::app {
 
 /// "grid world" or "physics world".
-template <class World>
+template <env::CoverageWorld World>
 constexpr const char* world_name() {
   return std::is_same_v<World, env::GridWorld> ? "grid world" : "physics world";
 }
 
 /// "N = 3, δ = 2".
-template <class World>
+template <env::CoverageWorld World>
 std::string team_text(const World& world) {
   return "N = " + std::to_string(world.robots()) + ", δ = " + std::to_string(world.delta());
 }
