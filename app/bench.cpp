@@ -139,15 +139,16 @@ double time_video(render::Renderer& renderer, const bench::RenderScenes& scenes,
   return s;
 }
 
-// Seconds to write a train run's figures, the first time in this process (as in a `train`
-// process: a fresh GL context) and then the best of `repeats` more.
-std::pair<double, double> time_train_figures(const core::Scenario& paper, int repeats) {
-  bench::TrainedPaperRun run(paper);
+// Seconds to write a train run's figures with `write` (bench_scenes.h), the first time in this
+// process (as in a `train` process) and then the best of `repeats` more.
+template <class Write>
+std::pair<double, double> time_train_figures(bench::TrainedPaperRun& run, int repeats,
+                                             Write&& write) {
   const fs::path dir = scratch("figures");
   fs::create_directories(dir);
   auto once = [&] {
     const auto t0 = std::chrono::steady_clock::now();
-    bench::write_figures_of(run, dir.string());
+    write(run, dir.string());
     return seconds_since(t0);
   };
   const double first = once();
@@ -188,8 +189,12 @@ void bench_physics(const core::Scenario& paper, bool quick) {
 }
 
 void bench_render(const core::Scenario& paper, bool quick) {
-  // The train figures first, while this process has made no GL context yet, as `train` does.
-  const auto [figures_first, figures_best] = time_train_figures(paper, quick ? 1 : 3);
+  // The train figures on the CPU first, as `train` draws them (no GL context yet in this
+  // process); then with GL for comparison, while no GL context has been made yet either.
+  bench::TrainedPaperRun run(paper);
+  const int repeats = quick ? 1 : 3;
+  const auto [cpu_first, cpu_best] = time_train_figures(run, repeats, bench::write_figures_of);
+  const auto [gl_first, gl_best] = time_train_figures(run, repeats, bench::write_gl_figures_of);
   const bench::RenderScenes scenes(paper);
   render::Renderer renderer;
   const int frames = quick ? 300 : 2000;
@@ -203,12 +208,15 @@ void bench_render(const core::Scenario& paper, bool quick) {
               frames / render_s);
   std::printf("| render + MP4 (ffmpeg libx264) | %d | %.3f | %.0f |\n", video_frames, video_s,
               video_frames / video_s);
-  std::printf(
-      "| train figures, first in the process (learning curve PNG + SVG, coverage map) "
-      "| 3 | %.3f | %.0f |\n",
-      figures_first, 3 / figures_first);
-  std::printf("| train figures, again (context made before) | 3 | %.3f | %.0f |\n", figures_best,
-              3 / figures_best);
+  const char* what = "learning curve PNG + SVG, coverage map";
+  std::printf("| train figures on the CPU, first in the process (%s) | 3 | %.3f | %.0f |\n", what,
+              cpu_first, 3 / cpu_first);
+  std::printf("| train figures on the CPU, again (warm caches, a fresh font) | 3 | %.3f | %.0f |\n",
+              cpu_best, 3 / cpu_best);
+  std::printf("| train figures with GL, first GL context in the process | 3 | %.3f | %.0f |\n",
+              gl_first, 3 / gl_first);
+  std::printf("| train figures with GL, again (a fresh renderer each time) | 3 | %.3f | %.0f |\n",
+              gl_best, 3 / gl_best);
 }
 
 void bench_train_overhead(const std::string& scenario_path, const std::string& fieldcov_binary,

@@ -3,7 +3,10 @@
 #include "app/observed_episode.h"
 #include "app/paper.h"
 #include "app/train_figures.h"
+#include "core/io.h"
 #include "learner/runner.h"
+#include "render/renderer.h"
+#include "render/svg.h"
 
 namespace fieldcov::app::bench {
 
@@ -88,6 +91,22 @@ void write_figures_of(TrainedPaperRun& run, const std::string& dir) {
   if (const PaperRow* p = paper_row(run.scenario, run.world.robots(), run.world.delta()))
     tf.paper = std::array<double, 3>{p->max, p->min, p->avg};
   write_train_figures(dir, run.scenario, run.world, run.result, run.table, tf);
+}
+
+void write_gl_figures_of(TrainedPaperRun& run, const std::string& dir) {
+  const render::Figure curve = learning_curve(run.scenario, run.world, run.result, 1);
+  render::Renderer renderer;
+  core::write_file_atomic(dir + "/learning-curve.svg", render::figure_svg(curve, &renderer.font()));
+  render::write_png(dir + "/learning-curve.png", renderer.render(curve),
+                    render::PngCompression::Fast);
+  // Two overlay lines as long as train's (their text does not change the cost).
+  const std::vector<std::string> overlay = {
+      run.scenario.name + " · N = 3, δ = 2 · greedy episode after 1000 training ep.",
+      "covered all 85 free cells in 36 joint steps (parity bound 29)"};
+  const render::Scene scene = greedy_coverage_scene(run.world, run.scenario.field.cell_size,
+                                                    run.table, run.greedy_max_steps, overlay);
+  render::write_png(dir + "/coverage.png", renderer.render(scene, 800, 880),
+                    render::PngCompression::Fast);
 }
 
 }  // namespace fieldcov::app::bench

@@ -61,7 +61,11 @@ struct TrainedPaperRun {
   std::int64_t greedy_max_steps = 0;
 };
 
-/// Writes the figures of `run` into `dir` as `fieldcov train` does (train_figures.h).
+/// Writes the figures of `run` into `dir` as `fieldcov train` does (train_figures.h): drawn on
+/// the CPU, with a fresh font.
 void write_figures_of(TrainedPaperRun& run, const std::string& dir);
+/// The same two PNGs (and the SVG) drawn with a fresh GL renderer instead, as `train` drew them
+/// before the CPU canvas: kept to compare the two.
+void write_gl_figures_of(TrainedPaperRun& run, const std::string& dir);
 
 }  // namespace fieldcov::app::bench

@@ -83,16 +83,23 @@ void BM_Mp4OfFrames640(benchmark::State& st) {
 BENCHMARK(BM_Mp4OfFrames640)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The figures `fieldcov train scenarios/paper-12x12.toml` writes (learning curve PNG and SVG,
-// coverage map PNG), each time with a fresh renderer (GL context and font), as a train run does.
-void BM_TrainFigures(benchmark::State& st) {
+// coverage map PNG) with `write`, each time from scratch as a train run does.
+void train_figures(benchmark::State& st, void (*write)(fb::TrainedPaperRun&, const std::string&)) {
   fb::TrainedPaperRun run(paper());
   const auto dir = std::filesystem::temp_directory_path() /
                    ("fieldcov-bench-figures-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  for (auto _ : st) fb::write_figures_of(run, dir.string());
+  for (auto _ : st) write(run, dir.string());
   std::filesystem::remove_all(dir);
 }
+
+// As `train` draws them: on the CPU (render::RasterCanvas), a fresh font each time.
+void BM_TrainFigures(benchmark::State& st) { train_figures(st, fb::write_figures_of); }
 BENCHMARK(BM_TrainFigures)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same with a fresh GL renderer (context and font) each time, for comparison.
+void BM_TrainFiguresGl(benchmark::State& st) { train_figures(st, fb::write_gl_figures_of); }
+BENCHMARK(BM_TrainFiguresGl)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

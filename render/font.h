@@ -38,8 +38,9 @@ class Font {
   const FontAtlas& atlas(int pixel_size);
   /// Quads of `text` (UTF-8) laid out from pen x = 0 on the baseline; returns the advance width.
   float layout(const std::string& text, int pixel_size, std::vector<GlyphQuad>* quads);
-  /// Width of `text` in pixels.
-  float width(const std::string& text, int pixel_size) { return layout(text, pixel_size, nullptr); }
+  /// Width of `text` in pixels: the advance layout() returns, from the face's metrics alone (no
+  /// atlas is baked, so measuring a line at the sizes it is shrunk through costs nothing).
+  float width(const std::string& text, int pixel_size);
   /// Path the face was loaded from.
   const std::string& path() const { return m_path; }
 

@@ -28,6 +28,7 @@ class Coverage {
   void edge(Px p, Px q) {
     p = {p.x - m_x0, p.y - m_y0};
     q = {q.x - m_x0, q.y - m_y0};
+    if (std::max(p.y, q.y) <= 0 || std::min(p.y, q.y) >= m_h) return;  // another band's
     // Split where the edge crosses the box's left or right side (at most twice, in order).
     double ts[4] = {0.0, 0.0, 0.0, 1.0};
     int n = 1;
@@ -253,12 +254,18 @@ void RasterCanvas::fill_contours(const std::vector<std::vector<Px>>& contours, R
   const int x1 = std::min(width(), static_cast<int>(std::ceil(xhi)) + 1);
   const int y1 = std::min(height(), static_cast<int>(std::ceil(yhi)) + 1);
   if (x1 <= x0 || y1 <= y0) return;
-  Coverage cover(m_cover, x0, y0, x1 - x0, y1 - y0);
-  for (const auto& contour : contours) {
-    for (std::size_t i = 0; i < contour.size(); ++i)
-      cover.edge(contour[i], contour[(i + 1) % contour.size()]);
+  // In bands of rows: the scratch stays small (fresh memory is slow to touch on small VMs, and
+  // a long stroke's box can be the whole picture), at the cost of offering every edge to
+  // every band.
+  constexpr int kBand = 32;
+  for (int band = y0; band < y1; band += kBand) {
+    Coverage cover(m_cover, x0, band, x1 - x0, std::min(kBand, y1 - band));
+    for (const auto& contour : contours) {
+      for (std::size_t i = 0; i < contour.size(); ++i)
+        cover.edge(contour[i], contour[(i + 1) % contour.size()]);
+    }
+    cover.resolve([&](int x, int y, float coverage) { blend(x, y, c, coverage); });
   }
-  cover.resolve([&](int x, int y, float coverage) { blend(x, y, c, coverage); });
 }
 
 void RasterCanvas::fill_polygon(const std::vector<Px>& points, Rgba c) {

@@ -167,6 +167,21 @@ TEST(RasterCanvas, TextStaysInsideItsMeasuredBox) {
   EXPECT_EQ(inked(c.image(), 0, 0, 200, 60) - inked(c.image(), 19, top, right, bottom), 0);
 }
 
+TEST(RasterCanvas, TextWidthIsTheDrawnAdvance) {
+  // Font::width measures from the face's metrics without baking an atlas: it must agree
+  // exactly with the advance the glyph quads are laid out with, at every size.
+  Font f;
+  for (int px : {8, 15, 17, 20, 26, 40}) {
+    for (const std::string s :
+         {"", "Episode", "paper-12x12 · N = 3, δ = 2", "ΔΩ → ≤ ±", "tab\tand \xff bad", "中"}) {
+      std::vector<GlyphQuad> quads;
+      const float w = f.width(s, px);  // before the atlas of this size exists
+      EXPECT_EQ(w, f.layout(s, px, &quads)) << px << " '" << s << "'";
+      EXPECT_EQ(w, f.width(s, px)) << px << " '" << s << "'";
+    }
+  }
+}
+
 TEST(RasterCanvas, VerticalTextIsTallerThanWide) {
   RasterCanvas c(60, 200, font());
   TextStyle st;
