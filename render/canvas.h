@@ -1,6 +1,7 @@
 #pragma once
 // A 2D drawing surface in pixels (x right, y down from the top-left corner). The field drawing
 // and the figures are written once against it; GL (PNG, video) and SVG implement it.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,31 @@ struct TextStyle {
   VAlign v = VAlign::Baseline;
   bool vertical = false;  ///< rotated 90 degrees anticlockwise (reads bottom to top)
 };
+
+/// Where a text run goes: `anchor`, moved to whole pixels for horizontal text, and the offset
+/// (dx, dy) of the font layout's pen from it.
+struct TextOrigin {
+  Px anchor;
+  double dx = 0, dy = 0;
+};
+
+/// The origin of a run of advance width `width` for `style` at `anchor`, from the atlas's
+/// ascent and descent; what every canvas that draws the font's glyph quads applies to them.
+inline TextOrigin text_origin(Px anchor, double width, float ascent, float descent,
+                              const TextStyle& style) {
+  TextOrigin o{anchor};
+  o.dx = style.h == HAlign::Left ? 0.0 : style.h == HAlign::Center ? -width / 2 : -width;
+  o.dy = style.v == VAlign::Top      ? ascent
+         : style.v == VAlign::Middle ? (ascent + descent) / 2
+         : style.v == VAlign::Bottom ? descent
+                                     : 0.0;
+  if (!style.vertical) {  // whole pixels keep stems crisp
+    o.anchor.x = std::round(anchor.x + o.dx);
+    o.anchor.y = std::round(anchor.y + o.dy);
+    o.dx = o.dy = 0;
+  }
+  return o;
+}
 
 /// Drawing operations shared by all outputs.
 class Canvas {

@@ -308,16 +308,9 @@ void RasterCanvas::text(Px anchor, const std::string& s, const TextStyle& st) {
   const FontAtlas& atlas = m_font.atlas(st.pixel_size);
   m_quads.clear();
   const double w = m_font.layout(s, st.pixel_size, &m_quads);
-  double dx = st.h == HAlign::Left ? 0.0 : st.h == HAlign::Center ? -w / 2 : -w;
-  double dy = st.v == VAlign::Top      ? atlas.ascent
-              : st.v == VAlign::Middle ? (atlas.ascent + atlas.descent) / 2
-              : st.v == VAlign::Bottom ? atlas.descent
-                                       : 0.0;
-  if (!st.vertical) {  // whole pixels keep stems crisp
-    anchor.x = std::round(anchor.x + dx);
-    anchor.y = std::round(anchor.y + dy);
-    dx = dy = 0;
-  }
+  const TextOrigin origin = text_origin(anchor, w, atlas.ascent, atlas.descent, st);
+  anchor = origin.anchor;
+  const double dx = origin.dx, dy = origin.dy;
   // Pixel position -> layout position (the inverse of the GL canvas's `place`).
   auto layout_of = [&](double px, double py) -> Px {
     return st.vertical ? Px{anchor.y - py - dx, px - anchor.x - dy}
