@@ -7,6 +7,7 @@
 #include <deque>
 #include <string>
 
+#include "core/field_kinds.h"
 #include "core/rng.h"
 
 namespace fieldcov::core {
@@ -172,6 +173,33 @@ std::string point_text(const Point& p) {
   return out;
 }
 
+// A kind's floor plan on the base: the plan's walls block the base's free cells (the map's own
+// blocked and outside cells stay), the start cells stay free, and one connected region is left.
+void lay_floor_plan(FieldSpec& field, const RandomLayoutSpec& spec, std::uint64_t layout_seed) {
+  const std::vector<MapCell> plan = draw_floor_plan(spec, field.cols, field.rows, layout_seed);
+  std::vector<std::uint8_t> openable(plan.size(), 0);
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (spec.base[i] == MapCell::Free && plan[i] == MapCell::Blocked) {
+      field.cells[i] = MapCell::Blocked;
+      openable[i] = 1;
+    }
+  }
+  for (const Cell& c : spec.keep_free) {
+    if (c.col < 0 || c.row < 0 || c.col >= field.cols || c.row >= field.rows) continue;
+    const std::size_t i = static_cast<std::size_t>(c.row) * field.cols + c.col;
+    if (spec.base[i] == MapCell::Free) field.cells[i] = MapCell::Free;
+  }
+  const int free = settle_floor_plan(field.cells, field.cols, field.rows, openable, spec.keep_free);
+  if (free < spec.min_free) {
+    const std::string kind(kLayoutKindNames[static_cast<std::size_t>(spec.kind)]);
+    throw InputError(spec.culprit_where, spec.culprit,
+                     "a " + kind + " floor plan keeping at least " + std::to_string(spec.min_free) +
+                         " free cells (robots.count) in one region",
+                     spec.culprit_value + ", which keeps " + std::to_string(free) +
+                         " on layout seed " + std::to_string(layout_seed));
+  }
+}
+
 }  // namespace
 
 void generate_layout(FieldSpec& field, std::uint64_t layout_seed) {
@@ -179,6 +207,7 @@ void generate_layout(FieldSpec& field, std::uint64_t layout_seed) {
   const RandomLayoutSpec& spec = *field.random;
   FIELDCOV_ASSERT(spec.base.size() == static_cast<std::size_t>(field.cols) * field.rows);
   field.cells = spec.base;
+  if (spec.kind != LayoutKind::Scatter) lay_floor_plan(field, spec, layout_seed);
   Rng rng(layout_seed, "layout");
   LayoutGrid grid(field, spec);
 

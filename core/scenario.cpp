@@ -18,6 +18,7 @@
 
 #include <toml++/toml.h>
 
+#include "core/field_kinds.h"
 #include "core/geometry.h"
 #include "core/layout.h"
 #include "core/movingai.h"
@@ -81,6 +82,40 @@ const KeySpec& schema() {
                     {"connected", Kind::Value, {}},
                     {"cols", Kind::Value, {}},
                     {"rows", Kind::Value, {}},
+                    // "scatter" (the paper's generator, the default) | "rooms" | "maze" |
+                    // "warehouse" | "cave": a floor plan first (core/field_kinds.h)
+                    {"kind", Kind::Value, {}},
+                    {"rooms",
+                     Kind::Table,
+                     {
+                         {"min_size", Kind::Value, {}},
+                         {"max_size", Kind::Value, {}},
+                         {"door_width", Kind::Value, {}},
+                     }},
+                    {"maze",
+                     Kind::Table,
+                     {
+                         {"corridor_width", Kind::Value, {}},
+                         {"wall_thickness", Kind::Value, {}},
+                         {"loops", Kind::Value, {}},
+                     }},
+                    {"warehouse",
+                     Kind::Table,
+                     {
+                         {"min_shelf_length", Kind::Value, {}},
+                         {"max_shelf_length", Kind::Value, {}},
+                         {"shelf_depth", Kind::Value, {}},
+                         {"aisle_width", Kind::Value, {}},
+                         {"cross_aisle_width", Kind::Value, {}},
+                     }},
+                    {"cave",
+                     Kind::Table,
+                     {
+                         {"fill", Kind::Value, {}},
+                         {"iterations", Kind::Value, {}},
+                         {"birth", Kind::Value, {}},
+                         {"survival", Kind::Value, {}},
+                     }},
                 }},
            }},
           {"robots",
@@ -671,6 +706,83 @@ void take_movingai(const MovingAiMap& map, FieldSpec& field) {
   field.map_starts.clear();
 }
 
+// field.random.kind and its table ([field.random.rooms], ...), checked against the field's size.
+void read_kind(const Reader& r, const toml::table& t, const FieldSpec& field,
+               RandomLayoutSpec& spec) {
+  const std::string prefix = "field.random";
+  if (const int kind = r.read_choice(&t, "kind", prefix, kLayoutKindNames); kind >= 0) {
+    spec.kind = static_cast<LayoutKind>(kind);
+  }
+  const std::string chosen(kLayoutKindNames[static_cast<std::size_t>(spec.kind)]);
+  const toml::table* own = nullptr;
+  for (std::size_t k = 1; k < kLayoutKindNames.size(); ++k) {
+    const std::string_view name = kLayoutKindNames[k];
+    const std::string key = join_key(prefix, name);
+    const toml::table* sub = r.table(t, name, key);
+    if (sub == nullptr) continue;
+    if (static_cast<LayoutKind>(k) != spec.kind) {
+      throw InputError::message(r.ctx.where(*t.get(name)), key,
+                                "only with field.random.kind = \"" + std::string(name) +
+                                    "\" (the kind is \"" + chosen + "\")");
+    }
+    own = sub;
+  }
+  const std::string sub_prefix = join_key(prefix, chosen);
+  constexpr std::int64_t kSide = limits::kMaxGridSide;
+  switch (spec.kind) {
+    case LayoutKind::Scatter:
+      return;
+    case LayoutKind::Rooms:
+      r.read_int(own, "min_size", sub_prefix, spec.rooms.min_size, 1, kSide);
+      r.read_int(own, "max_size", sub_prefix, spec.rooms.max_size, 3, kSide);
+      r.read_int(own, "door_width", sub_prefix, spec.rooms.door_width, 1, kSide);
+      break;
+    case LayoutKind::Maze:
+      r.read_int(own, "corridor_width", sub_prefix, spec.maze.corridor_width, 1, kSide);
+      r.read_int(own, "wall_thickness", sub_prefix, spec.maze.wall_thickness, 1, kSide);
+      r.read(own, "loops", sub_prefix, spec.maze.loops, 0.0, false, 1.0, false);
+      break;
+    case LayoutKind::Warehouse:
+      r.read_int(own, "min_shelf_length", sub_prefix, spec.warehouse.min_shelf_length, 1, kSide);
+      r.read_int(own, "max_shelf_length", sub_prefix, spec.warehouse.max_shelf_length, 1, kSide);
+      r.read_int(own, "shelf_depth", sub_prefix, spec.warehouse.shelf_depth, 1, kSide);
+      r.read_int(own, "aisle_width", sub_prefix, spec.warehouse.aisle_width, 1, kSide);
+      r.read_int(own, "cross_aisle_width", sub_prefix, spec.warehouse.cross_aisle_width, 1, kSide);
+      break;
+    case LayoutKind::Cave:
+      r.read(own, "fill", sub_prefix, spec.cave.fill, 0.0, false, 1.0, false);
+      r.read_int(own, "iterations", sub_prefix, spec.cave.iterations, 0, 64);
+      r.read_int(own, "birth", sub_prefix, spec.cave.birth, 0, 8);
+      r.read_int(own, "survival", sub_prefix, spec.cave.survival, 0, 8);
+      break;
+  }
+  // Where a key of the kind's table is, or the table, or [field.random].
+  auto where = [&](const std::string& key) {
+    const std::string leaf = key.substr(key.rfind('.') + 1);
+    if (own != nullptr) {
+      if (const toml::node* node = own->get(leaf)) return r.ctx.where(*node);
+      return r.ctx.where(*t.get(chosen));
+    }
+    return spec.where;
+  };
+  if (const FloorPlanProblem problem = check_floor_plan(spec, field.cols, field.rows);
+      !problem.key.empty()) {
+    throw InputError(where(problem.key), problem.key, problem.expected, problem.found);
+  }
+  // Too few free cells left: for a cave, its fill; else the kind itself.
+  if (spec.kind == LayoutKind::Cave) {
+    spec.culprit = sub_prefix + ".fill";
+    spec.culprit_where = where(spec.culprit);
+    spec.culprit_value = "fill " + format_number(spec.cave.fill);
+  } else {
+    spec.culprit = prefix + ".kind";
+    const toml::node* kind = t.get("kind");
+    spec.culprit_where = r.ctx.where(*kind);
+    spec.culprit_value = "\"" + chosen + "\" on " + std::to_string(field.cols) + " x " +
+                         std::to_string(field.rows) + " cells";
+  }
+}
+
 // [field.random]: the generator's settings, and the walled empty field of `cols` x `rows` when
 // the field has no map of its own.
 void read_random(const Reader& r, const toml::node& node, bool has_map, bool has_boundary,
@@ -719,6 +831,7 @@ void read_random(const Reader& r, const toml::node& node, bool has_map, bool has
     }
     field.where = spec.where;
   }
+  read_kind(r, *t, field, spec);
   field.random = std::move(spec);
 }
 
@@ -998,7 +1111,7 @@ void read_robots(const Reader& r, const toml::table& root, const FieldSpec& fiel
       robots.count = 1;
       break;
   }
-  const toml::node* count = r.read_int(t, "count", "robots", robots.count, 1);
+  const toml::node* count = r.read_int(t, "count", "robots", robots.count, 1, limits::kMaxRobots);
   robots.count_where = count != nullptr ? r.ctx.where(*count) : field.where;
   if (const toml::node* sep = r.read_int(t, "min_separation", "robots", robots.min_separation, 1,
                                          limits::kMaxSeparation)) {
@@ -1030,7 +1143,7 @@ void read_robots(const Reader& r, const toml::table& root, const FieldSpec& fiel
 
 void read_sensing(const Reader& r, const toml::table& root, SensingSpec& sensing) {
   const toml::table* t = r.table(root, "sensing", "sensing");
-  r.read_int(t, "radius", "sensing", sensing.radius, 1, 6);
+  r.read_int(t, "radius", "sensing", sensing.radius, 1, limits::kMaxSensingRadius);
   constexpr std::array<std::string_view, 2> kShapes{"square", "disc"};
   constexpr std::array<std::string_view, 2> kMemory{"shared", "none"};
   if (const int i = r.read_choice(t, "shape", "sensing", kShapes); i >= 0) {
@@ -1090,6 +1203,7 @@ Scenario validate(const Context& ctx, const toml::table& root) {
       random.keep_free.push_back(start.metric ? grid.cell_at(start.point) : start.cell);
     }
     random.base = s.field.cells;
+    random.min_free = s.robots.count;
     generate_layout(s.field, s.layout_seed);
   }
   // Grid fields are checked here; metric fields when discretizer::start_cells rasterizes them.

@@ -41,7 +41,61 @@ inline constexpr std::size_t kMaxTotalVertices = 16384;  ///< vertices of all po
 inline constexpr int kCircleSides = 32;          ///< sides of a circle obstacle unless given
 inline constexpr int kMaxSeparation = 64;        ///< robots.min_separation, cells
 inline constexpr std::size_t kMaxStarts = 1024;  ///< entries of robots.starts
+inline constexpr int kMaxRobots = 1024;          ///< robots.count (as many as robots.starts holds)
+inline constexpr int kMaxSensingRadius = 6;      ///< sensing.radius (discretizer::kMaxDelta)
 }  // namespace limits
+
+/// `field.random.kind`: what [field.random] generates. Scatter is the paper's generator (single
+/// cells and blobs); the others draw a whole floor plan on the field's array (core/field_kinds.h),
+/// then keep one connected free region.
+enum class LayoutKind : std::uint8_t { Scatter, Rooms, Maze, Warehouse, Cave };
+
+/// The `field.random.kind` names, in LayoutKind order.
+inline constexpr std::array<std::string_view, 5> kLayoutKindNames{"scatter", "rooms", "maze",
+                                                                  "warehouse", "cave"};
+
+/// `[field.random.rooms]`: an office floor. The interior is split recursively (binary space
+/// partition) by one-cell walls until no room is wider or taller than `max_size`, no room
+/// narrower than `min_size`; each split wall gets one door of `door_width` cells, so every room
+/// is reachable from every other.
+struct RoomsSpec {
+  int min_size = 5;    ///< smallest room side, cells (inside its walls)
+  int max_size = 12;   ///< largest room side, cells; at least 2 * min_size + 1
+  int door_width = 1;  ///< cells per door, at most min_size
+};
+
+/// `[field.random.maze]`: a maze of corridors `corridor_width` cells wide between walls
+/// `wall_thickness` cells thick (also the outer wall), carved by a randomized depth-first search
+/// (a perfect maze: one path between any two corridors); `loops` opens each remaining inner wall
+/// with that probability.
+struct MazeSpec {
+  int corridor_width = 1;
+  int wall_thickness = 1;
+  double loops = 0.0;
+};
+
+/// `[field.random.warehouse]`: rows of shelves `shelf_depth` cells deep with aisles `aisle_width`
+/// wide between rows and around them; along a row, shelves of random lengths in
+/// [min_shelf_length, max_shelf_length] separated by cross aisles `cross_aisle_width` wide (the
+/// same lengths in every row, so cross aisles line up).
+struct WarehouseSpec {
+  int min_shelf_length = 6;
+  int max_shelf_length = 12;
+  int shelf_depth = 2;
+  int aisle_width = 2;
+  int cross_aisle_width = 2;
+};
+
+/// `[field.random.cave]`: a cellular automaton. Each interior cell starts as rock with
+/// probability `fill`; then `iterations` times, a rock cell stays rock with at least `survival`
+/// rock cells among its 8 neighbours and a free cell turns to rock with at least `birth` (cells
+/// beyond the array count as rock). The largest free region is kept, the rest filled.
+struct CaveSpec {
+  double fill = 0.45;
+  int iterations = 5;
+  int birth = 5;
+  int survival = 4;
+};
 
 /// `[field.random]`: obstacles generated from a seed on top of a map (or of a walled empty field
 /// of `cols` x `rows` cells including the wall ring). The paper's generator: `obstacles` single
@@ -53,14 +107,26 @@ inline constexpr std::size_t kMaxStarts = 1024;  ///< entries of robots.starts
 /// tried once, in random order; the exact (whole-field) part of that test has a budget of 2^26
 /// cell visits per layout, after which cells needing it are passed over.
 struct RandomLayoutSpec {
-  int obstacles = 0;            ///< single-cell obstacles
-  int blobs = 0;                ///< clustered blobs
-  int blob_size = 4;            ///< cells per blob (fewer when it runs out of room)
-  int margin = 1;               ///< cells from the array edge kept clear
-  bool connected = true;        ///< never split the free space
-  std::vector<MapCell> base;    ///< the field's cells before generation, rows * cols
-  std::vector<Cell> keep_free;  ///< cells no obstacle may take (map digits, robots.starts cells)
-  SourceLocation where;         ///< of the [field.random] table, for errors when regenerating
+  /// What is generated; the kinds besides Scatter draw their floor plan first (on the field's
+  /// array, keeping the base's blocked and outside cells), then `obstacles` and `blobs` go on top.
+  LayoutKind kind = LayoutKind::Scatter;
+  RoomsSpec rooms;          ///< kind Rooms
+  MazeSpec maze;            ///< kind Maze
+  WarehouseSpec warehouse;  ///< kind Warehouse
+  CaveSpec cave;            ///< kind Cave
+  /// Free cells a generated floor plan must keep (robots.count), else InputError naming `culprit`.
+  int min_free = 1;
+  std::string culprit;           ///< the key blamed when a floor plan keeps too few free cells
+  std::string culprit_value;     ///< its value as written, for that message
+  SourceLocation culprit_where;  ///< its location
+  int obstacles = 0;             ///< single-cell obstacles
+  int blobs = 0;                 ///< clustered blobs
+  int blob_size = 4;             ///< cells per blob (fewer when it runs out of room)
+  int margin = 1;                ///< cells from the array edge kept clear
+  bool connected = true;         ///< never split the free space
+  std::vector<MapCell> base;     ///< the field's cells before generation, rows * cols
+  std::vector<Cell> keep_free;   ///< cells no obstacle may take (map digits, robots.starts cells)
+  SourceLocation where;          ///< of the [field.random] table, for errors when regenerating
 };
 
 /// The field. Exactly one form is set: `map` (an ASCII picture) or `boundary` (metric polygons).

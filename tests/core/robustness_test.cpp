@@ -135,7 +135,8 @@ TEST(Robustness, HugeNumbers) {
   const std::string map = "[field]\nmap = \"\"\"\n#1.#\n\"\"\"\n";
   expect_error("seed = 99999999999999999999\n" + map, "invalid TOML");
   expect_error("seed = -1\n" + map, "seed: expected >= 0, got -1");
-  expect_error(map + "[robots]\ncount = 9223372036854775807\n", "robots.count: expected at most");
+  expect_error(map + "[robots]\ncount = 9223372036854775807\n",
+               "robots.count: expected an integer in [1, 1024], got 9223372036854775807");
   expect_error(map + "[learner]\nepisodes = 9223372036854775807\n",
                "learner.episodes: expected at most 2147483647");
   expect_error(map + "[sensing]\nradius = 1e308\n", "sensing.radius: expected an integer");

@@ -308,6 +308,11 @@ TEST(Scenario, KnownKeysAreDottedAndComplete) {
                         "field.random.connected",
                         "field.random.cols",
                         "field.random.rows",
+                        "field.random.kind",
+                        "field.random.rooms.min_size",
+                        "field.random.maze.corridor_width",
+                        "field.random.warehouse.cross_aisle_width",
+                        "field.random.cave.survival",
                         "robots.count",
                         "robots.placement",
                         "robots.starts",
@@ -335,7 +340,7 @@ TEST(Scenario, KnownKeysAreDottedAndComplete) {
                         "physics.position_iterations"}) {
     EXPECT_EQ(unique.count(k), 1u) << k;
   }
-  EXPECT_EQ(keys.size(), 44u);
+  EXPECT_EQ(keys.size(), 60u);
   // Every key outside an array of tables can be set; none is reported unknown.
   for (const std::string& key : keys) {
     if (key.starts_with("field.")) continue;  // a field override would change the field's form
@@ -444,7 +449,7 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"sensing", "shape = 1", "\"square\" or \"disc\", got integer 1"},
         RangeCase{"sensing", "memory = \"all\"", "\"shared\" or \"none\", got \"all\""},
         RangeCase{"robots", "actions = 6", "4 or 8, got 6"},
-        RangeCase{"robots", "count = 0", ">= 1, got 0"},
+        RangeCase{"robots", "count = 0", "an integer in [1, 1024], got 0"},
         RangeCase{"robots", "max_speed = 0", "> 0, got 0"},
         RangeCase{"robots", "max_accel = -1", "> 0, got -1"},
         RangeCase{"learner", "alpha = 0", "in (0, 1], got 0"},
