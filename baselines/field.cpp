@@ -1,5 +1,7 @@
 #include "baselines/field.h"
 
+#include <algorithm>
+
 namespace fieldcov::baselines {
 
 Field make_field(const discretizer::GridMap& map, const std::vector<std::uint8_t>& target,
@@ -70,6 +72,27 @@ void bfs(const Field& field, std::span<const std::uint8_t> passable, std::span<c
       queue.push_back(to);
     }
   }
+}
+
+void LevelSearch::start(const Field& field, int source) {
+  const std::size_t cells = field.free.size();
+  if (m_stamp.size() != cells) {
+    m_stamp.assign(cells, 0);
+    m_dist.assign(cells, kUnreached);
+    m_queue.reserve(cells);
+    m_generation = 0;
+  }
+  if (++m_generation == 0) {  // wrapped: stamps of 2^32 searches ago would read as reached
+    std::fill(m_stamp.begin(), m_stamp.end(), 0);
+    m_generation = 1;
+  }
+  m_queue.clear();
+  m_queue.push_back(source);
+  m_stamp[source] = m_generation;
+  m_dist[source] = 0;
+  m_begin = 0;
+  m_end = 1;
+  m_level = 0;
 }
 
 }  // namespace fieldcov::baselines

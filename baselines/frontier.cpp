@@ -1,97 +1,236 @@
 #include "baselines/frontier.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace fieldcov::baselines {
 
 void FrontierPolicy::begin(const Field& field, const View& view) {
   if (&field != &m_field) m_field = field;
-  m_known.assign(m_field.free.size(), 0);
-  m_goals.assign(static_cast<std::size_t>(m_field.robots), -1);
-  m_intents.assign(static_cast<std::size_t>(m_field.robots), Intent{});
+  const std::size_t cells = m_field.free.size();
+  const auto n = static_cast<std::size_t>(m_field.robots);
+  m_known.assign(cells, 0);
+  m_covered.assign(cells, 0);
+  m_open.assign(cells, 1);
+  m_uncovered = 0;
+  m_unknown = static_cast<std::int64_t>(cells);
+  m_claimed.assign(cells, 0);
+  m_claims.clear();
+  m_claimed_uncovered = m_claimed_unknown = 0;
+  m_occupied.assign(cells, 0);
+  m_goals.assign(n, -1);
+  m_intents.assign(n, Intent{});
+  m_through.assign(n, 0);
   m_mover.reset(m_field);
   observe(view);
 }
 
+void FrontierPolicy::set_cell(int cell, bool known, bool covered) {
+  const bool free = m_field.free[cell] != 0;
+  const bool was_uncovered = m_known[cell] && free && !m_covered[cell];
+  const bool was_unknown = !m_known[cell];
+  m_known[cell] = known ? 1 : 0;
+  m_covered[cell] = covered ? 1 : 0;
+  m_open[cell] = known ? (free ? 1 : 0) : 1;
+  m_uncovered += static_cast<int>(known && free && !covered) - static_cast<int>(was_uncovered);
+  m_unknown += static_cast<int>(!known) - static_cast<int>(was_unknown);
+}
+
 void FrontierPolicy::observe(const View& view) {
   const Field& f = m_field;
+  FIELDCOV_ASSERT(view.covered.size() == m_covered.size());
+  // Coverage: only the cells whose flag changed since the last view (blocks compared at once).
+  constexpr std::size_t kBlock = 64;
+  const std::size_t cells = m_covered.size();
+  for (std::size_t b = 0; b < cells; b += kBlock) {
+    const std::size_t len = std::min(kBlock, cells - b);
+    if (std::memcmp(&m_covered[b], &view.covered[b], len) == 0) continue;
+    for (std::size_t k = b; k < b + len; ++k) {
+      const bool covered = view.covered[k] != 0;
+      if (covered == (m_covered[k] != 0)) continue;
+      const int c = static_cast<int>(k);
+      set_cell(c, m_known[c] || covered, covered);
+    }
+  }
+  // The robots' windows.
   for (int i = 0; i < f.robots; ++i) {
     const core::Cell c = f.cell(view.robots[i]);
     const int r0 = std::max(0, c.row - f.delta), r1 = std::min(f.rows - 1, c.row + f.delta);
     const int c0 = std::max(0, c.col - f.delta), c1 = std::min(f.cols - 1, c.col + f.delta);
     for (int r = r0; r <= r1; ++r) {
-      for (int col = c0; col <= c1; ++col) m_known[r * f.cols + col] = 1;
+      for (int col = c0; col <= c1; ++col) {
+        const int k = r * f.cols + col;
+        if (!m_known[k]) set_cell(k, true, m_covered[k] != 0);
+      }
     }
   }
-  for (std::size_t k = 0; k < m_known.size(); ++k) m_known[k] |= view.covered[k];
+}
+
+void FrontierPolicy::claim(int cell) {
+  if (m_claimed[cell]) return;
+  m_claimed[cell] = 1;
+  m_claims.push_back(cell);
+  if (m_known[cell] && m_field.free[cell] && !m_covered[cell]) ++m_claimed_uncovered;
+  if (!m_known[cell]) ++m_claimed_unknown;
+}
+
+int FrontierPolicy::far_distance(const View& view, int robot, int cell) {
+  const Field& f = m_field;
+  const int goal = m_goals[robot];
+  const int cur = view.robots[robot];
+  const bool through = m_through[robot] != 0;
+  auto pass = [&](int x) { return m_open[x] && (through || m_occupied[x] == (x == cur ? 1 : 0)); };
+  if (cell == goal) return 0;
+  if (!pass(cell)) return kUnreached;
+  if (m_far_robot != robot) {
+    m_far.start(f, goal);
+    m_far_robot = robot;
+  }
+  return m_far.settle(f, pass, cell);
 }
 
 void FrontierPolicy::choose(const View& view, std::span<env::Action> out) {
   const Field& f = m_field;
   observe(view);
-  const std::size_t cells = f.free.size();
-  m_open.resize(cells);
-  for (std::size_t k = 0; k < cells; ++k) m_open[k] = m_known[k] ? f.free[k] : 1;
-  m_claimed.assign(cells, 0);
+  for (int k = 0; k < f.robots; ++k) ++m_occupied[view.robots[k]];
+  m_far_robot = -1;
 
-  auto uncovered = [&](int c) { return m_known[c] && f.free[c] && !view.covered[c]; };
+  auto uncovered = [&](int c) { return m_known[c] && f.free[c] && !m_covered[c]; };
   // Open neighbours that are not covered yet (uncovered or unknown): fewer means more urgent.
   auto loose_ends = [&](int c) {
     int count = 0;
     for (int a = 0; a < 4; ++a) {
       const int to = move_target(f, m_open, c, a);
-      if (to != kUnreached && !view.covered[to]) ++count;
+      if (to != kUnreached && !m_covered[to]) ++count;
     }
     return count;
   };
-  // The nearest cell of m_order (BFS order) passing `want`; ties by loose ends when `rank`.
-  auto nearest = [&](auto want, bool rank) {
-    int best = -1;
-    int best_rank = 0;
-    for (int c : m_order) {
-      if (best >= 0 && m_dist[c] > m_dist[best]) break;
-      if (!want(c)) continue;
-      const int r = rank ? loose_ends(c) : 0;
-      if (best < 0 || r < best_rank) {
-        best = c;
-        best_rank = r;
-      }
-    }
-    return best;
-  };
-  auto fresh = [&](int c) { return uncovered(c) && !m_claimed[c]; };
-  auto any_uncovered = [&](int c) { return uncovered(c); };
-  auto unknown = [&](int c) { return !m_known[c] && !m_claimed[c]; };
-  auto any_unknown = [&](int c) { return !m_known[c]; };
+  auto fresh_left = [&] { return m_uncovered - m_claimed_uncovered; };
+  auto unknown_left = [&] { return m_unknown - m_claimed_unknown; };
 
   for (int i = 0; i < f.robots; ++i) {
     const int cur = view.robots[i];
-    const int source[1] = {cur};
-    // 1-2: other robots block the way.
-    m_mask = m_open;
-    for (int k = 0; k < f.robots; ++k) {
-      if (k != i) m_mask[view.robots[k]] = 0;
+    // Known free or unknown, other robots' cells blocked (1-2), or not (3).
+    auto blocked = [&](int x) { return m_open[x] && m_occupied[x] == (x == cur ? 1 : 0); };
+    auto open = [&](int x) { return m_open[x] != 0; };
+    int goal = -1;
+    bool through = false;
+    if (fresh_left() > 0 || unknown_left() > 0) {
+      // 1-2: the nearest unclaimed uncovered cell (its whole level ranked by loose ends), else
+      // the first unclaimed unknown cell in BFS order.
+      int unknown = -1;
+      m_search.start(f, cur);
+      while (true) {
+        int best = -1, best_rank = 0;
+        for (int c : m_search.current()) {
+          if (uncovered(c)) {
+            if (m_claimed[c]) continue;
+            const int r = loose_ends(c);
+            if (best < 0 || r < best_rank) {
+              best = c;
+              best_rank = r;
+            }
+          } else if (unknown < 0 && !m_known[c] && !m_claimed[c]) {
+            unknown = c;
+          }
+        }
+        if (best >= 0) {
+          goal = best;
+          break;
+        }
+        if (unknown >= 0 && fresh_left() == 0) {
+          goal = unknown;
+          break;
+        }
+        if (!m_search.expand(f, blocked)) {
+          goal = unknown;
+          break;
+        }
+      }
     }
-    bfs(f, m_mask, source, m_dist, &m_order);
-    int goal = nearest(fresh, true);
-    if (goal < 0) goal = nearest(unknown, false);
-    if (goal < 0) {
-      // 3: through other robots.
-      m_mask = m_open;
-      bfs(f, m_mask, source, m_dist, &m_order);
-      goal = nearest(fresh, true);
-      if (goal < 0) goal = nearest(any_uncovered, true);
-      if (goal < 0) goal = nearest(any_unknown, false);
+    if (goal < 0 && (fresh_left() > 0 || m_uncovered > 0 || m_unknown > 0)) {
+      // 3: through other robots: an unclaimed uncovered cell, else any uncovered cell (each the
+      // nearest, ranked by loose ends), else the first unknown cell.
+      through = true;
+      int any = -1, any_rank = 0;
+      bool any_settled = false;  // `any` is the nearest level's best
+      int unknown = -1;
+      m_search.start(f, cur);
+      while (true) {
+        int best = -1, best_rank = 0;
+        for (int c : m_search.current()) {
+          if (uncovered(c)) {
+            const int r = loose_ends(c);
+            if (!m_claimed[c] && (best < 0 || r < best_rank)) {
+              best = c;
+              best_rank = r;
+            }
+            if (!any_settled && (any < 0 || r < any_rank)) {
+              any = c;
+              any_rank = r;
+            }
+          } else if (unknown < 0 && !m_known[c]) {
+            unknown = c;
+          }
+        }
+        if (best >= 0) {
+          goal = best;
+          break;
+        }
+        if (any >= 0) any_settled = true;
+        if (fresh_left() == 0) {
+          if (any >= 0) {
+            goal = any;
+            break;
+          }
+          if (unknown >= 0 && m_uncovered == 0) {
+            goal = unknown;
+            break;
+          }
+        }
+        if (!m_search.expand(f, open)) {
+          goal = any >= 0 ? any : unknown;
+          break;
+        }
+      }
     }
     m_goals[i] = goal;
+    m_through[i] = through ? 1 : 0;
     Intent& intent = m_intents[i];
     intent.idle = goal < 0;
     if (goal < 0) continue;
-    m_claimed[goal] = 1;
-    const int target[1] = {goal};
-    bfs(f, m_mask, target, intent.dist);
+    claim(goal);
+    // The goal's distances at the robot's cell and its neighbours, by a search from the goal over
+    // the same cells that stops once they are settled.
+    intent.center = cur;
+    intent.near.fill(kNotComputed);
+    m_back.start(f, goal);
+    auto settle = [&](int x, const auto& pass) {
+      int d = kUnreached;
+      if (x == goal) {
+        d = 0;
+      } else if (pass(x)) {
+        d = m_back.settle(f, pass, x);
+      }
+      intent.near[intent.box_index(f, x)] = d;
+    };
+    for (int a = -1; a < f.actions; ++a) {
+      const int x = a < 0 ? cur : move_target(f, f.free, cur, a);
+      if (x == kUnreached) continue;
+      if (through) {
+        settle(x, open);
+      } else {
+        settle(x, blocked);
+      }
+    }
   }
-  m_mover.resolve(f, view, m_intents, out);
+  m_mover.resolve(
+      f, view, m_intents, [&](int robot, int cell) { return far_distance(view, robot, cell); },
+      out);
+  for (int k = 0; k < f.robots; ++k) m_occupied[view.robots[k]] = 0;
+  for (int c : m_claims) m_claimed[c] = 0;
+  m_claims.clear();
+  m_claimed_uncovered = m_claimed_unknown = 0;
 }
 
 }  // namespace fieldcov::baselines

@@ -23,6 +23,15 @@
 //   4. Nothing left: the robot has no goal.
 // The goal is claimed; the moves towards it are resolved by baselines::Mover (mover.h), which
 // also breaks standoffs between robots.
+//
+// Cost. A joint step costs what its searches reach, not N times the field: each search is a
+// LevelSearch (field.h) that stops at the level where its goal is settled (the nearest wanted
+// cell's level, whose tie-break is then decided), and none runs when counts kept of uncovered,
+// unclaimed and unknown cells show there is nothing to find; the mover's distances come from a
+// search from the goal that stops once the robot's cell and neighbours are settled. The known map
+// and its counts are updated where a window or the coverage changed. The choices are exactly
+// those of the full-field searches described above.
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -62,6 +71,12 @@ class FrontierPolicy {
 
  private:
   void observe(const View& view);
+  /// Sets a cell's known and covered flags, keeping m_open and the counts in step.
+  void set_cell(int cell, bool known, bool covered);
+  /// Claims a goal for this step.
+  void claim(int cell);
+  /// Steps from `cell` to robot `robot`'s goal over the map its search used this step.
+  int far_distance(const View& view, int robot, int cell);
 
   Field m_field;
   View m_view;
@@ -69,12 +84,20 @@ class FrontierPolicy {
   std::vector<std::uint8_t> m_known;
   std::vector<int> m_goals;
   std::vector<Intent> m_intents;
-  // Scratch.
-  std::vector<std::uint8_t> m_open;  // known free or unknown in-map cells
-  std::vector<std::uint8_t> m_mask;
+  std::vector<std::uint8_t> m_through;  // per robot: its goal was found through other robots
+  std::vector<std::uint8_t> m_covered;  // the coverage this policy last saw (its view's)
+  std::vector<std::uint8_t> m_open;     // known free or unknown in-map cells
+  std::int64_t m_uncovered = 0;         // known free cells not covered
+  std::int64_t m_unknown = 0;           // cells not known
+  // Per step; the per-cell arrays are cleared where they were set.
   std::vector<std::uint8_t> m_claimed;
-  std::vector<int> m_dist;
-  std::vector<int> m_order;
+  std::vector<int> m_claims;  // cells claimed this step
+  std::int64_t m_claimed_uncovered = 0, m_claimed_unknown = 0;
+  std::vector<int> m_occupied;  // per cell: robots standing on it
+  LevelSearch m_search;         // from a robot: its goal
+  LevelSearch m_back;           // from a goal: distances around its robot
+  LevelSearch m_far;            // from robot m_far_robot's goal: what the mover asks farther out
+  int m_far_robot = -1;
 };
 
 }  // namespace fieldcov::baselines

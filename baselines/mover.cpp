@@ -8,40 +8,49 @@ namespace {
 
 constexpr int kFar = std::numeric_limits<int>::max();
 
-int dist_at(const std::vector<int>& dist, int cell) {
-  const int d = dist[cell];
+int dist_at(const Field& field, const Intent& intent, const FarDistance& far, int robot, int cell) {
+  const int box = intent.box_index(field, cell);
+  const int d = box >= 0 && intent.near[box] != kNotComputed ? intent.near[box] : far(robot, cell);
   return d == kUnreached ? kFar : d;
 }
 
 }  // namespace
 
-void Mover::reset(const Field& field) { m_waits.assign(static_cast<std::size_t>(field.robots), 0); }
+void Mover::reset(const Field& field) {
+  m_waits.assign(static_cast<std::size_t>(field.robots), 0);
+  m_occupant.assign(field.free.size(), 0);
+  m_reserved.assign(field.free.size(), 0);
+  m_touched.clear();
+}
 
 void Mover::resolve(const Field& field, const View& view, std::span<const Intent> intents,
-                    std::span<env::Action> out) {
+                    const FarDistance& far, std::span<env::Action> out) {
   const int n = field.robots;
   FIELDCOV_ASSERT(static_cast<int>(intents.size()) == n);
   FIELDCOV_ASSERT(static_cast<int>(out.size()) == n);
-  if (static_cast<int>(m_waits.size()) != n) reset(field);
+  if (static_cast<int>(m_waits.size()) != n || m_occupant.size() != field.free.size()) {
+    reset(field);
+  }
   const std::span<const std::uint8_t> free(field.free);
-  m_occupant.assign(field.free.size(), 0);
   for (int i = 0; i < n; ++i) m_occupant[view.robots[i]] = i + 1;
-  m_reserved.assign(field.free.size(), 0);
+  m_touched.clear();
   m_next.assign(static_cast<std::size_t>(n), -1);
   m_desired.assign(static_cast<std::size_t>(n), -1);
   m_make_way.assign(static_cast<std::size_t>(n), -1);
 
+  // Robot i's steps to its goal from `cell`.
+  auto dist = [&](int i, int cell) { return dist_at(field, intents[i], far, i, cell); };
   // The move each robot with a goal would make if no robot were in the way.
   for (int i = 0; i < n; ++i) {
     if (intents[i].idle) continue;
-    const std::vector<int>& dist = intents[i].dist;
     const int cur = view.robots[i];
+    FIELDCOV_ASSERT(intents[i].center == cur);
     int best = -1;
     for (int a = 0; a < field.actions; ++a) {
       const int to = move_target(field, free, cur, a);
-      if (to == kUnreached || dist_at(dist, to) >= dist_at(dist, cur)) continue;
-      if (best < 0 || dist_at(dist, to) < dist_at(dist, best) ||
-          (dist_at(dist, to) == dist_at(dist, best) && !view.covered[to] && view.covered[best])) {
+      if (to == kUnreached || dist(i, to) >= dist(i, cur)) continue;
+      if (best < 0 || dist(i, to) < dist(i, best) ||
+          (dist(i, to) == dist(i, best) && !view.covered[to] && view.covered[best])) {
         best = to;
       }
     }
@@ -69,6 +78,7 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
   auto commit = [&](int i, int to) {
     m_next[i] = to;
     m_reserved[to] = 1;
+    m_touched.push_back(to);
     out[i] = action_between(field, view.robots[i], to);
   };
   // A move the world refuses, so the robot stays (see the header for the order of preference).
@@ -91,6 +101,7 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
     if (!field.sequential && shuffle(i)) return;
     m_next[i] = cur;
     m_reserved[cur] = 1;
+    m_touched.push_back(cur);
     for (int a = 0; a < 4; ++a) {
       if (move_target(field, free, cur, a) == kUnreached) {
         out[i] = static_cast<env::Action>(a);
@@ -128,13 +139,12 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
     if (m_make_way[i] >= 0) {
       // Step off the requester's way: prefer cells not nearer its goal than this one.
       const int r = m_make_way[i];
-      const std::vector<int>& rd = intents[r].dist;
       int pick = -1;
       bool pick_off = false;
       for (int a = 0; a < field.actions; ++a) {
         const int to = move_target(field, free, cur, a);
         if (to == kUnreached || to == view.robots[r] || !allowed(i, to)) continue;
-        const bool off = dist_at(rd, to) >= dist_at(rd, cur);
+        const bool off = dist(r, to) >= dist(r, cur);
         if (pick < 0 || (off && !pick_off)) {
           pick = to;
           pick_off = off;
@@ -151,13 +161,12 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
       wait(i);
       continue;
     }
-    const std::vector<int>& dist = intents[i].dist;
     int best = -1;
     for (int a = 0; a < field.actions; ++a) {
       const int to = move_target(field, free, cur, a);
-      if (to == kUnreached || !allowed(i, to) || dist_at(dist, to) >= dist_at(dist, cur)) continue;
-      if (best < 0 || dist_at(dist, to) < dist_at(dist, best) ||
-          (dist_at(dist, to) == dist_at(dist, best) && !view.covered[to] && view.covered[best])) {
+      if (to == kUnreached || !allowed(i, to) || dist(i, to) >= dist(i, cur)) continue;
+      if (best < 0 || dist(i, to) < dist(i, best) ||
+          (dist(i, to) == dist(i, best) && !view.covered[to] && view.covered[best])) {
         best = to;
       }
     }
@@ -173,7 +182,7 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
       for (int j = 0; j < field.actions; ++j) {
         const int to = move_target(field, free, cur, (j + rot) % field.actions);
         if (to == kUnreached || !allowed(i, to)) continue;
-        if (pick < 0 || dist_at(dist, to) < dist_at(dist, pick)) pick = to;
+        if (pick < 0 || dist(i, to) < dist(i, pick)) pick = to;
       }
       if (pick >= 0) {
         commit(i, pick);
@@ -183,6 +192,8 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
     }
     wait(i);
   }
+  for (int i = 0; i < n; ++i) m_occupant[view.robots[i]] = 0;
+  for (int c : m_touched) m_reserved[c] = 0;
 }
 
 }  // namespace fieldcov::baselines

@@ -1,6 +1,7 @@
 #pragma once
-// Turns what each robot wants (a distance field to its goal, or nothing) into one action per
-// robot that the world will carry out as intended, shared by the frontier and planner baselines.
+// Turns what each robot wants (its distances to its goal around its cell, or nothing) into one
+// action per robot that the world will carry out as intended, shared by the frontier and planner
+// baselines.
 //
 // The rules, applied in robot order each joint step:
 //   - A robot may enter a neighbour cell that is free (a diagonal must not cut an obstacle's
@@ -20,6 +21,8 @@
 //     the two): it steps to an allowed neighbour off the requester's way, if it can. A robot that
 //     has waited kPatience steps in a row side-steps to its allowed neighbour nearest its goal
 //     (ties in an action order that rotates with the step and the robot), so no standoff lasts.
+#include <array>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -28,11 +31,31 @@
 
 namespace fieldcov::baselines {
 
-/// What one robot wants this step.
+/// An Intent::near entry the policy did not fill: the mover asks its FarDistance instead.
+inline constexpr int kNotComputed = -2;
+
+/// What one robot wants this step. The mover reads a robot's distances to its goal only at its
+/// cell, its neighbours and (when another robot makes way for it) the neighbours of those, so an
+/// intent holds the 3 x 3 box around the robot's cell and the rest is asked of a FarDistance.
 struct Intent {
-  bool idle = true;       ///< no goal: it waits, unless it stands in another robot's way
-  std::vector<int> dist;  ///< with a goal: steps to it from every cell (kUnreached: no way)
+  bool idle = true;  ///< no goal: it waits, unless it stands in another robot's way
+  int center = -1;   ///< with a goal: the robot's cell, the middle of `near`
+  /// With a goal: steps to it from center + (dc, dr), dc and dr in -1 .. 1, at index
+  /// (dr + 1) * 3 + (dc + 1) (kUnreached: no way; kNotComputed: ask the FarDistance).
+  std::array<int, 9> near{};
+
+  /// The box index of `cell`, or -1 when it lies outside the box.
+  int box_index(const Field& field, int cell) const {
+    const int dc = cell % field.cols - center % field.cols;
+    const int dr = cell / field.cols - center / field.cols;
+    if (dc < -1 || dc > 1 || dr < -1 || dr > 1) return -1;
+    return (dr + 1) * 3 + (dc + 1);
+  }
 };
+
+/// Steps from `cell` (outside the robot's 3 x 3 box) to robot `robot`'s goal this step,
+/// kUnreached when there is no way: what the policy's search from the goal gives there.
+using FarDistance = std::function<int(int robot, int cell)>;
 
 /// Move resolution with per-robot wait counters (state across the steps of one episode).
 class Mover {
@@ -42,15 +65,18 @@ class Mover {
 
   /// Starts an episode.
   void reset(const Field& field);
-  /// Writes one action per robot for `intents` (one per robot) in the team's `view`.
+  /// Writes one action per robot for `intents` (one per robot, each with a goal centred on its
+  /// robot's cell) in the team's `view`; `far` gives distances outside an intent's box.
   void resolve(const Field& field, const View& view, std::span<const Intent> intents,
-               std::span<env::Action> out);
+               const FarDistance& far, std::span<env::Action> out);
 
  private:
   std::vector<int> m_waits;
-  // Per-step scratch.
+  // Per-step scratch. The per-cell arrays stay all zero between steps: a step clears the cells
+  // it set (m_touched), so a step costs nothing per cell of the field.
   std::vector<int> m_occupant;  // per cell: 1 + robot standing on it, or 0
   std::vector<std::uint8_t> m_reserved;
+  std::vector<int> m_touched;  // cells whose m_reserved this step may have set
   std::vector<int> m_next;
   std::vector<int> m_desired;
   std::vector<int> m_make_way;  // per robot: the robot it makes way for, or -1

@@ -1,6 +1,7 @@
 #include "baselines/planner.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace fieldcov::baselines {
 
@@ -9,26 +10,77 @@ void PlannerPolicy::begin(const Field& field, const View& view) {
     m_field = field;
     m_plan = make_plan(m_field, m_options);
     m_planned = true;
-    const int n = m_field.robots;
-    m_region.assign(static_cast<std::size_t>(n), {});
-    m_position.assign(static_cast<std::size_t>(n), {});
-    m_prefix.assign(static_cast<std::size_t>(n), {});
-    for (int r = 0; r < n; ++r) {
-      m_region[r].assign(m_field.free.size(), 0);
-      m_position[r].assign(m_field.free.size(), -1);
-      const std::vector<int>& route = m_plan.route[r];
-      m_prefix[r].assign(route.size(), 0);
-      for (std::size_t k = 0; k < route.size(); ++k) {
-        m_region[r][route[k]] = 1;
-        m_position[r][route[k]] = static_cast<int>(k);
-        m_prefix[r][k] = (k == 0 ? 0 : m_prefix[r][k - 1]) + m_plan.leg[r][k];
-      }
+    index_plan();
+  }
+  const auto n = static_cast<std::size_t>(m_field.robots);
+  const std::size_t cells = m_field.free.size();
+  m_view = view;
+  m_next.assign(n, 0);
+  m_last.resize(n);
+  for (std::size_t r = 0; r < n; ++r) m_last[r] = m_plan.route[r].size();
+  m_intents.assign(n, Intent{});
+  m_goals.assign(n, -1);
+  m_way.assign(n, Way::All);
+  m_claimed.assign(cells, 0);
+  m_claims.clear();
+  m_occupied.assign(cells, 0);
+  m_mover.reset(m_field);
+}
+
+void PlannerPolicy::begin(const Field& field, const View& view, Plan plan) {
+  m_field = field;
+  m_plan = std::move(plan);
+  m_planned = true;
+  index_plan();
+  begin(m_field, view);
+}
+
+void PlannerPolicy::index_plan() {
+  const int n = m_field.robots;
+  FIELDCOV_ASSERT(static_cast<int>(m_plan.route.size()) == n);
+  m_route_of.assign(m_field.free.size(), -1);
+  m_position.assign(m_field.free.size(), -1);
+  m_prefix.assign(static_cast<std::size_t>(n), {});
+  m_prefix_max.assign(static_cast<std::size_t>(n), {});
+  for (int r = 0; r < n; ++r) {
+    const std::vector<int>& route = m_plan.route[r];
+    m_prefix[r].assign(route.size(), 0);
+    m_prefix_max[r].assign(route.size(), 0);
+    for (std::size_t k = 0; k < route.size(); ++k) {
+      // One array for all robots: the routes are disjoint (they partition the target cells).
+      FIELDCOV_ASSERT(m_route_of[route[k]] < 0);
+      m_route_of[route[k]] = r;
+      m_position[route[k]] = static_cast<int>(k);
+      m_prefix[r][k] = (k == 0 ? 0 : m_prefix[r][k - 1]) + m_plan.leg[r][k];
+      m_prefix_max[r][k] =
+          k == 0 ? m_prefix[r][k] : std::max(m_prefix_max[r][k - 1], m_prefix[r][k]);
     }
   }
-  m_view = view;
-  m_next.assign(static_cast<std::size_t>(m_field.robots), 0);
-  m_intents.assign(static_cast<std::size_t>(m_field.robots), Intent{});
-  m_mover.reset(m_field);
+}
+
+int PlannerPolicy::far_distance(const View& view, int robot, int cell) {
+  const Field& f = m_field;
+  const int goal = m_goals[robot];
+  const int cur = view.robots[robot];
+  auto alone = [&](int x) { return m_occupied[x] == (x == cur ? 1 : 0); };
+  auto pass = [&](int x) {
+    switch (m_way[robot]) {
+      case Way::Region:
+        return m_route_of[x] == robot && alone(x);
+      case Way::Targets:
+        return (x == cur || f.target[x]) && alone(x);
+      case Way::All:
+        break;
+    }
+    return f.target[x] != 0;
+  };
+  if (cell == goal) return 0;
+  if (!pass(cell)) return kUnreached;
+  if (m_far_robot != robot) {
+    m_far.start(f, goal);
+    m_far_robot = robot;
+  }
+  return m_far.settle(f, pass, cell);
 }
 
 void PlannerPolicy::choose(const View& view, std::span<env::Action> out) {
@@ -37,57 +89,114 @@ void PlannerPolicy::choose(const View& view, std::span<env::Action> out) {
   for (int i = 0; i < n; ++i) {
     const std::vector<int>& route = m_plan.route[i];
     while (m_next[i] < route.size() && view.covered[route[m_next[i]]]) ++m_next[i];
+    while (m_last[i] > m_next[i] && view.covered[route[m_last[i] - 1]]) --m_last[i];
   }
-  m_claimed.assign(f.free.size(), 0);
+  // The most steps an owner still needs to any of its uncovered cells (its remaining route up to
+  // the last uncovered cell), the largest two over the robots: no helper beats an owner to a
+  // cell at or beyond that many steps (minus the margin).
+  constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::min();
+  std::int64_t top[2] = {kNone, kNone};
+  int top_robot = -1;
+  for (int o = 0; o < n; ++o) {
+    if (m_next[o] >= m_plan.route[o].size()) continue;
+    const std::int64_t most = m_prefix_max[o][m_last[o] - 1] - m_prefix[o][m_next[o]] + 1;
+    if (most > top[0]) {
+      top[1] = top[0];
+      top[0] = most;
+      top_robot = o;
+    } else if (most > top[1]) {
+      top[1] = most;
+    }
+  }
+  for (int k = 0; k < n; ++k) ++m_occupied[view.robots[k]];
+  m_far_robot = -1;
   for (int i = 0; i < n; ++i) {
     const int cur = view.robots[i];
-    const int source[1] = {cur};
+    auto alone = [&](int x) { return m_occupied[x] == (x == cur ? 1 : 0); };
+    auto region = [&](int x) { return m_route_of[x] == i && alone(x); };
+    // Target cells with the other robots' cells blocked (its own cell open).
+    auto targets = [&](int x) { return (x == cur || f.target[x]) && alone(x); };
+    auto all = [&](int x) { return f.target[x] != 0; };
     Intent& intent = m_intents[i];
-    // Target cells with the other robots' cells blocked.
-    m_targets = f.target;
-    m_targets[cur] = 1;
-    for (int k = 0; k < n; ++k) {
-      if (k != i) m_targets[view.robots[k]] = 0;
-    }
     int goal = -1;
     if (m_next[i] < m_plan.route[i].size()) {
       goal = m_plan.route[i][m_next[i]];
     } else if (m_options.help) {
-      // Help: the nearest uncovered cell this robot reaches clearly sooner than its owner.
-      bfs(f, m_targets, source, m_dist, &m_order);
-      for (int c : m_order) {
-        if (view.covered[c] || m_claimed[c]) continue;
-        const int o = m_plan.owner[c];
-        if (o < 0 || o == i) continue;
-        const std::int64_t owner_steps = m_prefix[o][m_position[o][c]] - m_prefix[o][m_next[o]] + 1;
-        if (m_dist[c] + kHelpMargin < owner_steps) {
-          goal = c;
-          break;
+      // Help: the first uncovered cell in BFS order this robot reaches clearly sooner than its
+      // owner; none at a distance d where d + kHelpMargin >= the owners' most steps.
+      const std::int64_t most = i == top_robot ? top[1] : top[0];
+      m_search.start(f, cur);
+      while (goal < 0 && m_search.level() + kHelpMargin < most) {
+        for (int c : m_search.current()) {
+          if (view.covered[c] || m_claimed[c]) continue;
+          const int o = m_plan.owner[c];
+          if (o < 0 || o == i) continue;
+          FIELDCOV_ASSERT(m_route_of[c] == o);
+          const std::int64_t owner_steps = m_prefix[o][m_position[c]] - m_prefix[o][m_next[o]] + 1;
+          if (m_search.level() + kHelpMargin < owner_steps) {
+            goal = c;
+            break;
+          }
         }
+        if (goal >= 0 || !m_search.expand(f, targets)) break;
       }
     }
+    m_goals[i] = goal;
     intent.idle = goal < 0;
     if (goal < 0) continue;
-    m_claimed[goal] = 1;
-    const int target[1] = {goal};
+    if (!m_claimed[goal]) {
+      m_claimed[goal] = 1;
+      m_claims.push_back(goal);
+    }
     // Inside the own region when the robot is in it, else over all target cells; other robots
-    // block the way unless there is no way around them.
-    bool found = false;
-    if (m_region[i][cur] && m_region[i][goal]) {
-      m_mask = m_region[i];
-      for (int k = 0; k < n; ++k) {
-        if (k != i) m_mask[view.robots[k]] = 0;
+    // block the way unless there is no way around them. A search from the goal, stopped once the
+    // robot's cell is settled (or the search is exhausted), then its neighbours.
+    auto reaches = [&](const auto& pass) {
+      m_back.start(f, goal);
+      return cur == goal || (pass(cur) && m_back.settle(f, pass, cur) != kUnreached);
+    };
+    Way way = Way::All;
+    if (m_route_of[cur] == i && m_route_of[goal] == i && reaches(region)) {
+      way = Way::Region;
+    } else if (reaches(targets)) {
+      way = Way::Targets;
+    } else {
+      m_back.start(f, goal);
+    }
+    m_way[i] = way;
+    intent.center = cur;
+    intent.near.fill(kNotComputed);
+    auto settle = [&](int x, const auto& pass) {
+      int d = kUnreached;
+      if (x == goal) {
+        d = 0;
+      } else if (pass(x)) {
+        d = m_back.settle(f, pass, x);
       }
-      bfs(f, m_mask, target, intent.dist);
-      found = intent.dist[cur] != kUnreached;
+      intent.near[intent.box_index(f, x)] = d;
+    };
+    for (int a = -1; a < f.actions; ++a) {
+      const int x = a < 0 ? cur : move_target(f, f.free, cur, a);
+      if (x == kUnreached) continue;
+      switch (way) {
+        case Way::Region:
+          settle(x, region);
+          break;
+        case Way::Targets:
+          settle(x, targets);
+          break;
+        case Way::All:
+          settle(x, all);
+          break;
+      }
     }
-    if (!found) {
-      bfs(f, m_targets, target, intent.dist);
-      found = intent.dist[cur] != kUnreached;
-    }
-    if (!found) bfs(f, f.target, target, intent.dist);
   }
-  m_mover.resolve(f, view, m_intents, out);
+  m_mover.resolve(
+      f, view, m_intents, [&](int robot, int cell) { return far_distance(view, robot, cell); },
+      out);
+  for (int k = 0; k < n; ++k) m_occupied[view.robots[k]] = 0;
+  for (int c : m_claims) m_claimed[c] = 0;
+  m_claims.clear();
 }
 
 }  // namespace fieldcov::baselines

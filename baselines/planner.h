@@ -36,6 +36,11 @@
 // route is done helps: it takes the uncovered cell it can reach in fewer steps than that cell's
 // owner would by its route, with a margin (kHelpMargin), claimed so no two helpers take one
 // cell; with no such cell it waits.
+// Cost of the execution: the searches stop where their answer is settled (the helper's search
+// also once no cell can be sooner than its owner's remaining route), the mover's distances come
+// from a search from the goal that stops at the robot's cell and neighbours, and the per-cell
+// state is one array for all robots (a cell's route and index in it) and cleared where set, as in
+// the frontier baseline (frontier.h). The moves are exactly those of full-field searches.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -71,6 +76,8 @@ class PlannerPolicy {
 
   /// The world-free core of reset().
   void begin(const Field& field, const View& view);
+  /// begin() with `plan` (made for `field`, e.g. by make_plan) instead of planning.
+  void begin(const Field& field, const View& view, Plan plan);
   /// The world-free core of act().
   void choose(const View& view, std::span<env::Action> out);
 
@@ -78,22 +85,41 @@ class PlannerPolicy {
   const Plan& plan() const { return m_plan; }
 
  private:
+  /// Indexes m_plan: each cell's route and position, the routes' prefix lengths.
+  void index_plan();
+  /// Steps from `cell` to robot `robot`'s goal over the cells its search used this step.
+  int far_distance(const View& view, int robot, int cell);
+
+  /// The cells a robot's way to its goal may use.
+  enum class Way : std::uint8_t {
+    Region,   // its own region, other robots blocked
+    Targets,  // all target cells, other robots blocked (its own cell open)
+    All,      // all target cells
+  };
+
   PlannerOptions m_options;
   Field m_field;
   bool m_planned = false;
   Plan m_plan;
-  std::vector<std::vector<std::uint8_t>> m_region;  // per robot: mask of its region
-  std::vector<std::vector<int>> m_position;         // per robot, per map cell: index in route
+  std::vector<int> m_route_of;                      // per map cell: robot whose route has it, or -1
+  std::vector<int> m_position;                      // per map cell: its index in that route
   std::vector<std::vector<std::int64_t>> m_prefix;  // per robot: route length up to each index
-  std::vector<std::uint8_t> m_targets;              // the target mask, minus other robots
+  std::vector<std::vector<std::int64_t>> m_prefix_max;  // per robot: max of m_prefix up to there
   View m_view;
   Mover m_mover;
   std::vector<std::size_t> m_next;  // per robot: first route index not known to be covered
+  std::vector<std::size_t> m_last;  // per robot: last route index not known to be covered
   std::vector<Intent> m_intents;
-  std::vector<std::uint8_t> m_mask;
+  std::vector<int> m_goals;
+  std::vector<Way> m_way;
+  // Per step; the per-cell arrays are cleared where they were set.
   std::vector<std::uint8_t> m_claimed;
-  std::vector<int> m_dist;
-  std::vector<int> m_order;
+  std::vector<int> m_claims;
+  std::vector<int> m_occupied;  // per cell: robots standing on it
+  LevelSearch m_search;         // from a helper: the cell it helps with
+  LevelSearch m_back;           // from a goal: distances around its robot
+  LevelSearch m_far;            // from robot m_far_robot's goal: what the mover asks farther out
+  int m_far_robot = -1;
 };
 
 }  // namespace fieldcov::baselines
