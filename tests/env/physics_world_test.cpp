@@ -369,5 +369,82 @@ TEST(PhysicsCoverageWorld, DeterministicAndGolden) {
   EXPECT_EQ(h1, kGoldenEpisodeHash) << "golden hash now " << h1;
 }
 
+// Everything an episode at size depends on, hashed: rewards, poses, every robot's whole window,
+// the swept cells, and at the end the visit counts, first robots and metrics.
+std::uint64_t hash_large_episode(const PhysicsCoverageWorld& w, int steps) {
+  PhysicsCoverageState st;
+  w.reset(st);
+  core::Rng rng(9, "exploration");
+  std::vector<Action> a(static_cast<std::size_t>(w.robots()));
+  std::vector<double> r(a.size());
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (int k = 0; k < steps && !w.is_done(st); ++k) {
+    for (auto& x : a) x = static_cast<Action>(rng.below(4));
+    w.step(st, a, r);
+    for (double x : r) h = fnv_of(h, x);
+    for (int i = 0; i < w.robots(); ++i) {
+      h = fnv_of(h, st.physics->position(i).x());
+      h = fnv_of(h, st.physics->position(i).y());
+      h = fnv_of(h, st.physics->velocity(i).x());
+      const std::vector<CellType> win = window_of(w, st, i);
+      h = fnv(h, win.data(), win.size() * sizeof(CellType));
+      for (const core::Cell& c : st.last.robots[i].swept) h = fnv_of(h, c);
+      h = fnv_of(h, st.last.robots[i].end_error_m);
+    }
+  }
+  h = fnv(h, st.visits.data(), st.visits.size() * sizeof(st.visits[0]));
+  h = fnv(h, st.first_robot.data(), st.first_robot.size());
+  h = fnv(h, st.known.data(), st.known.size());
+  h = fnv_of(h, st.metrics.sim_time_s);
+  h = fnv_of(h, st.metrics.energy_j);
+  h = fnv_of(h, st.metrics.collisions);
+  h = fnv_of(h, st.metrics.failed_primitives);
+  h = fnv_of(h, st.physics->steps());
+  return h;
+}
+
+// A 40 x 40 cell map, 10% random obstacles, 48 robots placed at random.
+core::Scenario large_map(const std::string& sensing) {
+  return core::load_scenario_string(
+      "name = \"large\"\nseed = 3\n[field]\n[field.random]\ncols = 40\nrows = 40\n"
+      "obstacles = 144\nmargin = 1\n[robots]\ncount = 48\nplacement = \"random\"\n"
+      "[sensing]\nradius = 2\n" +
+          sensing,
+      "large.toml");
+}
+
+// Golden hashes of episodes with many robots (the physics world at size must give these
+// results bit for bit whatever it does to be fast). Pinned from a Release build
+// (-ffp-contract=off); after a deliberate change of the physics or the rules, run the test and
+// copy the values it prints.
+constexpr std::uint64_t kGoldenLargeSquare = 17219428459616356349ull;
+constexpr std::uint64_t kGoldenLargeOcclusion = 3714218372781527019ull;
+constexpr std::uint64_t kGoldenOpenField = 2319858399042350414ull;
+
+TEST(PhysicsCoverageWorld, GoldenEpisodesWithManyRobots) {
+  const PhysicsCoverageWorld square(large_map("memory = \"none\"\n"));
+  ASSERT_EQ(square.robots(), 48);
+  const std::uint64_t h_square = hash_large_episode(square, 12);
+  EXPECT_EQ(hash_large_episode(square, 12), h_square);
+  EXPECT_EQ(h_square, kGoldenLargeSquare) << "golden hash now " << h_square;
+
+  const PhysicsCoverageWorld occluded(
+      large_map("shape = \"disc\"\nocclusion = true\nmemory = \"shared\"\n"));
+  const std::uint64_t h_occluded = hash_large_episode(occluded, 12);
+  EXPECT_NE(h_occluded, h_square);
+  EXPECT_EQ(h_occluded, kGoldenLargeOcclusion) << "golden hash now " << h_occluded;
+
+  // An open 48 x 48 m metric field (a chain boundary) with 36 robots 8 cells apart.
+  const core::Scenario open = core::load_scenario_string(
+      "name = \"open\"\n[field]\nboundary = [[0, 0], [48, 0], [48, 48], [0, 48]]\n", "open.toml");
+  PhysicsCoverageConfig c = config(36);
+  for (int r = 0; r < 6; ++r) {
+    for (int k = 0; k < 6; ++k) c.starts.push_back({4 + 8 * k, 4 + 8 * r});
+  }
+  const PhysicsCoverageWorld field(open, c);
+  const std::uint64_t h_open = hash_large_episode(field, 12);
+  EXPECT_EQ(h_open, kGoldenOpenField) << "golden hash now " << h_open;
+}
+
 }  // namespace
 }  // namespace fieldcov::env
