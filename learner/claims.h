@@ -1,0 +1,260 @@
+#pragma once
+// The balanced claims of the claimed-direction state (ClaimedDirectionKeys, learner/state_keys.h),
+// computed on the world's padded grid without knowing the world.
+//
+// The split. Robot j claims target cell c when d_j(c) + w_j is least over the robots (d: moves
+// over target cells, w: the robot's claim weight; ties to the lower index; a cell no robot
+// reaches belongs to robot 0). That is an additively weighted Voronoi split, and it is computed
+// as one multi-source search over the field, each robot starting at its weight: the robots'
+// breadth-first fronts are advanced one level at a time, always the front with the least
+// (w_j + level, j) first, and a cell belongs to the first front that reaches it. Every
+// predecessor of c on a shortest path from j has the same least cost owner j (otherwise that
+// owner would also win c), so a robot's region is the part of its own BFS tree it owns and the
+// search gives exactly the least-cost owner, in O(F + N log N · levels) instead of the O(N · F)
+// of one BFS per robot and an owner test over every robot per cell.
+//
+// The weights: kBalanceRounds rounds, from w = 0, of w_j += kBalanceRate (claimed_j − mean) /
+// mean over the uncovered cells, one search per round, then one more search for the split the
+// digits use.
+//
+// The digit of robot i: a BFS from its cell over target cells, stopped as soon as the level of
+// its nearest claimed uncovered cells is done; among those the one with the fewest uncovered
+// neighbours (first in BFS order at a tie), the digit 1 + the first move towards it. A robot that
+// claims no uncovered cell points at the nearest uncovered one (its BFS stops there); 0: nothing
+// uncovered is reachable. tests/learner/claims_test.cpp compares all of it, step by step, with
+// the one-BFS-per-robot implementation this replaced.
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "env/actions.h"
+
+namespace fieldcov::learner {
+
+/// The claims and direction digits of a team on one padded grid (see the top of this file).
+class ClaimSplit {
+ public:
+  static constexpr int kBalanceRounds = 10;
+  static constexpr double kBalanceRate = 0.5;
+  /// Keys this close to a cell's owner's count as tied (see split()).
+  static constexpr double kTie = 1e-9;
+
+  /// The grid: per padded cell whether it is a target cell, the target cells' padded indices,
+  /// the row stride of the padded grid, and the team size.
+  void build(std::vector<std::uint8_t> target, std::vector<std::int32_t> cells, std::int32_t stride,
+             int robots) {
+    m_target = std::move(target);
+    m_cells = std::move(cells);
+    m_stride = stride;
+    m_robots = robots;
+    const std::size_t padded = m_target.size();
+    m_owner.assign(padded, 0);
+    m_best.assign(padded, 0.0);
+    m_last.assign(padded, -1);
+    m_settled.assign(padded, 0);
+    m_seen.assign(padded, 0);
+    m_dist.assign(padded, 0);
+    m_first.assign(padded, -1);
+    m_generation = 0;
+    m_bfs_generation = 0;
+    const auto n = static_cast<std::size_t>(robots);
+    m_weight.assign(n, 0.0);
+    m_claimed.assign(n, 0);
+    m_reached.assign(n, 0);
+    m_digit.assign(n, 0);
+    m_front.assign(n, {});
+    m_level.assign(n, 0);
+  }
+
+  /// Claims and digits for robots standing on padded cells `robots`, with per padded cell visit
+  /// counts `visits` (0: uncovered).
+  template <class Visits>
+  void compute(std::span<const std::int32_t> robots, const Visits& visits) {
+    const int n = m_robots;
+    std::fill(m_weight.begin(), m_weight.end(), 0.0);
+    std::int64_t uncovered = 0;
+    for (const std::int32_t p : m_cells) uncovered += visits[static_cast<std::size_t>(p)] == 0;
+    if (n >= 2 && uncovered > 0) {
+      const double mean = static_cast<double>(uncovered) / n;
+      for (int round = 0; round < kBalanceRounds; ++round) {
+        split(robots, visits, uncovered);
+        for (int j = 0; j < n; ++j) {
+          const auto ju = static_cast<std::size_t>(j);
+          m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
+        }
+      }
+    }
+    split(robots, visits, uncovered);
+    for (int i = 0; i < n; ++i) {
+      m_digit[static_cast<std::size_t>(i)] = digit(robots, visits, i);
+    }
+  }
+
+  /// The robot that claims padded cell `c` in the last split.
+  int owner(std::size_t c) const { return m_settled[c] == m_generation ? m_owner[c] : 0; }
+  /// Per robot: the digit after the last compute().
+  const std::vector<int>& digits() const { return m_digit; }
+  /// Per robot: the claim weight w_j after the last compute().
+  const std::vector<double>& weights() const { return m_weight; }
+
+ private:
+  using Front = std::pair<double, int>;  // (w_j + level, j): the order fronts advance in
+
+  // A new stamp for `marks` (entries equal to it are valid), clearing them when it wraps.
+  static void next_generation(std::uint32_t& generation, std::vector<std::uint32_t>& marks) {
+    if (++generation == 0) {
+      std::fill(marks.begin(), marks.end(), 0u);
+      generation = 1;
+    }
+  }
+
+  // One search: the owner of every target cell under m_weight; m_claimed gets each robot's
+  // uncovered cells (those no robot reaches counted for robot 0), m_reached those it reaches.
+  //
+  // The fronts advance in the order of their keys fl(level + w_j), the same floating-point sums
+  // the owner test compares, so the first front to enter a cell is its owner. Costs that tie in
+  // exact arithmetic (w_j − w_k an integer: common, the weights are multiples of
+  // kBalanceRate / mean) may round either way at different cells, so the owner of a cell need not
+  // own its predecessors. A front therefore also passes through cells it reaches within kTie of
+  // their owner's key, and a cell's owner is the first of the fronts that reach it: every robot
+  // whose rounded cost can be least at a cell reaches it (its real cost there is within rounding
+  // of the least, and so at every cell of its shortest path). Real differences between costs that
+  // do not tie are at least 1 / (2 · uncovered cells), far above kTie.
+  template <class Visits>
+  void split(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t uncovered) {
+    const int n = m_robots;
+    next_generation(m_generation, m_settled);
+    std::priority_queue<Front, std::vector<Front>, std::greater<Front>> fronts;
+    for (int j = 0; j < n; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      m_front[ju].assign(1, robots[ju]);
+      m_level[ju] = 0;
+      m_claimed[ju] = 0;
+      fronts.emplace(m_weight[ju], j);
+    }
+    std::int64_t reached = 0;
+    while (!fronts.empty()) {
+      const auto [key, j] = fronts.top();
+      fronts.pop();
+      const auto ju = static_cast<std::size_t>(j);
+      const double next_key = static_cast<double>(m_level[ju] + 1) + m_weight[ju];
+      m_next.clear();
+      for (const std::int32_t p : m_front[ju]) {
+        const auto pi = static_cast<std::size_t>(p);
+        if (m_target[pi]) {
+          if (m_settled[pi] != m_generation) {
+            m_settled[pi] = m_generation;
+            m_owner[pi] = j;
+            m_best[pi] = key;
+            m_last[pi] = j;
+            if (visits[pi] == 0) {
+              ++m_claimed[ju];
+              ++reached;
+            }
+          } else if (m_last[pi] == j || key > m_best[pi] + kTie) {
+            continue;  // entered already by this front, or owned at a lower cost
+          } else {
+            m_last[pi] = j;
+          }
+        }
+        // A robot off the target cells (it only starts there) still searches from its cell.
+        for (int a = 0; a < 4; ++a) {
+          const std::int32_t q = p + env::kActionDRow[a] * m_stride + env::kActionDCol[a];
+          const auto qi = static_cast<std::size_t>(q);
+          if (m_target[qi] && (m_settled[qi] != m_generation || next_key <= m_best[qi] + kTie)) {
+            m_next.push_back(q);
+          }
+        }
+      }
+      std::swap(m_front[ju], m_next);
+      if (!m_front[ju].empty()) {
+        ++m_level[ju];
+        fronts.emplace(next_key, j);
+      }
+    }
+    for (int j = 0; j < n; ++j) m_reached[static_cast<std::size_t>(j)] = m_claimed[j];
+    m_claimed[0] += static_cast<int>(uncovered - reached);
+  }
+
+  template <class Visits>
+  int digit(std::span<const std::int32_t> robots, const Visits& visits, int i) {
+    const std::int32_t start = robots[static_cast<std::size_t>(i)];
+    const bool claims = m_reached[static_cast<std::size_t>(i)] > 0;
+    next_generation(m_bfs_generation, m_seen);
+    m_queue.clear();
+    m_queue.push_back(start);
+    m_seen[static_cast<std::size_t>(start)] = m_bfs_generation;
+    m_dist[static_cast<std::size_t>(start)] = 0;
+    m_first[static_cast<std::size_t>(start)] = -1;
+    int digit = 0, nearest = 0;
+    std::int32_t digit_dist = std::numeric_limits<std::int32_t>::max();
+    int digit_open = 5;
+    for (std::size_t head = 0; head < m_queue.size(); ++head) {
+      const std::int32_t p = m_queue[head];
+      const auto pi = static_cast<std::size_t>(p);
+      if (m_dist[pi] > digit_dist) break;  // past the nearest claimed cells
+      if (visits[pi] == 0) {
+        const int move = 1 + m_first[pi];
+        if (nearest == 0) {
+          nearest = move;
+          if (!claims && nearest != 0) break;  // claims nothing: the nearest is the answer
+        }
+        if (owner(pi) == i) {
+          int open = 0;
+          for (int a = 0; a < 4; ++a) {
+            const auto qi =
+                static_cast<std::size_t>(p + env::kActionDRow[a] * m_stride + env::kActionDCol[a]);
+            open += m_target[qi] && visits[qi] == 0;
+          }
+          if (open < digit_open) {
+            digit = move;
+            digit_dist = m_dist[pi];
+            digit_open = open;
+          }
+        }
+      }
+      for (int a = 0; a < 4; ++a) {
+        const std::int32_t q = p + env::kActionDRow[a] * m_stride + env::kActionDCol[a];
+        const auto qi = static_cast<std::size_t>(q);
+        if (m_target[qi] && m_seen[qi] != m_bfs_generation) {
+          m_seen[qi] = m_bfs_generation;
+          m_dist[qi] = m_dist[pi] + 1;
+          m_first[qi] = p == start ? static_cast<std::int8_t>(a) : m_first[pi];
+          m_queue.push_back(q);
+        }
+      }
+    }
+    return digit != 0 ? digit : nearest;
+  }
+
+  std::vector<std::uint8_t> m_target;  ///< per padded cell: a target cell
+  std::vector<std::int32_t> m_cells;   ///< padded indices of the target cells
+  std::int32_t m_stride = 0;
+  int m_robots = 0;
+  // The split: per padded cell its owner, valid where m_settled == m_generation.
+  std::vector<int> m_owner;
+  std::vector<double> m_best;  ///< per padded cell: its owner's key
+  std::vector<int> m_last;     ///< per padded cell: the last front that entered it
+  std::vector<std::uint32_t> m_settled;
+  std::uint32_t m_generation = 0;
+  std::vector<std::vector<std::int32_t>> m_front;  ///< per robot: its search's current level
+  std::vector<int> m_level;                        ///< per robot: that level's distance
+  std::vector<std::int32_t> m_next;
+  std::vector<double> m_weight;  ///< per robot: claim weight w_j
+  std::vector<int> m_claimed;    ///< per robot: uncovered cells claimed in the last split
+  std::vector<int> m_reached;    ///< per robot: of those, the ones it reaches
+  std::vector<int> m_digit;      ///< per robot: the claimed direction digit
+  // The digit BFS: distance and first move, valid where m_seen == m_bfs_generation.
+  std::vector<std::uint32_t> m_seen;
+  std::uint32_t m_bfs_generation = 0;
+  std::vector<std::int32_t> m_dist;
+  std::vector<std::int8_t> m_first;
+  std::vector<std::int32_t> m_queue;
+};
+
+}  // namespace fieldcov::learner

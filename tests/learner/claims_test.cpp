@@ -1,0 +1,159 @@
+// The claims of the claimed-direction state computed by one multi-source search per balancing
+// round (learner/claims.h) against the one-BFS-per-robot implementation they replaced
+// (reference/claimed_reference.h): on every library scenario, the paper field and generated
+// fields, in both worlds, every joint step of whole episodes gives the same weights (bit for
+// bit), the same owner of every target cell and the same digit for every robot.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "core/scenario.h"
+#include "env/grid_world.h"
+#include "env/physics_world.h"
+#include "learner/state_keys.h"
+#include "reference/claimed_reference.h"
+#include "support/paper_field.h"
+
+namespace fieldcov::learner {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Compares the two key makers on `state`; returns the number of differences (reported).
+template <class World>
+int compare(const World& world, const typename World::State& state, ClaimedDirectionKeys<8>& fast,
+            reference::ClaimedDirectionKeys<8>& slow) {
+  fast.prepare(world, state);
+  slow.prepare(world, state);
+  const int n = world.robots();
+  int differences = 0;
+  for (int i = 0; i < n; ++i) {
+    if (fast.digits()[i] != slow.digits()[i] || fast.weights()[i] != slow.weights()[i]) {
+      ADD_FAILURE() << "step " << state.steps << " robot " << i << ": digit " << fast.digits()[i]
+                    << " vs " << slow.digits()[i] << ", weight " << fast.weights()[i] << " vs "
+                    << slow.weights()[i];
+      ++differences;
+    }
+  }
+  const auto& map = world.map();
+  for (int r = 0; r < map.rows; ++r) {
+    for (int c = 0; c < map.cols; ++c) {
+      if (!world.target_mask()[static_cast<std::size_t>(map.index({c, r}))]) continue;
+      const std::int32_t p = world.to_padded({c, r});
+      if (state.visits[static_cast<std::size_t>(p)] != 0) continue;  // owners of uncovered cells
+      if (fast.claimant(p, n) != slow.claimant(p, n)) {
+        if (differences++ < 5) {
+          ADD_FAILURE() << "step " << state.steps << " cell (" << c << ", " << r << "): owner "
+                        << fast.claimant(p, n) << " vs " << slow.claimant(p, n);
+        }
+      }
+    }
+  }
+  return differences;
+}
+
+// Runs an episode (at most `max_steps` joint steps) where each robot follows its digit, with a
+// random move one time in five, comparing the claims at every step. Returns the steps compared.
+template <class World>
+std::int64_t compare_episode(const World& world, std::uint64_t seed, std::int64_t max_steps) {
+  ClaimedDirectionKeys<8> fast(world);
+  reference::ClaimedDirectionKeys<8> slow(world);
+  typename World::State state;
+  world.reset(state);
+  core::Rng rng(seed, "claims-test");
+  const int n = world.robots();
+  std::vector<env::Action> actions(static_cast<std::size_t>(n));
+  std::vector<double> rewards(static_cast<std::size_t>(n));
+  std::int64_t steps = 0;
+  for (; steps < max_steps; ++steps) {
+    if (compare(world, state, fast, slow) != 0) break;
+    if (world.is_done(state)) break;
+    for (int i = 0; i < n; ++i) {
+      const int digit = fast.digits()[i];
+      const bool random = digit == 0 || rng.below(5) == 0;
+      actions[i] = static_cast<env::Action>(random ? rng.below(4) : digit - 1);
+    }
+    world.step(state, actions, rewards);
+  }
+  return steps;
+}
+
+std::vector<fs::path> library_scenarios() {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios")) {
+    if (e.is_regular_file() && e.path().extension() == ".toml") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(ClaimSplit, MatchesTheReferenceOnEveryLibraryScenarioInTheGridWorld) {
+  const std::vector<fs::path> files = library_scenarios();
+  ASSERT_GE(files.size(), 10u);
+  for (const fs::path& file : files) {
+    for (const int robots : {0, 1, 2, 5, 8}) {
+      // 0: the scenario's own team; else that many robots placed at random.
+      core::Scenario s = core::load_scenario(file.string());
+      if (robots > 0) {
+        s.robots.count = robots;
+        s.robots.placement = core::Placement::Random;
+        s.robots.min_separation = 1;
+      }
+      SCOPED_TRACE(file.stem().string() + " N=" + std::to_string(s.robots.count));
+      const env::GridWorld world(s);
+      EXPECT_GT(compare_episode(world, 7 + robots, 3000), 0);
+    }
+  }
+}
+
+TEST(ClaimSplit, MatchesTheReferenceOnThePaperFieldOverSeeds) {
+  const core::Scenario s = testing::paper_scenario();
+  const env::GridWorld world(s);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE(seed);
+    const std::int64_t steps = compare_episode(world, seed, 2000);
+    EXPECT_GT(steps, 10);
+  }
+}
+
+TEST(ClaimSplit, MatchesTheReferenceOnAGeneratedFieldWithManyRobots) {
+  const core::Scenario s = core::load_scenario_string(
+      "name = \"g\"\nseed = 3\n[field.random]\ncols = 48\nrows = 40\nobstacles = 190\n"
+      "blobs = 12\nblob_size = 6\n[robots]\ncount = 24\n[sensing]\nradius = 2\n",
+      "g.toml");
+  const env::GridWorld world(s);
+  EXPECT_GT(compare_episode(world, 5, 400), 50);
+}
+
+TEST(ClaimSplit, MatchesTheReferenceInThePhysicsWorld) {
+  for (const char* name : {"paper-12x12", "office", "concave-obstacles"}) {
+    SCOPED_TRACE(name);
+    const core::Scenario s =
+        core::load_scenario(std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/" + name + ".toml");
+    const env::PhysicsCoverageWorld world(s);
+    EXPECT_GT(compare_episode(world, 3, 40), 5);
+  }
+}
+
+TEST(ClaimSplit, RobotsOnOneCellAndEqualCostsGoToTheLowerIndex) {
+  // Two robots on the same cell of an open field: every cell costs both the same, so robot 0
+  // claims everything before balancing; the balanced split still matches the reference.
+  const core::Scenario s = testing::map_scenario(
+      "#######\n#.....#\n#.....#\n#.....#\n#######\n",
+      "[robots]\ncount = 3\nstarts = [[3, 2], [4, 2], [1, 1]]\n[sensing]\nradius = 1\n");
+  const env::GridWorld world(s);
+  env::GridState state;
+  world.reset(state);
+  state.pos[1] = state.pos[0];  // the world places robots on distinct cells; the claims need not
+  ClaimedDirectionKeys<8> fast(world);
+  reference::ClaimedDirectionKeys<8> slow(world);
+  EXPECT_EQ(compare(world, state, fast, slow), 0);
+  EXPECT_EQ(fast.claimant(world.to_padded({3, 2}), 3), 0);
+}
+
+}  // namespace
+}  // namespace fieldcov::learner
