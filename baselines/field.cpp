@@ -76,22 +76,40 @@ void bfs(const Field& field, std::span<const std::uint8_t> passable, std::span<c
 
 void LevelSearch::start(const Field& field, int source) {
   const std::size_t cells = field.free.size();
-  if (m_stamp.size() != cells) {
+  if (field.cols != m_cols || field.rows != m_rows || field.actions != m_actions) {
+    m_cols = field.cols;
+    m_rows = field.rows;
+    m_actions = field.actions;
+    m_moves.assign(cells, 0);
+    m_col.resize(cells);
+    m_row.resize(cells);
+    for (int a = 0; a < 8; ++a) m_offset[a] = env::kActionDRow[a] * m_cols + env::kActionDCol[a];
+    for (int r = 0; r < m_rows; ++r) {
+      for (int c = 0; c < m_cols; ++c) {
+        const int k = r * m_cols + c;
+        m_col[k] = static_cast<std::uint16_t>(c);
+        m_row[k] = static_cast<std::uint16_t>(r);
+        for (int a = 0; a < m_actions; ++a) {
+          const int tc = c + env::kActionDCol[a], tr = r + env::kActionDRow[a];
+          if (tc >= 0 && tr >= 0 && tc < m_cols && tr < m_rows) m_moves[k] |= 1u << a;
+        }
+      }
+    }
     m_stamp.assign(cells, 0);
     m_dist.assign(cells, kUnreached);
-    m_queue.reserve(cells);
+    m_queue.assign(cells, 0);
     m_generation = 0;
   }
   if (++m_generation == 0) {  // wrapped: stamps of 2^32 searches ago would read as reached
     std::fill(m_stamp.begin(), m_stamp.end(), 0);
     m_generation = 1;
   }
-  m_queue.clear();
-  m_queue.push_back(source);
+  m_queue[0] = source;
   m_stamp[source] = m_generation;
   m_dist[source] = 0;
   m_begin = 0;
   m_end = 1;
+  m_tail = 1;
   m_level = 0;
 }
 

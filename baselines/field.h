@@ -5,6 +5,8 @@
 // the policies themselves are written once and know nothing of the world they drive.
 //
 // Cells are indexed row-major over the map (row * cols + col), as discretizer::GridMap::index.
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -18,6 +20,8 @@ namespace fieldcov::baselines {
 
 /// Distance of a cell no search reached.
 inline constexpr int kUnreached = -1;
+/// A distance not worked out (yet).
+inline constexpr int kNotSettled = -2;
 
 /// The fixed field of a world, as the baselines see it.
 struct Field {
@@ -105,18 +109,35 @@ void bfs(const Field& field, std::span<const std::uint8_t> passable, std::span<c
 
 /// The same breadth-first search from one source, expanded one distance level at a time on
 /// demand, so a caller stops as soon as what it looks for is settled; its scratch (distances,
-/// queue) is kept between searches and generation-stamped, so starting a search costs nothing per
-/// cell of the field. `pass(cell)` says whether a cell may be entered (the source need not pass);
-/// moves, their order and the corner rule are move_target's, so the cells are reached in bfs's
-/// order with bfs's distances.
+/// queue, the field's move geometry) is kept between searches and generation-stamped, so starting
+/// a search costs nothing per cell of the field. `pass(cell)` says whether a cell may be entered
+/// (the source need not pass); moves, their order and the corner rule are move_target's, so the
+/// cells are reached in bfs's order with bfs's distances.
 class LevelSearch {
  public:
-  /// Starts a search from `source` over a field of `field`'s size: level 0 is the source alone.
+  /// Starts a search from `source` over `field`: level 0 is the source alone.
   void start(const Field& field, int source);
   /// Expands the current level: the next level becomes current. False when it is empty (the
   /// search is exhausted: every cell it can reach is reached).
   template <class Pass>
-  bool expand(const Field& field, const Pass& pass);
+  bool expand(const Pass& pass) {
+    return m_actions == 4 ? expand_impl<4, false>(pass, 0) : expand_impl<8, false>(pass, 0);
+  }
+  /// The same, entering only cells that can lie on a way of at most `bound` steps from the
+  /// source to the rectangle `box` (cols box[0]..box[1], rows box[2]..box[3]): distance so far
+  /// plus the distance to the box ignoring obstacles (Manhattan with 4 moves, Chebyshev with 8).
+  /// Every cell reached is reached at its exact distance, and so is every cell of the box within
+  /// `bound` steps. Sets `*pruned` when a cell was left out.
+  template <class Pass>
+  bool expand_within(const Pass& pass, int bound, const std::array<int, 4>& box, bool* pruned) {
+    m_bound = bound;
+    m_box = box;
+    m_pruned = false;
+    const bool more =
+        m_actions == 4 ? expand_impl<4, true>(pass, bound) : expand_impl<8, true>(pass, bound);
+    if (m_pruned) *pruned = true;
+    return more;
+  }
 
   /// Distance of the current level.
   int level() const { return m_level; }
@@ -132,52 +153,118 @@ class LevelSearch {
   /// Expands until `cell` is reached or the search is exhausted; returns its distance (exact: a
   /// cell is reached at its final distance), kUnreached when the search cannot reach it.
   template <class Pass>
-  int settle(const Field& field, const Pass& pass, int cell) {
+  int settle(const Pass& pass, int cell) {
     while (!reached(cell)) {
-      if (!expand(field, pass)) return kUnreached;
+      if (!expand(pass)) return kUnreached;
     }
     return m_dist[cell];
   }
+  int col(int cell) const { return m_col[cell]; }
+  int row(int cell) const { return m_row[cell]; }
 
  private:
-  std::vector<std::uint32_t> m_stamp;  // per cell: m_generation when reached
-  std::vector<int> m_dist;             // per cell: valid where reached
-  std::vector<int> m_queue;            // reached cells in order
-  std::size_t m_begin = 0, m_end = 0;  // the current level in m_queue
+  template <int Actions, bool Bounded, class Pass>
+  bool expand_impl(const Pass& pass, int bound);
+
+  // The field's geometry, computed when the field's shape changes.
+  int m_cols = -1, m_rows = -1, m_actions = 0;
+  std::array<int, 8> m_offset{};      // per action: index step
+  std::vector<std::uint8_t> m_moves;  // per cell: bit a set when action a stays in the map
+  std::vector<std::uint16_t> m_col, m_row;
+  // The search.
+  std::vector<std::uint32_t> m_stamp;              // per cell: m_generation when reached
+  std::vector<int> m_dist;                         // per cell: valid where reached
+  std::vector<int> m_queue;                        // reached cells in order (room for every cell)
+  std::size_t m_begin = 0, m_end = 0, m_tail = 0;  // the current level, the end of the queue
   int m_level = 0;
   std::uint32_t m_generation = 0;
+  int m_bound = 0;
+  std::array<int, 4> m_box{};
+  bool m_pruned = false;
 };
 
-template <class Pass>
-bool LevelSearch::expand(const Field& field, const Pass& pass) {
-  const int cols = field.cols;
-  const int rows = field.rows;
+template <int Actions, bool Bounded, class Pass>
+bool LevelSearch::expand_impl(const Pass& pass, int bound) {
   const int next = m_level + 1;
+  int* const queue = m_queue.data();
+  std::uint32_t* const stamp = m_stamp.data();
+  int* const dist = m_dist.data();
+  const std::uint32_t gen = m_generation;
+  std::size_t tail = m_tail;
   for (std::size_t head = m_begin; head < m_end; ++head) {
-    const int from = m_queue[head];
-    const int col = from % cols;
-    const int row = from / cols;
-    for (int a = 0; a < field.actions; ++a) {
-      const int dc = env::kActionDCol[a];
-      const int dr = env::kActionDRow[a];
-      const int c = col + dc;
-      const int r = row + dr;
-      if (static_cast<unsigned>(c) >= static_cast<unsigned>(cols) ||
-          static_cast<unsigned>(r) >= static_cast<unsigned>(rows)) {
+    const int from = queue[head];
+    const unsigned moves = m_moves[from];
+    for (int a = 0; a < Actions; ++a) {
+      if (!(moves >> a & 1u)) continue;
+      const int to = from + m_offset[a];
+      if (stamp[to] == gen || !pass(to)) continue;
+      if (a >= 4 &&
+          (!pass(from + env::kActionDCol[a]) || !pass(from + env::kActionDRow[a] * m_cols))) {
         continue;
       }
-      const int to = r * cols + c;
-      if (m_stamp[to] == m_generation || !pass(to)) continue;
-      if (dc != 0 && dr != 0 && (!pass(row * cols + c) || !pass(r * cols + col))) continue;
-      m_stamp[to] = m_generation;
-      m_dist[to] = next;
-      m_queue.push_back(to);
+      if constexpr (Bounded) {
+        const int c = m_col[to], r = m_row[to];
+        const int dx = std::max({0, m_box[0] - c, c - m_box[1]});
+        const int dy = std::max({0, m_box[2] - r, r - m_box[3]});
+        const int h = Actions == 4 ? dx + dy : std::max(dx, dy);
+        if (next + h > bound) {
+          m_pruned = true;
+          continue;
+        }
+      }
+      stamp[to] = gen;
+      dist[to] = next;
+      queue[tail++] = to;
     }
   }
+  m_tail = tail;
   m_begin = m_end;
-  m_end = m_queue.size();
+  m_end = tail;
   m_level = next;
   return m_begin != m_end;
+}
+
+/// Steps from `goal` over `pass` to each of `cells` (all in the 3 x 3 box around `center`), exact
+/// (kUnreached where there is no way), into `out`: what a full bfs from the goal gives there. The
+/// search is cut to cells that can lie on a way of at most `bound` steps to the box (a hint: the
+/// distance expected, e.g. the robot's distance to its goal plus one), and run again with a larger
+/// bound when a cell was not settled and cells were left out.
+template <class Pass>
+void near_distances(LevelSearch& search, const Field& field, int goal, int center, const Pass& pass,
+                    int bound, std::span<const int> cells, std::span<int> out) {
+  int pending = 0;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const int x = cells[k];
+    out[k] = x == goal ? 0 : (pass(x) ? kNotSettled : kUnreached);
+    pending += out[k] == kNotSettled;
+  }
+  if (pending == 0) return;
+  const int cc = center % field.cols, cr = center / field.cols;
+  const std::array<int, 4> box = {cc - 1, cc + 1, cr - 1, cr + 1};
+  while (true) {
+    search.start(field, goal);
+    bool pruned = false;
+    while (true) {
+      bool all = true;
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        if (out[k] == kNotSettled && !search.reached(cells[k])) all = false;
+      }
+      if (all || !search.expand_within(pass, bound, box, &pruned)) break;
+    }
+    pending = 0;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (out[k] != kNotSettled) continue;
+      if (search.reached(cells[k])) {
+        out[k] = search.dist(cells[k]);
+      } else if (!pruned) {
+        out[k] = kUnreached;  // the search was exhausted without leaving anything out
+      } else {
+        ++pending;
+      }
+    }
+    if (pending == 0) return;
+    bound = std::max(2 * bound, bound + 8);
+  }
 }
 
 }  // namespace fieldcov::baselines

@@ -12,6 +12,8 @@ void FrontierPolicy::begin(const Field& field, const View& view) {
   m_known.assign(cells, 0);
   m_covered.assign(cells, 0);
   m_open.assign(cells, 1);
+  m_loose.assign(cells, 0);
+  m_clear.assign(cells, 1);
   m_uncovered = 0;
   m_unknown = static_cast<std::int64_t>(cells);
   m_claimed.assign(cells, 0);
@@ -32,6 +34,8 @@ void FrontierPolicy::set_cell(int cell, bool known, bool covered) {
   m_known[cell] = known ? 1 : 0;
   m_covered[cell] = covered ? 1 : 0;
   m_open[cell] = known ? (free ? 1 : 0) : 1;
+  m_clear[cell] = m_open[cell] && !m_occupied[cell];
+  m_loose[cell] = known && free && !covered;
   m_uncovered += static_cast<int>(known && free && !covered) - static_cast<int>(was_uncovered);
   m_unknown += static_cast<int>(!known) - static_cast<int>(was_unknown);
 }
@@ -86,16 +90,19 @@ int FrontierPolicy::far_distance(const View& view, int robot, int cell) {
     m_far.start(f, goal);
     m_far_robot = robot;
   }
-  return m_far.settle(f, pass, cell);
+  return m_far.settle(pass, cell);
 }
 
 void FrontierPolicy::choose(const View& view, std::span<env::Action> out) {
   const Field& f = m_field;
   observe(view);
-  for (int k = 0; k < f.robots; ++k) ++m_occupied[view.robots[k]];
+  for (int k = 0; k < f.robots; ++k) {
+    ++m_occupied[view.robots[k]];
+    m_clear[view.robots[k]] = 0;
+  }
   m_far_robot = -1;
 
-  auto uncovered = [&](int c) { return m_known[c] && f.free[c] && !m_covered[c]; };
+  auto uncovered = [&](int c) { return m_loose[c] != 0; };
   // Open neighbours that are not covered yet (uncovered or unknown): fewer means more urgent.
   auto loose_ends = [&](int c) {
     int count = 0;
@@ -111,7 +118,8 @@ void FrontierPolicy::choose(const View& view, std::span<env::Action> out) {
   for (int i = 0; i < f.robots; ++i) {
     const int cur = view.robots[i];
     // Known free or unknown, other robots' cells blocked (1-2), or not (3).
-    auto blocked = [&](int x) { return m_open[x] && m_occupied[x] == (x == cur ? 1 : 0); };
+    m_clear[cur] = m_open[cur] && m_occupied[cur] == 1;
+    auto blocked = [&](int x) { return m_clear[x] != 0; };
     auto open = [&](int x) { return m_open[x] != 0; };
     int goal = -1;
     bool through = false;
@@ -142,7 +150,7 @@ void FrontierPolicy::choose(const View& view, std::span<env::Action> out) {
           goal = unknown;
           break;
         }
-        if (!m_search.expand(f, blocked)) {
+        if (!m_search.expand(blocked)) {
           goal = unknown;
           break;
         }
@@ -188,7 +196,7 @@ void FrontierPolicy::choose(const View& view, std::span<env::Action> out) {
             break;
           }
         }
-        if (!m_search.expand(f, open)) {
+        if (!m_search.expand(open)) {
           goal = any >= 0 ? any : unknown;
           break;
         }
@@ -198,36 +206,36 @@ void FrontierPolicy::choose(const View& view, std::span<env::Action> out) {
     m_through[i] = through ? 1 : 0;
     Intent& intent = m_intents[i];
     intent.idle = goal < 0;
-    if (goal < 0) continue;
-    claim(goal);
-    // The goal's distances at the robot's cell and its neighbours, by a search from the goal over
-    // the same cells that stops once they are settled.
-    intent.center = cur;
-    intent.near.fill(kNotComputed);
-    m_back.start(f, goal);
-    auto settle = [&](int x, const auto& pass) {
-      int d = kUnreached;
-      if (x == goal) {
-        d = 0;
-      } else if (pass(x)) {
-        d = m_back.settle(f, pass, x);
+    if (goal >= 0) {
+      claim(goal);
+      // The goal's distances at the robot's cell and its neighbours, by a search from the goal
+      // over the same cells, aimed at the robot and stopped once they are settled.
+      intent.center = cur;
+      int cells[9] = {};
+      int count = 0;
+      for (int a = -1; a < f.actions; ++a) {
+        const int x = a < 0 ? cur : move_target(f, f.free, cur, a);
+        if (x != kUnreached) cells[count++] = x;
       }
-      intent.near[intent.box_index(f, x)] = d;
-    };
-    for (int a = -1; a < f.actions; ++a) {
-      const int x = a < 0 ? cur : move_target(f, f.free, cur, a);
-      if (x == kUnreached) continue;
+      int dist[9] = {};
+      const int bound = m_search.dist(goal) + 1;
       if (through) {
-        settle(x, open);
+        near_distances(m_back, f, goal, cur, open, bound, std::span<const int>(cells, count),
+                       std::span<int>(dist, count));
       } else {
-        settle(x, blocked);
+        near_distances(m_back, f, goal, cur, blocked, bound, std::span<const int>(cells, count),
+                       std::span<int>(dist, count));
       }
+      intent.near.fill(kNotSettled);
+      for (int k = 0; k < count; ++k) intent.near[intent.box_index(f, cells[k])] = dist[k];
     }
+    m_clear[cur] = 0;
   }
   m_mover.resolve(
       f, view, m_intents, [&](int robot, int cell) { return far_distance(view, robot, cell); },
       out);
   for (int k = 0; k < f.robots; ++k) m_occupied[view.robots[k]] = 0;
+  for (int k = 0; k < f.robots; ++k) m_clear[view.robots[k]] = m_open[view.robots[k]];
   for (int c : m_claims) m_claimed[c] = 0;
   m_claims.clear();
   m_claimed_uncovered = m_claimed_unknown = 0;

@@ -87,8 +87,12 @@ class FrontierPolicy {
   std::vector<std::uint8_t> m_through;  // per robot: its goal was found through other robots
   std::vector<std::uint8_t> m_covered;  // the coverage this policy last saw (its view's)
   std::vector<std::uint8_t> m_open;     // known free or unknown in-map cells
-  std::int64_t m_uncovered = 0;         // known free cells not covered
-  std::int64_t m_unknown = 0;           // cells not known
+  std::vector<std::uint8_t> m_loose;    // known free, not covered
+  // m_open without the robots' cells (all of them while a step is chosen: a robot's own cell is
+  // opened while its searches run).
+  std::vector<std::uint8_t> m_clear;
+  std::int64_t m_uncovered = 0;  // known free cells not covered
+  std::int64_t m_unknown = 0;    // cells not known
   // Per step; the per-cell arrays are cleared where they were set.
   std::vector<std::uint8_t> m_claimed;
   std::vector<int> m_claims;  // cells claimed this step

@@ -10,7 +10,7 @@ constexpr int kFar = std::numeric_limits<int>::max();
 
 int dist_at(const Field& field, const Intent& intent, const FarDistance& far, int robot, int cell) {
   const int box = intent.box_index(field, cell);
-  const int d = box >= 0 && intent.near[box] != kNotComputed ? intent.near[box] : far(robot, cell);
+  const int d = box >= 0 && intent.near[box] != kNotSettled ? intent.near[box] : far(robot, cell);
   return d == kUnreached ? kFar : d;
 }
 

@@ -31,9 +31,6 @@
 
 namespace fieldcov::baselines {
 
-/// An Intent::near entry the policy did not fill: the mover asks its FarDistance instead.
-inline constexpr int kNotComputed = -2;
-
 /// What one robot wants this step. The mover reads a robot's distances to its goal only at its
 /// cell, its neighbours and (when another robot makes way for it) the neighbours of those, so an
 /// intent holds the 3 x 3 box around the robot's cell and the rest is asked of a FarDistance.
@@ -41,7 +38,7 @@ struct Intent {
   bool idle = true;  ///< no goal: it waits, unless it stands in another robot's way
   int center = -1;   ///< with a goal: the robot's cell, the middle of `near`
   /// With a goal: steps to it from center + (dc, dr), dc and dr in -1 .. 1, at index
-  /// (dr + 1) * 3 + (dc + 1) (kUnreached: no way; kNotComputed: ask the FarDistance).
+  /// (dr + 1) * 3 + (dc + 1) (kUnreached: no way; kNotSettled: not filled, ask the FarDistance).
   std::array<int, 9> near{};
 
   /// The box index of `cell`, or -1 when it lies outside the box.

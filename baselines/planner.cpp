@@ -1,6 +1,7 @@
 #include "baselines/planner.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 
 namespace fieldcov::baselines {
@@ -80,7 +81,7 @@ int PlannerPolicy::far_distance(const View& view, int robot, int cell) {
     m_far.start(f, goal);
     m_far_robot = robot;
   }
-  return m_far.settle(f, pass, cell);
+  return m_far.settle(pass, cell);
 }
 
 void PlannerPolicy::choose(const View& view, std::span<env::Action> out) {
@@ -138,7 +139,7 @@ void PlannerPolicy::choose(const View& view, std::span<env::Action> out) {
             break;
           }
         }
-        if (goal >= 0 || !m_search.expand(f, targets)) break;
+        if (goal >= 0 || !m_search.expand(targets)) break;
       }
     }
     m_goals[i] = goal;
@@ -149,47 +150,35 @@ void PlannerPolicy::choose(const View& view, std::span<env::Action> out) {
       m_claims.push_back(goal);
     }
     // Inside the own region when the robot is in it, else over all target cells; other robots
-    // block the way unless there is no way around them. A search from the goal, stopped once the
-    // robot's cell is settled (or the search is exhausted), then its neighbours.
-    auto reaches = [&](const auto& pass) {
-      m_back.start(f, goal);
-      return cur == goal || (pass(cur) && m_back.settle(f, pass, cur) != kUnreached);
-    };
-    Way way = Way::All;
-    if (m_route_of[cur] == i && m_route_of[goal] == i && reaches(region)) {
-      way = Way::Region;
-    } else if (reaches(targets)) {
-      way = Way::Targets;
-    } else {
-      m_back.start(f, goal);
-    }
-    m_way[i] = way;
-    intent.center = cur;
-    intent.near.fill(kNotComputed);
-    auto settle = [&](int x, const auto& pass) {
-      int d = kUnreached;
-      if (x == goal) {
-        d = 0;
-      } else if (pass(x)) {
-        d = m_back.settle(f, pass, x);
-      }
-      intent.near[intent.box_index(f, x)] = d;
-    };
+    // block the way unless there is no way around them. A search from the goal aimed at the
+    // robot, stopped once the robot's cell and neighbours are settled (or the search is
+    // exhausted: no way).
+    int cells[9] = {};
+    int count = 0;
     for (int a = -1; a < f.actions; ++a) {
       const int x = a < 0 ? cur : move_target(f, f.free, cur, a);
-      if (x == kUnreached) continue;
-      switch (way) {
-        case Way::Region:
-          settle(x, region);
-          break;
-        case Way::Targets:
-          settle(x, targets);
-          break;
-        case Way::All:
-          settle(x, all);
-          break;
-      }
+      if (x != kUnreached) cells[count++] = x;
     }
+    int dist[9] = {};
+    const std::span<const int> near_cells(cells, count);
+    const std::span<int> near_dist(dist, count);
+    const int dc = std::abs(goal % f.cols - cur % f.cols);
+    const int dr = std::abs(goal / f.cols - cur / f.cols);
+    const int bound = (f.actions == 4 ? dc + dr : std::max(dc, dr)) + 2;
+    Way way = Way::All;
+    if (m_route_of[cur] == i && m_route_of[goal] == i) {
+      near_distances(m_back, f, goal, cur, region, bound, near_cells, near_dist);
+      if (dist[0] != kUnreached) way = Way::Region;
+    }
+    if (way == Way::All) {
+      near_distances(m_back, f, goal, cur, targets, bound, near_cells, near_dist);
+      if (dist[0] != kUnreached) way = Way::Targets;
+    }
+    if (way == Way::All) near_distances(m_back, f, goal, cur, all, bound, near_cells, near_dist);
+    m_way[i] = way;
+    intent.center = cur;
+    intent.near.fill(kNotSettled);
+    for (int k = 0; k < count; ++k) intent.near[intent.box_index(f, cells[k])] = dist[k];
   }
   m_mover.resolve(
       f, view, m_intents, [&](int robot, int cell) { return far_distance(view, robot, cell); },

@@ -11,3 +11,11 @@ target_compile_definitions(bench_render PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOU
 add_executable(bench_physics bench_physics.cpp)
 target_link_libraries(bench_physics PRIVATE fieldcov_app_lib benchmark::benchmark)
 target_compile_definitions(bench_physics PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The reference implementation of the baselines ("before" rows) lives with the tests.
+add_executable(bench_baselines bench_baselines.cpp)
+target_link_libraries(bench_baselines PRIVATE fieldcov_baselines benchmark::benchmark)
+target_include_directories(bench_baselines PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE fieldcov_baselines benchmark::benchmark)
