@@ -1,11 +1,24 @@
 #include "physics/world.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <box2d/box2d.h>
 
 #include "physics/controller.h"
+
+// Box2D 2.4.1 fills b2World::GetProfile() by timing every island of every step with
+// gettimeofday: seven clock reads per awake body per step (b2Island::Solve), which on the
+// development VM (kvm-clock) cost about 45% of a step with many robots (perf). These definitions
+// replace libbox2d's b2Timer: the library calls its timer through its PLT, so the dynamic linker
+// binds those calls to the definitions linked into the program. The timer reads no clock and
+// reports 0 ms, so GetProfile() is all zeros; nothing Box2D simulates depends on it (results are
+// bit for bit the same). The physics world times b2World::Step itself
+// (step_seconds_this_thread()).
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
 
 namespace fieldcov::physics {
 
@@ -60,7 +73,8 @@ struct Primitive {
 }  // namespace
 
 namespace {
-// Wall time inside b2World::Step on this thread, from Box2D's own per-step profile.
+// Wall time inside b2World::Step on this thread, measured around each call (Box2D's own profile
+// is switched off, see b2Timer above).
 thread_local double t_step_seconds = 0.0;
 }  // namespace
 
@@ -262,8 +276,9 @@ bool PhysicsWorld::advance() {
     w.energy_j += std::abs(force.dot(v)) * w.dt;
     body->ApplyForceToCenter(to_b2(force), true);
   }
+  const auto t0 = std::chrono::steady_clock::now();
   w.world.Step(static_cast<float>(w.dt), w.velocity_iterations, w.position_iterations);
-  t_step_seconds += 1e-3 * static_cast<double>(w.world.GetProfile().step);
+  t_step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++w.steps;
 
   // Sense: speed governor, swept cells, arrival, stall and time-out.

@@ -1,5 +1,6 @@
 #include "physics/world.h"
 
+#include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -263,6 +264,32 @@ TEST(PhysicsWorld, Throughput) {
       static_cast<double>(world.steps()) / seconds, 1e6 * seconds / joint_steps,
       static_cast<double>(world.steps()) / joint_steps, world.time() / joint_steps);
   EXPECT_GT(joint_steps, 0);
+}
+
+TEST(PhysicsWorld, Box2DProfileTimerIsSwitchedOff) {
+  // physics/world.cpp replaces Box2D's b2Timer (its clock reads were half of a step with many
+  // robots): Box2D's own calls bind to it, so its per-step profile stays zero however long the
+  // steps take. With libbox2d's timer, 100 steps of 64 bodies report well over 0 ms.
+  b2World world(b2Vec2(0.0f, 0.0f));
+  world.SetAllowSleeping(false);
+  for (int i = 0; i < 64; ++i) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(static_cast<float>(i % 8), static_cast<float>(i / 8));
+    b2CircleShape circle;
+    circle.m_radius = 0.3f;
+    world.CreateBody(&def)->CreateFixture(&circle, 1.0f);
+  }
+  float profiled = 0.0f;
+  for (int k = 0; k < 100; ++k) {
+    for (b2Body* b = world.GetBodyList(); b != nullptr; b = b->GetNext()) {
+      b->ApplyForceToCenter(b2Vec2(1.0f, 0.5f), true);
+    }
+    world.Step(1.0f / 60.0f, 8, 3);
+    profiled += world.GetProfile().step + world.GetProfile().solveVelocity;
+  }
+  EXPECT_EQ(profiled, 0.0f);
+  EXPECT_GT(world.GetBodyList()->GetPosition().x, 0.0f);  // the bodies did move
 }
 
 }  // namespace
