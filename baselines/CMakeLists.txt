@@ -1,3 +1,3 @@
 fieldcov_module(baselines
-  SOURCES field.cpp mover.cpp frontier.cpp plan.cpp planner.cpp baseline.cpp
+  SOURCES field.cpp mover.cpp frontier.cpp plan.cpp regions.cpp routes.cpp stc.cpp planner.cpp baseline.cpp
   DEPS fieldcov_env)

@@ -4,11 +4,15 @@
 #include <functional>
 #include <limits>
 
+#include "baselines/regions.h"
+#include "baselines/routes.h"
+
 namespace fieldcov::baselines {
 
 namespace {
 
-constexpr int kFar = std::numeric_limits<int>::max() / 4;
+/// Rounds of the weighted Voronoi growth.
+constexpr int kWeightRounds = 40;
 
 /// The field with cardinal moves only: regions are 4-connected.
 Field cardinal(const Field& field) {
@@ -26,224 +30,20 @@ std::vector<int> cells_of(const std::vector<int>& owner, int r) {
   return out;
 }
 
-/// True when region `r` without cell `removed` is still 4-connected (it keeps `start`).
-bool connected_without(const Field& f4, const std::vector<int>& owner, int r, int start,
-                       int removed, int size, std::vector<std::uint8_t>& mask,
-                       std::vector<int>& dist, std::vector<int>& order) {
-  mask.assign(owner.size(), 0);
-  for (std::size_t k = 0; k < owner.size(); ++k) mask[k] = owner[k] == r ? 1 : 0;
-  mask[removed] = 0;
-  const int source[1] = {start};
-  bfs(f4, mask, source, dist, &order);
-  return static_cast<int>(order.size()) == size - 1;
-}
+/// Route lengths of regions, counting what was spent.
+struct Evaluator {
+  explicit Evaluator(const Field& f) : field(f) {}
+  const Field& field;
+  std::int64_t evaluations = 0;
+  std::int64_t cells = 0;
+  std::vector<int> order;
 
-/// Step 1: Voronoi growth by a multi-source BFS from the starts.
-std::vector<int> grow_regions(const Field& f4) {
-  std::vector<int> owner(f4.free.size(), -1);
-  std::vector<int> queue;
-  for (int i = 0; i < f4.robots; ++i) {
-    owner[f4.starts[i]] = i;
-    queue.push_back(f4.starts[i]);
+  std::int64_t steps(std::span<const int> region, int start) {
+    ++evaluations;
+    cells += static_cast<std::int64_t>(region.size());
+    return route_cells(field, region, start, order);
   }
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const int from = queue[head];
-    for (int a = 0; a < 4; ++a) {
-      const int to = move_target(f4, f4.target, from, a);
-      if (to == kUnreached || owner[to] >= 0) continue;
-      owner[to] = owner[from];
-      queue.push_back(to);
-    }
-  }
-  return owner;
-}
-
-/// Step 1, alternative starts for step 3: balanced growth. The smallest region (ties: robot
-/// order) takes one unowned target cell next to it at a time: the one nearest its start
-/// (`variant` 0) or the one whose distance from its start exceeds the nearest other start's by
-/// the least (`variant` 1); ties by cell index. A region with no unowned neighbour stops growing.
-std::vector<int> grow_balanced(const Field& f4, int variant) {
-  const int n = f4.robots;
-  std::vector<std::vector<int>> from_start(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    const int source[1] = {f4.starts[i]};
-    bfs(f4, f4.target, source, from_start[i]);
-  }
-  std::vector<int> owner(f4.free.size(), -1);
-  std::vector<int> size(static_cast<std::size_t>(n), 1);
-  std::vector<std::uint8_t> active(static_cast<std::size_t>(n), 1);
-  for (int i = 0; i < n; ++i) owner[f4.starts[i]] = i;
-  for (;;) {
-    int r = -1;
-    for (int i = 0; i < n; ++i) {
-      if (active[i] && (r < 0 || size[i] < size[r])) r = i;
-    }
-    if (r < 0) return owner;
-    int best = -1;
-    int best_key = 0;
-    for (int k = 0; k < static_cast<int>(owner.size()); ++k) {
-      if (!f4.target[k] || owner[k] >= 0 || from_start[r][k] == kUnreached) continue;
-      bool touches = false;
-      for (int a = 0; a < 4 && !touches; ++a) {
-        const int to = move_target(f4, f4.target, k, a);
-        touches = to != kUnreached && owner[to] == r;
-      }
-      if (!touches) continue;
-      int key = from_start[r][k];
-      if (variant == 1) {
-        int nearest_other = kFar;
-        for (int j = 0; j < n; ++j) {
-          if (j != r && from_start[j][k] != kUnreached) {
-            nearest_other = std::min(nearest_other, from_start[j][k]);
-          }
-        }
-        if (nearest_other < kFar) key -= nearest_other;
-      }
-      if (best < 0 || key < best_key) {
-        best = k;
-        best_key = key;
-      }
-    }
-    if (best < 0) {
-      active[r] = 0;
-      continue;
-    }
-    owner[best] = r;
-    ++size[r];
-  }
-}
-
-/// Step 2: cell balancing between adjacent regions.
-void balance_cells(const Field& f4, std::vector<int>& owner) {
-  const int n = f4.robots;
-  std::vector<std::vector<int>> from_start(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    const int source[1] = {f4.starts[i]};
-    bfs(f4, f4.target, source, from_start[i]);
-  }
-  std::vector<int> size(static_cast<std::size_t>(n), 0);
-  for (int o : owner) {
-    if (o >= 0) ++size[o];
-  }
-  std::vector<std::uint8_t> mask;
-  std::vector<int> dist, order;
-  for (;;) {
-    // Adjacent pairs (a gives, b takes) with sizes two or more apart, largest gap first.
-    std::vector<std::uint8_t> adjacent(static_cast<std::size_t>(n * n), 0);
-    for (int k = 0; k < static_cast<int>(owner.size()); ++k) {
-      if (owner[k] < 0) continue;
-      for (int a = 0; a < 4; ++a) {
-        const int to = move_target(f4, f4.target, k, a);
-        if (to != kUnreached && owner[to] >= 0 && owner[to] != owner[k]) {
-          adjacent[owner[k] * n + owner[to]] = 1;
-        }
-      }
-    }
-    std::vector<std::pair<int, int>> pairs;
-    for (int a = 0; a < n; ++a) {
-      for (int b = 0; b < n; ++b) {
-        if (adjacent[a * n + b] && size[a] >= size[b] + 2) pairs.push_back({a, b});
-      }
-    }
-    std::stable_sort(pairs.begin(), pairs.end(), [&](auto x, auto y) {
-      return size[x.first] - size[x.second] > size[y.first] - size[y.second];
-    });
-    bool moved = false;
-    for (auto [a, b] : pairs) {
-      int best = -1;
-      int best_score = 0;
-      for (int k = 0; k < static_cast<int>(owner.size()); ++k) {
-        if (owner[k] != a || k == f4.starts[a]) continue;
-        bool touches = false;
-        for (int d = 0; d < 4 && !touches; ++d) {
-          const int to = move_target(f4, f4.target, k, d);
-          touches = to != kUnreached && owner[to] == b;
-        }
-        if (!touches) continue;
-        const int score = from_start[b][k] - from_start[a][k];
-        if (best >= 0 && score >= best_score) continue;
-        if (!connected_without(f4, owner, a, f4.starts[a], k, size[a], mask, dist, order)) continue;
-        best = k;
-        best_score = score;
-      }
-      if (best < 0) continue;
-      owner[best] = b;
-      --size[a];
-      ++size[b];
-      moved = true;
-      break;
-    }
-    if (!moved) return;
-  }
-}
-
-/// Length of `order` under the distance matrix `d` (n x n, local indices).
-std::int64_t tour_length(const std::vector<int>& d, int n, const std::vector<int>& order) {
-  std::int64_t sum = 0;
-  for (std::size_t k = 1; k < order.size(); ++k) sum += d[order[k - 1] * n + order[k]];
-  return sum;
-}
-
-/// 2-opt and or-opt on an open path with a fixed first element, until neither improves.
-void improve(const std::vector<int>& d, int n, std::vector<int>& o) {
-  const int m = static_cast<int>(o.size());
-  auto D = [&](int a, int b) { return d[a * n + b]; };
-  bool improved = true;
-  std::vector<int> next;
-  while (improved) {
-    improved = false;
-    // 2-opt: reverse o[i..j].
-    for (int i = 1; i + 1 < m; ++i) {
-      for (int j = i + 1; j < m; ++j) {
-        int delta = D(o[i - 1], o[j]) - D(o[i - 1], o[i]);
-        if (j + 1 < m) delta += D(o[i], o[j + 1]) - D(o[j], o[j + 1]);
-        if (delta < 0) {
-          std::reverse(o.begin() + i, o.begin() + j + 1);
-          improved = true;
-        }
-      }
-    }
-    // Or-opt: move o[i..i+len-1] between o[p] and o[p+1] (or after the end), either way round.
-    for (int len = 1; len <= 3; ++len) {
-      for (int i = 1; i + len <= m; ++i) {
-        const int s0 = o[i];
-        const int s1 = o[i + len - 1];
-        const int prev = o[i - 1];
-        const bool has_after = i + len < m;
-        const int after = has_after ? o[i + len] : -1;
-        const int gain = D(prev, s0) + (has_after ? D(s1, after) - D(prev, after) : 0);
-        int best_p = -2;
-        bool best_rev = false;
-        int best_cost = gain;
-        for (int p = 0; p < m; ++p) {
-          if (p >= i - 1 && p < i + len) continue;  // an edge touching the stretch
-          const bool end = p + 1 >= m;
-          for (int rev = 0; rev < 2; ++rev) {
-            const int x = rev ? s1 : s0;
-            const int y = rev ? s0 : s1;
-            const int cost = end ? D(o[p], x) : D(o[p], x) + D(y, o[p + 1]) - D(o[p], o[p + 1]);
-            if (cost < best_cost) {
-              best_cost = cost;
-              best_p = p;
-              best_rev = rev != 0;
-            }
-          }
-        }
-        if (best_p == -2) continue;
-        next.clear();
-        std::vector<int> stretch(o.begin() + i, o.begin() + i + len);
-        if (best_rev) std::reverse(stretch.begin(), stretch.end());
-        for (int p = 0; p < m; ++p) {
-          if (p >= i && p < i + len) continue;
-          next.push_back(o[p]);
-          if (p == best_p) next.insert(next.end(), stretch.begin(), stretch.end());
-        }
-        o.swap(next);
-        improved = true;
-      }
-    }
-  }
-}
+};
 
 /// Route balancing objective: route lengths sorted in descending order.
 std::vector<std::int64_t> objective(std::vector<std::int64_t> steps) {
@@ -251,90 +51,164 @@ std::vector<std::int64_t> objective(std::vector<std::int64_t> steps) {
   return steps;
 }
 
-/// Step 3: local search on the route lengths. Besides improving moves it takes moves that keep
+/// Step 3: quotas from route-length estimates, rebalanced and routed again, a few rounds.
+void balance_estimates(const Field& f4, std::vector<int>& owner, std::vector<std::int64_t>& steps,
+                       const std::vector<std::vector<int>>& from_start, int rounds,
+                       Evaluator& eval) {
+  const int n = f4.robots;
+  std::vector<int> best_owner = owner;
+  std::vector<std::int64_t> best_steps = steps;
+  std::vector<std::int64_t> best_value = objective(steps);
+  int stale = 0;
+  for (int round = 0; round < rounds && stale < 2; ++round) {
+    const std::vector<int> size = regions::sizes(owner, n);
+    std::int64_t cells = 0, detours = 0;
+    for (int r = 0; r < n; ++r) {
+      cells += size[r];
+      detours += steps[r] - (size[r] - 1);
+    }
+    // Equal estimated lengths L: quota_r - 1 + detour_r = L, the quotas summing to the cells.
+    std::vector<int> quota(static_cast<std::size_t>(n));
+    std::vector<std::pair<std::int64_t, int>> rest;  // (-remainder, robot)
+    std::int64_t given = 0;
+    for (int r = 0; r < n; ++r) {
+      const std::int64_t detour = steps[r] - (size[r] - 1);
+      // quota_r = (cells + detours) / n - detour_r, in units of 1 / n.
+      const std::int64_t scaled = cells + detours - n * detour;
+      const std::int64_t q = scaled >= 0 ? scaled / n : -((-scaled + n - 1) / n);
+      quota[r] = static_cast<int>(q);
+      given += q;
+      rest.push_back({-(scaled - q * n), r});
+    }
+    std::sort(rest.begin(), rest.end());
+    for (std::int64_t k = 0; k < cells - given; ++k) ++quota[rest[k % n].second];
+    for (int& q : quota) q = std::max(q, 1);
+    std::vector<int> next = owner;
+    regions::balance_quota(f4, next, quota, from_start);
+    if (next == owner) break;
+    std::vector<std::uint8_t> changed(static_cast<std::size_t>(n), 0);
+    for (std::size_t k = 0; k < owner.size(); ++k) {
+      if (owner[k] != next[k]) {
+        changed[owner[k]] = 1;
+        changed[next[k]] = 1;
+      }
+    }
+    owner = std::move(next);
+    for (int r = 0; r < n; ++r) {
+      if (changed[r]) steps[r] = eval.steps(cells_of(owner, r), f4.starts[r]);
+    }
+    std::vector<std::int64_t> value = objective(steps);
+    if (value < best_value) {
+      best_value = std::move(value);
+      best_owner = owner;
+      best_steps = steps;
+      stale = 0;
+    } else {
+      ++stale;
+    }
+  }
+  owner = std::move(best_owner);
+  steps = std::move(best_steps);
+}
+
+/// Step 4: local search on the route lengths. Besides improving moves it takes moves that keep
 /// the objective (a plateau), a cell moved recently being tabu for kTabu iterations, so it can
 /// cross to a better partition that no single move reaches; the best partition seen is kept.
-void balance_routes(const Field& f, const Field& f4, std::vector<int>& owner,
-                    std::vector<std::int64_t>& steps, const PlannerOptions& options,
-                    std::int64_t& evaluations) {
+void balance_routes(const Field& f4, std::vector<int>& owner, std::vector<std::int64_t>& steps,
+                    const PlannerOptions& options, Evaluator& eval) {
   constexpr int kTabu = 12;
-  const int n = f.robots;
-  std::vector<int> size(static_cast<std::size_t>(n), 0);
-  for (int o : owner) {
-    if (o >= 0) ++size[o];
-  }
-  std::vector<std::uint8_t> mask;
-  std::vector<int> dist, order, route;
+  const int n = f4.robots;
+  std::vector<int> size = regions::sizes(owner, n);
+  regions::CutCells cut(f4, n);
   std::vector<std::vector<int>> cells(static_cast<std::size_t>(n));
   for (int r = 0; r < n; ++r) cells[r] = cells_of(owner, r);
   std::vector<std::int64_t> moved_at(owner.size(), -kTabu - 1);
   std::vector<int> best_owner = owner;
   std::vector<std::int64_t> best_steps = steps;
   std::vector<std::int64_t> best_ever = objective(steps);
+  const std::int64_t eval0 = eval.evaluations, cells0 = eval.cells;
+  auto spent = [&] {
+    return eval.evaluations - eval0 >= options.max_evaluations ||
+           eval.cells - cells0 >= options.max_route_cells;
+  };
   int plateau = 0;
-  for (std::int64_t iteration = 0;
-       evaluations < options.max_evaluations && plateau < options.plateau_moves; ++iteration) {
+  std::vector<int> givers(static_cast<std::size_t>(n));
+  for (std::int64_t iteration = 0; !spent() && plateau < options.plateau_moves; ++iteration) {
     const std::vector<std::int64_t> current = objective(steps);
     std::vector<std::int64_t> pick_objective;
     int pick_gap = 0;
     int pick_cell = -1, pick_from = -1, pick_to = -1;
     std::int64_t pick_from_steps = 0, pick_to_steps = 0;
-    for (int k = 0; k < static_cast<int>(owner.size()) && evaluations < options.max_evaluations;
-         ++k) {
-      const int a = owner[k];
-      if (a < 0 || k == f4.starts[a]) continue;
-      std::vector<int> takers;
-      for (int d = 0; d < 4; ++d) {
-        const int to = move_target(f4, f4.target, k, d);
-        if (to == kUnreached || owner[to] < 0 || owner[to] == a) continue;
-        if (std::find(takers.begin(), takers.end(), owner[to]) == takers.end()) {
-          takers.push_back(owner[to]);
+    // The longest routes first, so a budget running out leaves the moves that matter most.
+    for (int r = 0; r < n; ++r) givers[r] = r;
+    std::stable_sort(givers.begin(), givers.end(),
+                     [&](int x, int y) { return steps[x] > steps[y]; });
+    for (int a : givers) {
+      for (std::size_t ki = 0; ki < cells[a].size() && !spent(); ++ki) {
+        const int k = cells[a][ki];
+        if (k == f4.starts[a]) continue;
+        int takers[4];
+        int count = 0;
+        for (int d = 0; d < 4; ++d) {
+          const int to = move_target(f4, f4.target, k, d);
+          if (to == kUnreached || owner[to] < 0 || owner[to] == a) continue;
+          if (std::find(takers, takers + count, owner[to]) == takers + count) {
+            takers[count++] = owner[to];
+          }
         }
-      }
-      if (takers.empty()) continue;
-      if (!connected_without(f4, owner, a, f4.starts[a], k, size[a], mask, dist, order)) continue;
-      const bool tabu = iteration - moved_at[k] <= kTabu;
-      std::vector<int> smaller;
-      for (int c : cells[a]) {
-        if (c != k) smaller.push_back(c);
-      }
-      const std::int64_t from_steps = route_cells(f, smaller, f.starts[a], route);
-      ++evaluations;
-      for (int b : takers) {
-        std::vector<int> larger = cells[b];
-        larger.insert(std::upper_bound(larger.begin(), larger.end(), k), k);
-        const std::int64_t to_steps = route_cells(f, larger, f.starts[b], route);
-        ++evaluations;
-        std::vector<std::int64_t> trial = steps;
-        trial[a] = from_steps;
-        trial[b] = to_steps;
-        std::vector<std::int64_t> value = objective(trial);
-        // Tabu cells only for a new best; ties between moves: the larger size gap first.
-        if (value > current || (tabu && !(value < best_ever))) continue;
-        const int gap = size[a] - size[b];
-        if (pick_cell >= 0 &&
-            (value > pick_objective || (value == pick_objective && gap <= pick_gap))) {
-          continue;
+        if (count == 0) continue;
+        if (!cut.removable(owner, a, f4.starts[a], cells[a], k)) continue;
+        const bool tabu = iteration - moved_at[k] <= kTabu;
+        std::vector<int> smaller;
+        smaller.reserve(cells[a].size());
+        for (int c : cells[a]) {
+          if (c != k) smaller.push_back(c);
         }
-        pick_objective = std::move(value);
-        pick_gap = gap;
-        pick_cell = k;
-        pick_from = a;
-        pick_to = b;
-        pick_from_steps = from_steps;
-        pick_to_steps = to_steps;
+        const std::int64_t from_steps = eval.steps(smaller, f4.starts[a]);
+        for (int t = 0; t < count; ++t) {
+          const int b = takers[t];
+          std::vector<int> larger = cells[b];
+          larger.insert(std::upper_bound(larger.begin(), larger.end(), k), k);
+          const std::int64_t to_steps = eval.steps(larger, f4.starts[b]);
+          std::vector<std::int64_t> trial = steps;
+          trial[a] = from_steps;
+          trial[b] = to_steps;
+          std::vector<std::int64_t> value = objective(trial);
+          // Tabu cells only for a new best; ties between moves: the larger size gap, then the
+          // lower cell index (then the earlier taker).
+          if (value > current || (tabu && !(value < best_ever))) continue;
+          const int gap = size[a] - size[b];
+          if (pick_cell >= 0) {
+            if (value > pick_objective) continue;
+            if (value == pick_objective &&
+                (gap < pick_gap || (gap == pick_gap && k >= pick_cell))) {
+              continue;
+            }
+          }
+          pick_objective = std::move(value);
+          pick_gap = gap;
+          pick_cell = k;
+          pick_from = a;
+          pick_to = b;
+          pick_from_steps = from_steps;
+          pick_to_steps = to_steps;
+        }
       }
     }
     if (pick_cell < 0) break;
     plateau = pick_objective < current ? 0 : plateau + 1;
     owner[pick_cell] = pick_to;
+    cut.touch(pick_from);
+    cut.touch(pick_to);
     moved_at[pick_cell] = iteration;
     --size[pick_from];
     ++size[pick_to];
     steps[pick_from] = pick_from_steps;
     steps[pick_to] = pick_to_steps;
-    cells[pick_from] = cells_of(owner, pick_from);
-    cells[pick_to] = cells_of(owner, pick_to);
+    auto& from_cells = cells[pick_from];
+    from_cells.erase(std::lower_bound(from_cells.begin(), from_cells.end(), pick_cell));
+    auto& to_cells = cells[pick_to];
+    to_cells.insert(std::upper_bound(to_cells.begin(), to_cells.end(), pick_cell), pick_cell);
     if (pick_objective < best_ever) {
       best_ever = pick_objective;
       best_owner = owner;
@@ -349,125 +223,14 @@ void balance_routes(const Field& f, const Field& f4, std::vector<int>& owner,
 
 std::int64_t route_cells(const Field& field, std::span<const int> cells, int start,
                          std::vector<int>& order, std::vector<int>* legs) {
-  const int n = static_cast<int>(cells.size());
+  FIELDCOV_ASSERT(!cells.empty());
+  routes::RegionGraph g(field, cells);
+  FIELDCOV_ASSERT(g.local(start) >= 0);
+  const routes::Route r = routes::best_route(g, g.local(start));
   order.clear();
-  if (legs != nullptr) legs->clear();
-  FIELDCOV_ASSERT(n > 0);
-  std::vector<std::uint8_t> mask(field.free.size(), 0);
-  std::vector<int> local(field.free.size(), -1);
-  for (int k = 0; k < n; ++k) {
-    mask[cells[k]] = 1;
-    local[cells[k]] = k;
-  }
-  FIELDCOV_ASSERT(local[start] >= 0);
-  // Unvisited 4-neighbours inside the set (Warnsdorff's tie-break).
-  std::vector<std::uint8_t> visited(static_cast<std::size_t>(n), 0);
-  auto open_neighbours = [&](int cell) {
-    int count = 0;
-    for (int a = 0; a < 4; ++a) {
-      const int to = move_target(field, mask, cell, a);
-      if (to != kUnreached && !visited[local[to]]) ++count;
-    }
-    return count;
-  };
-  // Four fixed scan orders for the last tie-break.
-  auto scan_key = [&](int variant, int cell) {
-    const int col = cell % field.cols, row = cell / field.cols;
-    switch (variant) {
-      case 0:
-        return cell;
-      case 1:
-        return -cell;
-      case 2:
-        return col * field.rows + row;
-      default:
-        return -(col * field.rows + row);
-    }
-  };
-  std::vector<int> dist, bfs_order;
-
-  if (n > kMatrixCells) {
-    // Large regions: greedy only, one BFS from each visited cell.
-    visited.assign(static_cast<std::size_t>(n), 0);
-    int cur = start;
-    visited[local[cur]] = 1;
-    order.push_back(local[cur]);
-    std::int64_t length = 0;
-    if (legs != nullptr) legs->push_back(0);
-    for (int step = 1; step < n; ++step) {
-      const int source[1] = {cur};
-      bfs(field, mask, source, dist, &bfs_order);
-      int best = -1, best_rank = 0;
-      for (int c : bfs_order) {
-        if (best >= 0 && dist[c] > dist[best]) break;
-        if (visited[local[c]]) continue;
-        const int r = open_neighbours(c);
-        if (best < 0 || r < best_rank || (r == best_rank && scan_key(0, c) < scan_key(0, best))) {
-          best = c;
-          best_rank = r;
-        }
-      }
-      FIELDCOV_ASSERT(best >= 0);
-      length += dist[best];
-      if (legs != nullptr) legs->push_back(dist[best]);
-      visited[local[best]] = 1;
-      order.push_back(best);
-      cur = best;
-    }
-    order[0] = start;
-    return length;
-  }
-
-  // Distance matrix inside the set.
-  std::vector<int> d(static_cast<std::size_t>(n) * n, kFar);
-  for (int k = 0; k < n; ++k) {
-    const int source[1] = {cells[k]};
-    bfs(field, mask, source, dist, &bfs_order);
-    for (int c : bfs_order) d[static_cast<std::size_t>(k) * n + local[c]] = dist[c];
-  }
-  std::vector<int> best_order;
-  std::int64_t best_length = std::numeric_limits<std::int64_t>::max();
-  std::vector<int> o;
-  for (int variant = 0; variant < 4; ++variant) {
-    visited.assign(static_cast<std::size_t>(n), 0);
-    o.clear();
-    int cur = local[start];
-    visited[cur] = 1;
-    o.push_back(cur);
-    for (int step = 1; step < n; ++step) {
-      int best = -1, best_d = 0, best_rank = 0, best_key = 0;
-      for (int w = 0; w < n; ++w) {
-        if (visited[w]) continue;
-        const int dw = d[static_cast<std::size_t>(cur) * n + w];
-        if (best >= 0 && dw > best_d) continue;
-        const int r = open_neighbours(cells[w]);
-        const int key = scan_key(variant, cells[w]);
-        if (best < 0 || dw < best_d || r < best_rank || (r == best_rank && key < best_key)) {
-          best = w;
-          best_d = dw;
-          best_rank = r;
-          best_key = key;
-        }
-      }
-      visited[best] = 1;
-      o.push_back(best);
-      cur = best;
-    }
-    improve(d, n, o);
-    const std::int64_t length = tour_length(d, n, o);
-    if (length < best_length) {
-      best_length = length;
-      best_order = o;
-    }
-  }
-  for (std::size_t k = 0; k < best_order.size(); ++k) {
-    order.push_back(cells[best_order[k]]);
-    if (legs != nullptr) {
-      legs->push_back(k == 0 ? 0
-                             : d[static_cast<std::size_t>(best_order[k - 1]) * n + best_order[k]]);
-    }
-  }
-  return best_length;
+  for (int u : r.order) order.push_back(g.cell(u));
+  if (legs != nullptr) *legs = r.leg;
+  return r.length();
 }
 
 Plan make_plan(const Field& field, const PlannerOptions& options) {
@@ -475,29 +238,46 @@ Plan make_plan(const Field& field, const PlannerOptions& options) {
   const int n = field.robots;
   int targets = 0;
   for (std::uint8_t t : field.target) targets += t;
-  const bool search = options.balance_routes && n >= 2 && targets <= kLocalSearchCells;
+  const bool search = options.balance_routes && n >= 2;
+  const std::vector<std::vector<int>> from_start = regions::start_distances(f4);
+  // Step 2 balances cell counts: equal quotas (only their differences matter).
+  const std::vector<int> equal(static_cast<std::size_t>(n), targets / std::max(n, 1));
   Plan plan;
   std::vector<std::int64_t> best_objective;
-  std::vector<int> order;
-  // Step 3 runs from three starting partitions; the best result (ties: the earlier) is kept.
+  Evaluator eval(field);
+  // Three starting partitions; the best result (ties: the earlier) is kept.
   for (int start = 0; start < (search ? 3 : 1); ++start) {
-    std::vector<int> owner = start == 0 ? grow_regions(f4) : grow_balanced(f4, start - 1);
-    balance_cells(f4, owner);
+    std::vector<int> owner = start == 0 ? regions::grow_weighted(f4, kWeightRounds)
+                                        : regions::grow_balanced(f4, start - 1, from_start);
+    regions::balance_quota(f4, owner, equal, from_start);
     std::vector<std::int64_t> steps(static_cast<std::size_t>(n), 0);
     for (int r = 0; r < n; ++r) {
       const std::vector<int> cells = cells_of(owner, r);
-      steps[r] = route_cells(field, cells, field.starts[r], order);
+      steps[r] = route_cells(field, cells, field.starts[r], eval.order);
     }
-    if (search) {
-      std::int64_t spent = 0;  // the budget is per starting partition
-      balance_routes(field, f4, owner, steps, options, spent);
-      plan.evaluations += spent;
-    }
-    std::vector<std::int64_t> value = objective(steps);
-    if (start == 0 || value < best_objective) {
-      best_objective = std::move(value);
+    if (!search) {
+      best_objective = objective(steps);
       plan.owner = std::move(owner);
+      continue;
     }
+    // Step 4 from the partition of step 2 and from that of step 3 (when it differs).
+    std::vector<int> owner3 = owner;
+    std::vector<std::int64_t> steps3 = steps;
+    Evaluator spent(field);
+    balance_estimates(f4, owner3, steps3, from_start, options.estimate_rounds, spent);
+    for (int from = 0; from < 2; ++from) {
+      if (from == 1 && owner3 == owner) break;
+      std::vector<int> o = from == 0 ? owner : owner3;
+      std::vector<std::int64_t> st = from == 0 ? steps : steps3;
+      balance_routes(f4, o, st, options, spent);
+      std::vector<std::int64_t> value = objective(st);
+      if (plan.owner.empty() || value < best_objective) {
+        best_objective = std::move(value);
+        plan.owner = std::move(o);
+      }
+    }
+    plan.evaluations += spent.evaluations;
+    plan.route_cells += spent.cells;
   }
   plan.route.resize(static_cast<std::size_t>(n));
   plan.leg.resize(static_cast<std::size_t>(n));
