@@ -1,5 +1,5 @@
 add_library(fieldcov_app_lib STATIC
-  bench.cpp bench_scenes.cpp commands.cpp field_render.cpp grid_scene.cpp layouts.cpp paper.cpp
+  bench.cpp bench_scale.cpp bench_scenes.cpp commands.cpp field_render.cpp grid_scene.cpp layouts.cpp paper.cpp
   physics_scene.cpp progress.cpp recording.cpp replay.cpp report.cpp run_files.cpp summary.cpp
   train_figures.cpp)
 target_include_directories(fieldcov_app_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

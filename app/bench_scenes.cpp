@@ -43,6 +43,40 @@ env::PhysicsCoverageConfig open_field_robots() {
   return config;
 }
 
+int scale_obstacles(int side) {
+  const std::int64_t inner = static_cast<std::int64_t>(side - 2) * (side - 2);
+  return static_cast<int>(inner / 10);
+}
+
+int scale_free_cells(int side) { return (side - 2) * (side - 2) - scale_obstacles(side); }
+
+std::string scale_misfit(int side, int robots) {
+  if (side < 3 || side > 4096) return "a side of 3 .. 4096 cells";
+  if (robots > core::limits::kMaxRobots) {
+    return std::to_string(robots) + " robots: at most " + std::to_string(core::limits::kMaxRobots);
+  }
+  if (robots > scale_free_cells(side)) {
+    return std::to_string(robots) + " robots do not fit in " +
+           std::to_string(scale_free_cells(side)) + " free cells";
+  }
+  return "";
+}
+
+std::string scale_scene_toml(int side, int robots, std::uint64_t seed) {
+  const std::string s = std::to_string(side);
+  return "name = \"scale-" + s + "x" + s + "-n" + std::to_string(robots) + "\"\n" +
+         "seed = " + std::to_string(seed) + "\n" +
+         "[field]\ncell_size = 1.0\n[field.random]\ncols = " + s + "\nrows = " + s +
+         "\nobstacles = " + std::to_string(scale_obstacles(side)) +
+         "\nmargin = 1\nconnected = true\n" + "[robots]\ncount = " + std::to_string(robots) +
+         "\nplacement = \"random\"\n[sensing]\nradius = 2\n";
+}
+
+core::Scenario scale_scene(int side, int robots, std::uint64_t seed) {
+  return core::load_scenario_string(scale_scene_toml(side, robots, seed),
+                                    "scale-" + std::to_string(side) + ".toml");
+}
+
 namespace {
 
 core::Scenario with_robots(core::Scenario s, int robots) {

@@ -32,6 +32,20 @@ env::PhysicsCoverageConfig open_field_robots();
 /// Uniformly random joint steps per episode on the open field.
 inline constexpr int kOpenFieldSteps = 20;
 
+/// The scale scenes (`fieldcov bench --scale`, bench/bench_scale.cpp): a walled field of
+/// `side` x `side` cells of 1 m (the wall ring included) with 10 % of its interior cells as
+/// single-cell obstacles of the paper's generator ([field.random], connected, margin 1, from
+/// `seed`), and `robots` robots placed at random on distinct free cells (from the same seed);
+/// delta 2, the paper's learner settings. As TOML text, and loaded (sides 3 .. 4096).
+std::string scale_scene_toml(int side, int robots, std::uint64_t seed = 1111);
+core::Scenario scale_scene(int side, int robots, std::uint64_t seed = 1111);
+/// The scale scene's obstacles: 10 % of its (side - 2)^2 interior cells, rounded down.
+int scale_obstacles(int side);
+/// The scale scene's free cells: interior cells less obstacles.
+int scale_free_cells(int side);
+/// Why `robots` robots do not fit on the scale scene of `side`, or "" when they do.
+std::string scale_misfit(int side, int robots);
+
 /// The render scenes: the paper field with 5 robots in the states of one uniformly random
 /// episode (at most 1000 joint steps), drawn as in eval videos (windows outlined, not filled).
 class RenderScenes {

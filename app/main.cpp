@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/bench.h"
+#include "app/bench_scale.h"
 #include "app/commands.h"
 #include "app/paper.h"
 #include "app/progress.h"
@@ -59,6 +60,8 @@ struct Commands {
   fieldcov::app::PaperOptions paper;
   bool quick = false;
   std::string bench_scenario = "scenarios/paper-12x12.toml";
+  bool bench_scale = false;
+  std::string bench_out;
 };
 
 CLI::App* add_train(CLI::App& app, Commands& c) {
@@ -178,6 +181,11 @@ CLI::App* add_bench(CLI::App& app, Commands& c) {
       "bench", "throughput of training (both worlds) and rendering, printed as tables");
   bench->add_flag("--quick", c.quick, "fewer episodes and repeats");
   bench->add_option("--scenario", c.bench_scenario, "scenario to measure on");
+  auto* scale = bench->add_flag("--scale", c.bench_scale,
+                                "instead: cost per joint step and per episode of every algorithm "
+                                "against field side and robot count (docs/performance.md)");
+  bench->add_option("--out", c.bench_out, "--scale's output folder (default bench-scale/)")
+      ->needs(scale);
   return bench;
 }
 
@@ -199,7 +207,10 @@ int run(const CLI::App& app, Commands& c) {
       c.sweep.progress = !c.sweep.quiet && a::Progress::stderr_is_terminal();
       return fieldcov::study::run_sweep(c.sweep);
     }
-    if (app.got_subcommand("bench")) return a::cmd_bench(c.bench_scenario, c.quick);
+    if (app.got_subcommand("bench")) {
+      if (c.bench_scale) return a::scale::cmd_bench_scale(c.quick, c.bench_out);
+      return a::cmd_bench(c.bench_scenario, c.quick);
+    }
   } catch (const fieldcov::core::InputError& e) {
     std::fprintf(stderr, "fieldcov: %s\n", e.what());
     return 2;
