@@ -1,5 +1,6 @@
 #pragma once
-// Colours of the figures: a robot palette that stays distinguishable for 10+ robots.
+// Colours of the figures: a robot palette that keeps robots apart, and apart from the field's own
+// colours, for teams of up to 255 robots.
 #include <cstdint>
 
 namespace fieldcov::render {
@@ -10,8 +11,13 @@ struct Rgba {
   bool operator==(const Rgba&) const = default;
 };
 
-/// Colour of robot `id` (1-based): the 10 Tableau colours, then 10 darker variants, then hues
-/// spread by the golden angle.
+/// Robots a palette colour each (Scene::first_robot is a byte); ids beyond repeat from 1.
+inline constexpr int kPaletteSize = 255;
+
+/// Colour of robot `id` (1-based): robots 1..7 Tableau 10's first seven colours, robot 8 its
+/// cyan; then colours picked one by one as far as possible (in OKLab) from all earlier ones,
+/// robot colours and covered colours alike, and kept clear of the obstacle, outside and free
+/// colours (tests/render/generate_palette.py made the table).
 Rgba robot_color(int id);
 /// Colour of a cell covered first by robot `id`: the robot colour blended 45 % towards white,
 /// so robots stay visible on the cells they covered.

@@ -1,5 +1,6 @@
 #pragma once
 // The offscreen renderer: draws a Scene (or a Figure) with OpenGL into an RGBA image.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -30,6 +31,35 @@ struct Viewport {
 
 /// How `scene` is laid out in a `width` x `height` image.
 Viewport layout_scene(const Scene& scene, int width, int height);
+
+/// The largest image of at most `max_width` x `max_height` pixels, even sides, that holds
+/// `scene`'s field and text bands with no slack beyond the margins (the field's aspect: the
+/// size along which the field does not fill the box shrinks to fit it).
+struct ImageSize {
+  int width = 0;
+  int height = 0;
+};
+ImageSize fit_scene_size(const Scene& scene, int max_width, int max_height);
+
+/// Grid lines fade with the cells' size on screen, so they never hide a large field: opaque (as
+/// lines always were) from kGridOpaquePx pixels per cell, fading linearly below it, not drawn
+/// under kGridHiddenPx.
+inline constexpr double kGridHiddenPx = 4.0;
+inline constexpr double kGridOpaquePx = 8.0;
+/// Alpha of the grid lines when a cell is `cell_px` pixels wide (0: not drawn).
+std::uint8_t grid_line_alpha(double cell_px);
+
+/// Smallest radius in pixels a robot disc is drawn with (tiny cells); sensing windows stay
+/// at least 2 pixels beyond it, and their dashed outline is at least 1 pixel wide.
+inline constexpr double kMinRobotRadiusPx = 4.0;
+
+/// Legends list every robot up to this many; a larger team gets the compact legend: a caption
+/// (compact_legend_caption) and a strip of the robots' colours in index order with ticks.
+inline constexpr int kLegendListMax = 16;
+/// The caption of the compact legend for `robots` robots: "64 robots, coloured by index".
+std::string compact_legend_caption(int robots);
+/// True when `scene`'s legend is the compact one.
+inline bool compact_legend(const Scene& scene) { return scene.legend_robots > kLegendListMax; }
 
 /// Draws `scene` onto any canvas (GL or SVG).
 void draw_scene(const Scene& scene, Canvas& canvas);
