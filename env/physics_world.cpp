@@ -210,6 +210,29 @@ void PhysicsCoverageWorld::sense(PhysicsCoverageState& s) const {
   }
   const double cs = m_frame.cell_size;
   const double pull_back = 1e-3 * cs;  // metres: stop just short of a wall's face
+  // On a map field the static geometry is exactly the blocked cells' squares (merged boxes, and
+  // the frame around the array), so a segment whose bounding box, widened by a margin far above
+  // float rounding, overlaps only free cells cannot touch it: the ray cast would report no hit,
+  // and is skipped. Any other segment (near a blocked cell or the padding) is cast as before.
+  const bool map_field = m_scenario.field.has_map();
+  const double margin = 1e-2 * cs;
+  auto segment_clear_of_blocked_cells = [&](const core::Point& a, const core::Point& b) {
+    if (!map_field) return false;
+    const core::Point lo(std::min(a.x(), b.x()) - margin, std::min(a.y(), b.y()) - margin);
+    const core::Point hi(std::max(a.x(), b.x()) + margin, std::max(a.y(), b.y()) + margin);
+    const core::Cell top_left = m_frame.cell_at({lo.x(), hi.y()});
+    const core::Cell bottom_right = m_frame.cell_at({hi.x(), lo.y()});
+    if (top_left.col < 0 || top_left.row < 0 || bottom_right.col >= m_map.cols ||
+        bottom_right.row >= m_map.rows) {
+      return false;
+    }
+    for (int r = top_left.row; r <= bottom_right.row; ++r) {
+      for (int c = top_left.col; c <= bottom_right.col; ++c) {
+        if (m_static[to_padded({c, r})] != CellType::Uncovered) return false;
+      }
+    }
+    return true;
+  };
   for (int i = 0; i < m_robots; ++i) {
     const core::Cell base = s.cells[i];
     const std::int32_t centre = to_padded(base);
@@ -229,7 +252,7 @@ void PhysicsCoverageWorld::sense(PhysicsCoverageState& s) const {
           const double back = length > 0.0 ? pull_back / length : 0.0;
           end = at + std::max(0.0, t - back) * (target - at);
         }
-        visible = !s.physics->segment_blocked(at, end);
+        visible = segment_clear_of_blocked_cells(at, end) || !s.physics->segment_blocked(at, end);
       }
       seen[k] = visible ? 1 : 0;
       if (visible && m_shared) s.known[centre + m_window[k]] = 1;
