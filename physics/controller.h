@@ -1,6 +1,9 @@
 #pragma once
 // The robots' velocity actuation: a desired velocity towards a target point, and the force that
 // reaches it within the acceleration limit. Pure functions of their arguments (no Box2D types).
+#include <algorithm>
+#include <cmath>
+
 #include "core/scenario.h"
 
 namespace fieldcov::physics {
@@ -15,12 +18,23 @@ struct ApproachLaw {
 
 /// Desired velocity (m/s) for a robot `to_target` metres from its target: along to_target with
 /// speed min(max_speed, sqrt(2 brake_fraction max_accel d), gain d), so it brakes in time and
-/// settles without overshoot.
-core::Point approach_velocity(const core::Point& to_target, const ApproachLaw& law);
+/// settles without overshoot. Inline: called for every robot at every physics step.
+inline core::Point approach_velocity(const core::Point& to_target, const ApproachLaw& law) {
+  const double d = to_target.norm();
+  if (d == 0.0) return core::Point::Zero();
+  const double speed = std::min(
+      {law.max_speed, std::sqrt(2.0 * law.brake_fraction * law.max_accel * d), law.gain * d});
+  return to_target * (speed / d);
+}
 
 /// Force (N) that brings a body of `mass` kg from velocity `v` to `v_des` (m/s) in one step of
 /// `dt` seconds, its magnitude capped at mass * max_accel: F = m clamp((v_des - v) / dt).
-core::Point actuator_force(double mass, const core::Point& v, const core::Point& v_des, double dt,
-                           double max_accel);
+inline core::Point actuator_force(double mass, const core::Point& v, const core::Point& v_des,
+                                  double dt, double max_accel) {
+  core::Point accel = (v_des - v) / dt;
+  const double a = accel.norm();
+  if (a > max_accel) accel *= max_accel / a;
+  return mass * accel;
+}
 
 }  // namespace fieldcov::physics

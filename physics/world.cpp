@@ -123,6 +123,8 @@ struct PhysicsWorld::Impl {
   }
 
   void record_cell(Primitive& p, core::Cell c) {
+    // Most physics steps end in the cell entered last: no search then.
+    if (!p.out.swept.empty() && p.out.swept.back() == c) return;
     if (std::find(p.out.swept.begin(), p.out.swept.end(), c) == p.out.swept.end()) {
       p.out.swept.push_back(c);
     }
