@@ -16,3 +16,6 @@ target_compile_definitions(bench_physics PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SO
 add_executable(bench_baselines bench_baselines.cpp)
 target_link_libraries(bench_baselines PRIVATE fieldcov_baselines benchmark::benchmark)
 target_include_directories(bench_baselines PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE fieldcov_baselines benchmark::benchmark)
