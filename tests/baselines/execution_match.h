@@ -120,11 +120,12 @@ std::int64_t expect_frontier_matches(const World& world, std::int64_t max_steps,
   return both.steps();
 }
 
-/// The same for the planner's execution, both fed the plan the new policy makes.
+/// The same for the planner's execution, both fed the plan the new policy makes with `options`
+/// (unbalanced plans, balance_routes off, leave robots to help each other).
 template <class World>
 std::int64_t expect_planner_matches(const World& world, std::int64_t max_steps,
-                                    const std::string& what) {
-  PlannerPolicy fresh;
+                                    const std::string& what, const PlannerOptions& options = {}) {
+  PlannerPolicy fresh(options);
   typename World::State state;
   world.reset(state);
   fresh.reset(world, state);  // plans

@@ -85,6 +85,19 @@ TEST_P(ExecutionMatch, PlannerInTheGridWorld) {
   }
 }
 
+// Voronoi regions without balancing: robots finish at different times, so the helpers' rule runs.
+TEST_P(ExecutionMatch, PlannerWithUnbalancedRegionsInTheGridWorld) {
+  PlannerOptions options;
+  options.balance_routes = false;
+  for (std::size_t v = 0; v < kGridVariants.size(); ++v) {
+    const env::GridWorld world(load(GetParam(), kGridVariants[v]));
+    const std::string what = GetParam() + " unbalanced, variant " + std::to_string(v);
+    const std::int64_t steps =
+        testing::expect_planner_matches(world, cap(world.target_cells()), what, options);
+    EXPECT_GT(steps, 0) << what;
+  }
+}
+
 TEST_P(ExecutionMatch, FrontierInThePhysicsWorld) {
   const env::PhysicsCoverageWorld world(load(GetParam()));
   EXPECT_GT(testing::expect_frontier_matches(world, kPhysicsSteps, GetParam()), 0);
