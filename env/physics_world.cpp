@@ -52,12 +52,11 @@ PhysicsCoverageWorld::PhysicsCoverageWorld(const core::Scenario& scenario,
     m_starts.assign(m_config.starts.begin(), m_config.starts.begin() + m_robots);
   }
 
-  // The frame and raster are the physics world's own, so cells mean the same to both.
-  {
-    const physics::PhysicsWorld probe(scenario, m_starts, m_config.physics);
-    m_frame = probe.frame();
-    m_map = probe.raster();
-  }
+  // The frame and raster the physics world makes of the scenario (physics::PhysicsWorld builds
+  // them with the same two calls), so cells mean the same to both; no Box2D world is built for
+  // them (on a 256^2 map that was a third of the construction).
+  m_frame = discretizer::grid_frame(scenario.field);
+  m_map = discretizer::rasterize(scenario);
   for (std::size_t i = 0; i < m_starts.size(); ++i) {
     const core::Cell s = m_starts[i];
     const bool clash = std::find(m_starts.begin(), m_starts.begin() + static_cast<long>(i), s) !=
