@@ -2,8 +2,16 @@
 // wall second) on the paper field with 3 and 5 robots (epsilon-greedy training with the paper's
 // schedule, and uniformly random moves) and on an open 64 x 64 m metric field with 32 robots:
 // the scenes of app/bench_scenes.h, which `fieldcov bench` measures too.
+//
+// At size (issue 13): random moves of 32, 64 and 128 robots on an open 128 x 128 m field, and of
+// 64 robots on a 256 x 256 cell map with 10% random obstacles, each with the share of the time
+// outside b2World::Step (from Box2D's own per-step profile, physics::step_seconds_this_thread());
+// and the construction (world and first reset) of 128^2 and 256^2 cell maps: seconds and the
+// heap bytes the world and its state hold (glibc's mallinfo2).
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,6 +21,7 @@
 #include "core/scenario.h"
 #include "env/physics_world.h"
 #include "learner/runner.h"
+#include "physics/world.h"
 
 namespace {
 
@@ -86,6 +95,107 @@ void BM_PhysicsRandomOpenField(benchmark::State& st) {
   set_counters(st, steps, sim);
 }
 BENCHMARK(BM_PhysicsRandomOpenField)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// An open square field of `side` x `side` m, 1 m cells, and `robots` robots on a lattice of
+// cols x rows start cells spread evenly over it (cols = 2 rows or cols = rows).
+fieldcov::core::Scenario open_square(int side) {
+  return fieldcov::core::load_scenario_string(
+      "name = \"open\"\n[field]\ncell_size = 1.0\nboundary = [[0, 0], [" + std::to_string(side) +
+          ", 0], [" + std::to_string(side) + ", " + std::to_string(side) + "], [0, " +
+          std::to_string(side) + "]]\n[robots]\ncount = 1\n",
+      "open.toml");
+}
+fieldcov::env::PhysicsCoverageConfig lattice_robots(int side, int robots) {
+  int rows = 1;
+  while (2 * rows * rows < robots) rows *= 2;
+  const int cols = robots / rows;
+  fieldcov::env::PhysicsCoverageConfig config;
+  config.robots = robots;
+  const int dc = side / cols;
+  const int dr = side / rows;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) config.starts.push_back({dc / 2 + dc * c, dr / 2 + dr * r});
+  }
+  return config;
+}
+
+// A walled `side` x `side` cell map with `percent` % of its interior cells random single-cell
+// obstacles (the [field.random] generator, free space kept connected), `robots` robots placed at
+// random, sensing `sensing` (TOML lines of [sensing]).
+fieldcov::core::Scenario random_map(int side, int percent, int robots, const std::string& sensing) {
+  const int interior = (side - 2) * (side - 2);
+  return fieldcov::core::load_scenario_string(
+      "name = \"random-map\"\nseed = 7\n[field]\ncell_size = 1.0\n[field.random]\ncols = " +
+          std::to_string(side) + "\nrows = " + std::to_string(side) +
+          "\nobstacles = " + std::to_string(interior * percent / 100) +
+          "\nmargin = 1\nconnected = false\n[robots]\ncount = " + std::to_string(robots) +
+          "\nplacement = \"random\"\n[sensing]\n" + sensing,
+      "random-map.toml");
+}
+
+// Random joint steps, `steps` per episode, with the share of wall time outside b2World::Step.
+void run_random(benchmark::State& st, const PhysicsCoverageWorld& world, int steps) {
+  fieldcov::core::Rng rng(1, "exploration");
+  std::int64_t joint = 0;
+  double sim = 0.0;
+  const double step0 = fieldcov::physics::step_seconds_this_thread();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : st) {
+    const auto e = fieldcov::learner::random_episode_physics(world, rng, steps);
+    joint += e.steps;
+    sim += e.sim_time_s;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double inside = fieldcov::physics::step_seconds_this_thread() - step0;
+  set_counters(st, joint, sim);
+  st.counters["outside_step"] = wall > 0.0 ? (wall - inside) / wall : 0.0;
+}
+
+// 32, 64 and 128 robots taking uniformly random joint steps on an open 128 x 128 m field, 20 per
+// episode (each episode's reset included, as in a run).
+void BM_PhysicsRandomOpen128(benchmark::State& st) {
+  const int robots = static_cast<int>(st.range(0));
+  const PhysicsCoverageWorld world(open_square(128), lattice_robots(128, robots));
+  run_random(st, world, 20);
+}
+BENCHMARK(BM_PhysicsRandomOpen128)
+    ->Arg(32)
+    ->Arg(64)
+    ->Arg(128)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+
+// 64 robots taking random joint steps on a 256 x 256 cell map, 10% obstacles, 20 per episode:
+// arg 0 the paper's square window, arg 1 a disc with occlusion (ray casts) and shared memory.
+void BM_PhysicsRandomMap256(benchmark::State& st) {
+  const std::string sensing = st.range(0) == 0 ? "radius = 2\n"
+                                               : "radius = 2\nshape = \"disc\"\nocclusion = true\n"
+                                                 "memory = \"shared\"\n";
+  const PhysicsCoverageWorld world(random_map(256, 10, 64, sensing));
+  run_random(st, world, 20);
+}
+BENCHMARK(BM_PhysicsRandomMap256)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// Building a side x side cell map world with 64 robots, occlusion and shared memory, and its
+// first reset (the Box2D world with every merged obstacle box): seconds per build and the heap
+// bytes the world and its state hold afterwards. The scenario (layout generation) is made
+// outside the timing.
+void BM_PhysicsBuildMap(benchmark::State& st) {
+  const int side = static_cast<int>(st.range(0));
+  const fieldcov::core::Scenario s = random_map(
+      side, 10, 64, "radius = 2\nshape = \"disc\"\nocclusion = true\nmemory = \"shared\"\n");
+  double bytes = 0.0;
+  for (auto _ : st) {
+    const std::size_t before = mallinfo2().uordblks;
+    auto world = std::make_unique<PhysicsCoverageWorld>(s);
+    fieldcov::env::PhysicsCoverageState state;
+    world->reset(state);
+    bytes = static_cast<double>(mallinfo2().uordblks - before);
+    benchmark::DoNotOptimize(state.visits.data());
+  }
+  st.counters["heap_bytes"] = bytes;
+}
+BENCHMARK(BM_PhysicsBuildMap)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 
