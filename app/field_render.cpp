@@ -20,13 +20,6 @@ template <env::CoverageWorld World>
 int render_any(const core::Scenario& scenario, const World& world, const std::string& out,
                const std::optional<std::string>& size_text) {
   const discretizer::GridMap& map = world.map();
-  PixelSize size{800, 800};
-  if (size_text) {
-    size = parse_size(*size_text, "--size", false);
-  } else {
-    const double aspect = static_cast<double>(map.rows) / std::max(1, map.cols);
-    size.height = static_cast<int>(std::lround(std::clamp(800 * aspect, 200.0, 1600.0))) + 100;
-  }
   check_writable_file(out, "--out");
   typename World::State state;
   world.reset(state);
@@ -41,6 +34,16 @@ int render_any(const core::Scenario& scenario, const World& world, const std::st
                     world_name<World>()};
   render::Renderer renderer;
   const render::Scene scene = scene_of(world, state, scenario.field.cell_size, so);
+  // Without --size: 800 pixels wide with the field's aspect for small fields; a large field fills
+  // as much of 1920 x 1080 as its aspect allows.
+  PixelSize size{800, 800};
+  if (size_text) {
+    size = parse_size(*size_text, "--size", false);
+  } else {
+    const double aspect = static_cast<double>(map.rows) / std::max(1, map.cols);
+    size.height = static_cast<int>(std::lround(std::clamp(800 * aspect, 200.0, 1600.0))) + 100;
+    size = default_picture_size(map, scene, size);
+  }
   render::write_png(out, renderer.render(scene, size.width, size.height));
   std::printf("%s: %dx%d pixels, %d x %d cells; written to %s\n", scenario.name.c_str(), size.width,
               size.height, map.cols, map.rows, out.c_str());

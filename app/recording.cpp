@@ -88,8 +88,31 @@ double playback_speed(const RecordOptions& r) {
   return std::max(1.0, r.episode_sim_seconds / kMaxAutoVideoSeconds);
 }
 
-PixelSize check_record_options(const RecordOptions& r) {
-  const PixelSize size = parse_size(r.size, "--size", !r.video.empty());
+bool large_field(const discretizer::GridMap& map) {
+  return map.cols > kLargeFieldCells || map.rows > kLargeFieldCells;
+}
+
+PixelSize default_picture_size(const discretizer::GridMap& map, const render::Scene& scene,
+                               PixelSize small) {
+  if (!large_field(map)) return small;
+  const render::ImageSize fit =
+      render::fit_scene_size(scene, kLargeFieldBox.width, kLargeFieldBox.height);
+  return {fit.width, fit.height};
+}
+
+PixelSize default_frame_size(const discretizer::GridMap& map) {
+  // A frame's layout: the field and two overlay lines (the title and the step line).
+  render::Scene frame;
+  frame.width = map.cols;
+  frame.height = map.rows;
+  frame.overlay = {"title", "step"};
+  return default_picture_size(map, frame, kSmallFrameSize);
+}
+
+PixelSize check_record_options(const RecordOptions& r, const discretizer::GridMap* map) {
+  const PixelSize size = !r.size.empty() ? parse_size(r.size, "--size", !r.video.empty())
+                         : map           ? default_frame_size(*map)
+                                         : kSmallFrameSize;
   if (!(r.speed >= 0 && r.speed <= 1e6)) {
     throw core::InputError({"--speed", 0, 0}, "speed",
                            "simulated seconds per video second in (0, 1e6], or 0 for automatic",

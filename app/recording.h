@@ -13,6 +13,7 @@
 #include "env/physics_world.h"
 #include "learner/qlearning.h"
 #include "learner/qtable.h"
+#include "render/scene.h"
 
 namespace fieldcov::app {
 
@@ -21,6 +22,18 @@ struct PixelSize {
   int width = 0;
   int height = 0;
 };
+
+/// Fields with more cells than this on a side are large: their pictures (render, frames, videos,
+/// coverage.png) default to the field's aspect fitted in kLargeFieldBox instead of the small
+/// fields' fixed sizes, so cells and robots stay visible.
+inline constexpr int kLargeFieldCells = 64;
+inline constexpr PixelSize kLargeFieldBox{1920, 1080};
+/// Whether `map` is a large field (more than kLargeFieldCells columns or rows).
+bool large_field(const discretizer::GridMap& map);
+/// The default size of a picture of `scene` (a scene of `map`): `small` for small fields, else
+/// the largest size in kLargeFieldBox that holds the field at its aspect and the text bands.
+PixelSize default_picture_size(const discretizer::GridMap& map, const render::Scene& scene,
+                               PixelSize small);
 
 /// Parses "WxH" (16..8192 each); `even` also demands even sides (H.264). Throws InputError
 /// naming `flag`.
@@ -34,10 +47,10 @@ void check_writable_dir(const std::string& dir, const std::string& flag);
 
 /// What `eval` should record of its first episode.
 struct RecordOptions {
-  std::string video;             ///< --video F.mp4 ("" = none)
-  std::string frames;            ///< --frames DIR ("" = none)
-  double fps = 10.0;             ///< --fps
-  std::string size = "640x640";  ///< --size WxH
+  std::string video;   ///< --video F.mp4 ("" = none)
+  std::string frames;  ///< --frames DIR ("" = none)
+  double fps = 10.0;   ///< --fps
+  std::string size;    ///< --size WxH; "" = kSmallFrameSize, or fitted to a large field
   /// --speed: physics world only, simulated seconds per second of video; 0 = real time, sped up
   /// as needed so that the video lasts at most kMaxAutoVideoSeconds.
   double speed = 0.0;
@@ -52,8 +65,16 @@ inline constexpr double kMaxAutoVideoSeconds = 120.0;
 /// Simulated seconds per video second for a physics recording of `r`.
 double playback_speed(const RecordOptions& r);
 
+/// Frame size of small fields' recordings when --size is not given.
+inline constexpr PixelSize kSmallFrameSize{640, 640};
+
+/// The default frame size of a recording of `map`: kSmallFrameSize, or for a large field its
+/// aspect fitted in kLargeFieldBox with the two overlay lines of a frame (even sides).
+PixelSize default_frame_size(const discretizer::GridMap& map);
+
 /// Validates `r`'s flags (sizes, fps, writable paths) before any work; throws InputError.
-PixelSize check_record_options(const RecordOptions& r);
+/// Without --size: the frame size of `map` (default_frame_size), or kSmallFrameSize without it.
+PixelSize check_record_options(const RecordOptions& r, const discretizer::GridMap* map = nullptr);
 
 /// What an eval runs: a Q-table greedily, a baseline, or (neither) uniformly random moves.
 struct PolicyRef {

@@ -6,6 +6,7 @@
 #include "app/grid_scene.h"
 #include "app/observed_episode.h"
 #include "app/physics_scene.h"
+#include "app/recording.h"
 #include "app/world_text.h"
 #include "core/io.h"
 #include "render/raster_canvas.h"
@@ -187,7 +188,9 @@ void write_train_figures(const std::string& dir, const core::Scenario& scenario,
   const render::Scene scene =
       coverage_scene_any(world, scenario.field.cell_size, table, tf.greedy_max_steps, so, &steps);
   FIELDCOV_ASSERT(steps == result.greedy.steps);
-  render::write_png(dir + "/coverage.png", render::raster_scene(scene, 800, 880, font), kFigurePng);
+  const PixelSize size = default_picture_size(world.map(), scene, {800, 880});
+  render::write_png(dir + "/coverage.png",
+                    render::raster_scene(scene, size.width, size.height, font), kFigurePng);
 }
 
 #define FIELDCOV_TRAIN_FIGURES(World)                                                          \
