@@ -19,3 +19,7 @@ target_include_directories(bench_baselines PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE fieldcov_baselines benchmark::benchmark)
+
+# Growth with field size and robot count: the scale scenes of app/bench_scenes.h.
+add_executable(bench_scale bench_scale.cpp)
+target_link_libraries(bench_scale PRIVATE fieldcov_app_lib benchmark::benchmark)
