@@ -90,8 +90,9 @@ struct StepReport {
   double sim_time_s = 0.0;               ///< seconds: physics_steps * dt
 };
 
-/// Wall-clock seconds this thread has spent inside b2World::Step, over every PhysicsWorld (from
-/// Box2D's own b2Profile; for benchmarks: what share of a run is the physics engine's).
+/// Wall-clock seconds this thread has spent inside b2World::Step, over every PhysicsWorld (timed
+/// around each call with a steady clock; for benchmarks: what share of a run is the physics
+/// engine's). Box2D's own b2Profile reads zero: physics/world.cpp replaces its timer.
 double step_seconds_this_thread();
 
 /// A Box2D world of one scenario and its robots.
