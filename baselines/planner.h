@@ -2,33 +2,45 @@
 // The planner baseline: an offline plan with full knowledge of the field, the reference of what
 // coordinated robots can do.
 //
-// Regions (DARP-style). The target cells are split among the robots into regions that are
-// 4-connected and contain their robot's start:
-//   1. Voronoi growth: a multi-source BFS (4-connected, over target cells) from all starts at
-//      once; a cell joins the region of the cell that reached it (ties: robot order), so every
-//      region is connected through its BFS tree.
-//   2. Cell balancing: while two adjacent regions differ by two cells or more, the larger gives
-//      the smaller one boundary cell (not its start, and only if it stays connected): the one
-//      nearest the smaller region's start relative to its own start. Every move lowers the sum of
-//      squared sizes, so this ends.
-//   3. Route balancing (robots >= 2, fields up to kLocalSearchCells target cells), from three
-//      starting partitions (steps 1-2, and balanced growth, where the smallest region takes the
-//      unowned neighbour cell nearest its start, or relatively farthest from the other starts,
-//      each followed by step 2), the best result kept: local search
-//      on the route lengths themselves. A move gives one boundary cell of a region to an adjacent
-//      region (same conditions); the best move by the route lengths sorted in descending order,
-//      compared lexicographically (the longest route first, then the next...), is applied. Moves
-//      that keep the objective are taken too (ties: the larger size gap first), a moved cell
-//      being tabu for a few iterations, so the search can cross plateaus; it stops after
-//      plateau_moves such moves without a new best, or when the evaluation budget is spent, and
-//      keeps the best partition seen.
-// Routes. Each robot's region is visited in an order starting at its start cell, where the cost
-// of going from one cell to the next is the shortest path inside the region. The order is built
-// greedily (nearest unvisited cell; ties: the cell with the fewest unvisited region neighbours,
-// Warnsdorff's rule, then one of four fixed scan orders, the best of the four kept) and improved
-// by 2-opt (reversing a stretch) and or-opt (moving a stretch of 1..3 cells elsewhere, either
-// way round) until neither improves. A route's length is the sum of those costs, an upper bound
-// on the moves its robot makes.
+// Regions (baselines/regions.h). The target cells are split among the robots into regions that
+// are 4-connected and contain their robot's start. Three starting partitions (step 1): weighted
+// Voronoi growth (DARP-like: a multi-source Dijkstra from all starts, each start at a distance
+// of its own, tuned for up to 40 rounds towards equal sizes) and two balanced growths (the
+// smallest region takes the unowned neighbour cell nearest its start, or relatively farthest
+// from the other starts). Each is then
+//   2. balanced by cell counts: while two adjacent regions differ by two cells or more, the
+//      larger gives the smaller one boundary cell (not its start, and only if it stays
+//      connected): the one nearest the smaller region's start relative to its own start;
+// and, when route balancing is on and there are two robots or more:
+//   3. balanced by route-length estimates: a region's route is about its cell count plus a
+//      detour (its route length minus cells minus one, from its current route); every region
+//      gets the quota of cells that gives all regions the same estimated route length, step 2
+//      runs with those quotas (excess over quota in place of size), the changed regions are
+//      routed again, and this repeats (estimate_rounds at most, stopping after two rounds
+//      without a new best), the best partition kept;
+//   4. local search on the route lengths themselves: a move gives one boundary cell of a region
+//      to an adjacent region (same conditions); all moves are evaluated by routing both regions
+//      again, the regions with the longest routes first, and the best move by the route lengths
+//      sorted in descending order, compared lexicographically (the longest route first, then the
+//      next...), is applied (ties: the larger size gap, then the lower cell index). Moves that
+//      keep the objective are taken too, a moved cell being tabu for a few iterations, so the
+//      search can cross plateaus; it stops after plateau_moves such moves without a new best or
+//      when the evaluation budget is spent (max_evaluations routes or max_route_cells cells
+//      routed, whichever comes first), and keeps the best partition seen. Step 4 runs from the
+//      partition of step 2 and from that of step 3, and the better result is kept.
+// The best of the three starting partitions' results (ties: the earlier) is kept. No part of
+// this is turned off by the field's size; only step 4's budget limits how far it searches.
+// Routes (baselines/routes.h, baselines/stc.h). Each robot's region is visited in an order
+// starting at its start cell, where the cost of going from one cell to the next is the shortest
+// path inside the region. Five start orders: greedy (nearest unvisited cell by BFS; ties: the
+// cell with the fewest unvisited region neighbours, Warnsdorff's rule, then one of four fixed
+// scan orders) and spanning-tree coverage (a Hamiltonian cycle around a spanning tree of the
+// region's full 2 x 2 blocks, the other cells added by cheapest insertion, cut at the start).
+// Each is improved by 2-opt (reversing a stretch) and or-opt (moving a stretch of 1..3 cells
+// elsewhere, either way round), restricted to moves that create an edge to one of a cell's 16
+// nearest region cells and driven by don't-look bits, until no move improves; the shortest is
+// kept (ties: the earlier). A route's length is the sum of its legs, an upper bound on the moves
+// its robot makes.
 // Execution. Each robot heads for the first cell of its route that is not covered yet, along a
 // shortest path inside its region (or over all target cells when it has been pushed out of it,
 // or another robot blocks the way), with the moves resolved by baselines::Mover as the frontier
