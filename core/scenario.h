@@ -220,11 +220,14 @@ enum class LearnerState : std::uint8_t {
                          ///< nearest uncovered cell beyond it
   ObservationClaimed,    ///< "observation+claimed": the window plus the direction to the nearest
                          ///< uncovered cell the robot claims (the tuned learner's state)
+  ObservationClaimedIncremental,  ///< "observation+claimed-incremental": the same with claims
+                                  ///< redone every few joint steps (large fields)
 };
 
 /// The `learner.state` names, in LearnerState order.
-inline constexpr std::array<std::string_view, 4> kLearnerStateNames{
-    "observation", "location", "observation+direction", "observation+claimed"};
+inline constexpr std::array<std::string_view, 5> kLearnerStateNames{
+    "observation", "location", "observation+direction", "observation+claimed",
+    "observation+claimed-incremental"};
 
 /// The `learner.state` name of `state` (null-terminated).
 constexpr const char* learner_state_name(LearnerState state) {

@@ -24,6 +24,7 @@
 // uncovered is reachable. tests/learner/claims_test.cpp compares all of it, step by step, with
 // the one-BFS-per-robot implementation this replaced.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -54,6 +55,11 @@ class ClaimSplit {
     m_robots = robots;
     const std::size_t padded = m_target.size();
     m_owner.assign(padded, 0);
+    m_open.assign(padded, 0);
+    m_split_step = -1;
+    m_period = std::max(
+        1, static_cast<int>(std::lround(
+               std::sqrt(static_cast<double>(m_cells.size()) / std::max(1, robots)) / 2.0)));
     m_best.assign(padded, 0.0);
     m_last.assign(padded, -1);
     m_settled.assign(padded, 0);
@@ -95,6 +101,52 @@ class ClaimSplit {
     }
   }
 
+  /// The incremental claims (StateDesign::ObservationClaimedIncremental): at joint step 0 the
+  /// claims and weights of compute(); after that the weights are carried from split to split and
+  /// a split is redone, with one balancing round, only every period() joint steps (the robots'
+  /// claims are kept in between, and each robot's claimed uncovered cells counted down as they are
+  /// covered); the digits are searched every step, from the current cells and coverage, as in
+  /// compute(). `step` is the state's joint step count.
+  template <class Visits>
+  void update(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t step) {
+    const int n = m_robots;
+    if (step == 0 || m_split_step < 0 || step < m_split_step) {
+      compute(robots, visits);
+      m_split_step = step;
+      return;
+    }
+    if (step - m_split_step >= m_period) {
+      std::int64_t uncovered = 0;
+      for (const std::int32_t p : m_cells) uncovered += visits[static_cast<std::size_t>(p)] == 0;
+      split(robots, visits, uncovered);
+      if (n >= 2 && uncovered > 0) {
+        const double mean = static_cast<double>(uncovered) / n;
+        for (int j = 0; j < n; ++j) {
+          const auto ju = static_cast<std::size_t>(j);
+          m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
+        }
+      }
+      m_split_step = step;
+    } else {
+      // Coverage changes where robots stand (in the physics world also along their way, where
+      // a count that is too high costs a longer digit search, never a different digit).
+      for (int i = 0; i < n; ++i) {
+        const auto pi = static_cast<std::size_t>(robots[static_cast<std::size_t>(i)]);
+        if (m_open[pi] == m_generation && visits[pi] != 0) {
+          m_open[pi] = 0;
+          --m_reached[static_cast<std::size_t>(m_owner[pi])];
+        }
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      m_digit[static_cast<std::size_t>(i)] = digit(robots, visits, i);
+    }
+  }
+
+  /// Joint steps between the incremental splits: about half the width of a robot's share of the
+  /// field, sqrt(target cells / robots) / 2, at least 1.
+  int period() const { return m_period; }
+
   /// The robot that claims padded cell `c` in the last split.
   int owner(std::size_t c) const { return m_settled[c] == m_generation ? m_owner[c] : 0; }
   /// Per robot: the digit after the last compute().
@@ -106,9 +158,11 @@ class ClaimSplit {
   using Front = std::pair<double, int>;  // (w_j + level, j): the order fronts advance in
 
   // A new stamp for `marks` (entries equal to it are valid), clearing them when it wraps.
-  static void next_generation(std::uint32_t& generation, std::vector<std::uint32_t>& marks) {
+  static void next_generation(std::uint32_t& generation, std::vector<std::uint32_t>& marks,
+                              std::vector<std::uint32_t>* also = nullptr) {
     if (++generation == 0) {
       std::fill(marks.begin(), marks.end(), 0u);
+      if (also != nullptr) std::fill(also->begin(), also->end(), 0u);
       generation = 1;
     }
   }
@@ -128,7 +182,7 @@ class ClaimSplit {
   template <class Visits>
   void split(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t uncovered) {
     const int n = m_robots;
-    next_generation(m_generation, m_settled);
+    next_generation(m_generation, m_settled, &m_open);
     std::priority_queue<Front, std::vector<Front>, std::greater<Front>> fronts;
     for (int j = 0; j < n; ++j) {
       const auto ju = static_cast<std::size_t>(j);
@@ -155,6 +209,7 @@ class ClaimSplit {
             if (visits[pi] == 0) {
               ++m_claimed[ju];
               ++reached;
+              m_open[pi] = m_generation;
             }
           } else if (m_last[pi] == j || key > m_best[pi] + kTie) {
             continue;  // entered already by this front, or owned at a lower cost
@@ -238,8 +293,11 @@ class ClaimSplit {
   int m_robots = 0;
   // The split: per padded cell its owner, valid where m_settled == m_generation.
   std::vector<int> m_owner;
-  std::vector<double> m_best;  ///< per padded cell: its owner's key
-  std::vector<int> m_last;     ///< per padded cell: the last front that entered it
+  std::vector<double> m_best;         ///< per padded cell: its owner's key
+  std::vector<std::uint32_t> m_open;  ///< == m_generation: uncovered when split, not covered since
+  std::int64_t m_split_step = -1;     ///< joint step of the last split (update())
+  int m_period = 1;                   ///< joint steps between update()'s splits
+  std::vector<int> m_last;            ///< per padded cell: the last front that entered it
   std::vector<std::uint32_t> m_settled;
   std::uint32_t m_generation = 0;
   std::vector<std::vector<std::int32_t>> m_front;  ///< per robot: its search's current level

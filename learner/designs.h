@@ -28,7 +28,7 @@ namespace fieldcov::learner {
 /// THE TABLE: the key maker of every state design, for the key cells `Cells` of a radius.
 template <int Cells>
 using KeyMakers = std::tuple<ObservationKeys<Cells>, LocationKeys, DirectionKeys<Cells>,
-                             ClaimedDirectionKeys<Cells>>;
+                             ClaimedDirectionKeys<Cells>, IncrementalClaimedKeys<Cells>>;
 
 /// Number of state designs.
 inline constexpr std::size_t kStateDesigns = std::tuple_size_v<KeyMakers<1>>;
@@ -102,8 +102,7 @@ Keys make_keys(const World& world, const LearnerOptions& variant) {
 /// `world`): the pair run_episode_with<Keys, ...> needs to run `table` with the states it holds.
 /// The one dispatch over (radius, actions, state design).
 template <env::CoverageWorld World, typename F>
-auto with_design(const World& world, AnyQTable& table, const LearnerOptions& variant,
-                           F&& f) {
+auto with_design(const World& world, AnyQTable& table, const LearnerOptions& variant, F&& f) {
   FIELDCOV_ASSERT(table_delta(table) == world.delta());
   FIELDCOV_ASSERT(table_actions(table) == world.actions());
   return with_delta(world.delta(), [&](auto delta) {

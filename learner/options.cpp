@@ -26,12 +26,16 @@ std::optional<LearnerName> parse_learner_name(std::string_view text) {
 LearnerOptions learner_options(const core::LearnerSpec& spec, LearnerName name,
                                std::span<const std::string> explicit_keys) {
   LearnerOptions o = name == LearnerName::Tuned ? tuned_options() : paper_options();
-  // The paper's learner trains the scenario's state design; the tuned one is its own design.
-  if (name == LearnerName::Paper) o.state = spec.state;
-  // What the user sets explicitly wins over the named configuration's hyperparameters.
   auto set = [&](std::string_view key) {
     return std::find(explicit_keys.begin(), explicit_keys.end(), key) != explicit_keys.end();
   };
+  // The paper's learner trains the scenario's state design; the tuned one is its own design, or
+  // the incremental claims when learner.state (the scenario or --set) asks for them.
+  if (name == LearnerName::Paper) o.state = spec.state;
+  if (name == LearnerName::Tuned && spec.state == StateDesign::ObservationClaimedIncremental) {
+    o.state = spec.state;
+  }
+  // What the user sets explicitly wins over the named configuration's hyperparameters.
   if (set("learner.alpha")) o.alpha.reset();
   if (set("learner.gamma")) o.gamma.reset();
   if (set("learner.epsilon")) o.epsilon.reset();

@@ -61,6 +61,7 @@ LearnerOptions tuned_options();
 enum class LearnerName : std::uint8_t {
   Paper,  ///< the paper's learner; learner.state picks its state design
   Tuned,  ///< tuned_options(): the claimed-direction state, its prior and bonus, α, γ, episodes
+          ///< (learner.state = "observation+claimed-incremental" picks the incremental claims)
 };
 
 /// "paper" or "tuned".

@@ -83,9 +83,10 @@ inline constexpr std::size_t kPrefetchSlots = std::size_t{1} << 19;
 namespace detail {
 /// run_episode_with's loop, compiled apart for learning and evaluation (kLearn is p.learn).
 template <class Keys, bool kInit, bool kLearn, int W, int A, env::CoverageWorld World>
-  requires KeyMaker<Keys, World>
-EpisodeStats episode_loop(const World& world, QTable<W, A>& table, typename World::State& state,
-                          core::Rng& rng, const EpisodeParams& p, Keys& keys) {
+requires KeyMaker<Keys, World> EpisodeStats episode_loop(const World& world, QTable<W, A>& table,
+                                                         typename World::State& state,
+                                                         core::Rng& rng, const EpisodeParams& p,
+                                                         Keys& keys) {
   using Table = QTable<W, A>;
   using Row = typename Table::Row;
   using Key = typename Table::Key;
@@ -215,9 +216,11 @@ EpisodeStats episode_loop(const World& world, QTable<W, A>& table, typename Worl
 /// and greedy choices its heuristic bonus. run_episode is this loop with the paper's keys and
 /// zero rows.
 template <class Keys, bool kInit, int W, int A, env::CoverageWorld World>
-  requires KeyMaker<Keys, World>
-EpisodeStats run_episode_with(const World& world, QTable<W, A>& table, typename World::State& state,
-                              core::Rng& rng, const EpisodeParams& p, Keys& keys) {
+requires KeyMaker<Keys, World> EpisodeStats run_episode_with(const World& world,
+                                                             QTable<W, A>& table,
+                                                             typename World::State& state,
+                                                             core::Rng& rng, const EpisodeParams& p,
+                                                             Keys& keys) {
   return p.learn ? detail::episode_loop<Keys, kInit, true>(world, table, state, rng, p, keys)
                  : detail::episode_loop<Keys, kInit, false>(world, table, state, rng, p, keys);
 }
@@ -280,9 +283,9 @@ using EpisodeCallback = std::function<void(const EpisodeStats&)>;
 /// (epsilon options.variant.eval_epsilon, drawn from its own "evaluation" stream, no updates).
 /// With kInit, new rows start at options.variant.q_init.
 template <class Keys, bool kInit, int W, int A, env::CoverageWorld World>
-  requires KeyMaker<Keys, World>
-TrainResult train_with(const World& world, QTable<W, A>& table, const TrainOptions& options,
-                       Keys& keys, const EpisodeCallback& on_episode = {}) {
+requires KeyMaker<Keys, World> TrainResult train_with(const World& world, QTable<W, A>& table,
+                                                      const TrainOptions& options, Keys& keys,
+                                                      const EpisodeCallback& on_episode = {}) {
   TrainResult result;
   const core::LearnerSpec spec = options.variant.apply(options.learner);
   core::Rng rng(options.seed, "exploration");

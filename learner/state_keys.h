@@ -225,10 +225,17 @@ class DirectionKeys {
 ///     the pointed move]: heuristically accelerated Q-learning (Bianchi, Ribeiro and Costa 2004).
 ///     The updates are the paper's (the bonus is not part of Q), so learned values override the
 ///     heuristic where they disagree by more than kHeuristic.
-template <int Cells>
+///
+/// With `Incremental` (StateDesign::ObservationClaimedIncremental, IncrementalClaimedKeys) the
+/// claims are redone with one balancing round, from the weights of the last split, only every
+/// ClaimSplit::period() joint steps (learner/claims.h, ClaimSplit::update): the same digit rules
+/// on claims that are at most that many steps old, at a cost per joint step that grows with the
+/// square root of the field rather than ten times the field.
+template <int Cells, bool Incremental = false>
 class ClaimedDirectionKeys {
  public:
-  static constexpr StateDesign kDesign = StateDesign::ObservationClaimed;
+  static constexpr StateDesign kDesign =
+      Incremental ? StateDesign::ObservationClaimedIncremental : StateDesign::ObservationClaimed;
   static constexpr KeyLayout kLayout = KeyLayout::WindowDigit;
   /// Initial value of the pointed-to move of a new state (docs/tuned-learner.md: 0, 0.5, 1, 2).
   static constexpr double kPrior = 1.0;
@@ -268,7 +275,11 @@ class ClaimedDirectionKeys {
     for (int i = 0; i < n; ++i) {
       m_robot_cells[static_cast<std::size_t>(i)] = world.to_padded(world.cell_of(state, i));
     }
-    m_split.compute(m_robot_cells, state.visits);
+    if constexpr (Incremental) {
+      m_split.update(m_robot_cells, state.visits, state.steps);
+    } else {
+      m_split.compute(m_robot_cells, state.visits);
+    }
   }
 
   template <int W, class World>
@@ -282,6 +293,8 @@ class ClaimedDirectionKeys {
 
   /// Each robot's digit after the last prepare().
   const std::vector<int>& digits() const { return m_split.digits(); }
+  /// Joint steps between the incremental claims' splits (ClaimSplit::period()).
+  int period() const { return m_split.period(); }
   /// Each robot's claim weight w_i after the last prepare().
   const std::vector<double>& weights() const { return m_split.weights(); }
   /// The robot that claims padded cell `c` after the last prepare() (of `robots`).
@@ -295,5 +308,9 @@ class ClaimedDirectionKeys {
   std::vector<std::int32_t> m_robot_cells;  ///< per robot: its padded cell
   int m_layout = 0;  ///< layout the target cells are of (worlds with layout_index())
 };
+
+/// The claimed direction with incremental claims (see ClaimedDirectionKeys).
+template <int Cells>
+using IncrementalClaimedKeys = ClaimedDirectionKeys<Cells, true>;
 
 }  // namespace fieldcov::learner

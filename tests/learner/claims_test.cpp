@@ -14,6 +14,8 @@
 #include "core/scenario.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
+#include "learner/qtable.h"
+#include "learner/runner.h"
 #include "learner/state_keys.h"
 #include "reference/claimed_reference.h"
 #include "support/paper_field.h"
@@ -153,6 +155,76 @@ TEST(ClaimSplit, RobotsOnOneCellAndEqualCostsGoToTheLowerIndex) {
   reference::ClaimedDirectionKeys<8> slow(world);
   EXPECT_EQ(compare(world, state, fast, slow), 0);
   EXPECT_EQ(fast.claimant(world.to_padded({3, 2}), 3), 0);
+}
+
+// --- The incremental claims (IncrementalClaimedKeys, ClaimSplit::update) ---
+
+TEST(IncrementalClaims, StartAsTheExactClaimsAndSplitAgainEveryPeriod) {
+  const core::Scenario s = core::load_scenario_string(
+      "name = \"g\"\nseed = 3\n[field.random]\ncols = 40\nrows = 40\nobstacles = 150\n"
+      "[robots]\ncount = 12\n[sensing]\nradius = 2\n",
+      "g.toml");
+  const env::GridWorld world(s);
+  IncrementalClaimedKeys<8> inc(world);
+  ClaimedDirectionKeys<8> exact(world);
+  EXPECT_EQ(IncrementalClaimedKeys<8>::kDesign, StateDesign::ObservationClaimedIncremental);
+  env::GridState state;
+  world.reset(state);
+  inc.prepare(world, state);
+  exact.prepare(world, state);
+  EXPECT_EQ(inc.digits(), exact.digits());
+  EXPECT_EQ(inc.weights(), exact.weights());
+  core::Rng rng(4, "claims-test");
+  std::vector<env::Action> actions(12);
+  std::vector<double> rewards(12);
+  std::vector<double> weights = inc.weights();
+  int splits = 0;
+  std::int64_t last_split = 0;
+  for (int t = 0; t < 60; ++t) {
+    for (int i = 0; i < 12; ++i) {
+      const int d = inc.digits()[i];
+      actions[i] = static_cast<env::Action>(d == 0 ? rng.below(4) : d - 1);
+    }
+    world.step(state, actions, rewards);
+    inc.prepare(world, state);
+    if (inc.weights() != weights) {
+      ++splits;
+      EXPECT_EQ(state.steps - last_split, inc.period()) << "a split every period() joint steps";
+      last_split = state.steps;
+      weights = inc.weights();
+    }
+    // The digits follow the claims of the last split, from where the robots are now: each
+    // robot with a digit moves towards an uncovered cell.
+    for (int i = 0; i < 12; ++i) EXPECT_GE(inc.digits()[i], 0);
+  }
+  EXPECT_EQ(inc.period(), 5);  // about 1300 target cells / 12 robots: sqrt(108) / 2
+  EXPECT_EQ(splits, 60 / inc.period());
+}
+
+TEST(IncrementalClaims, ThePeriodIsHalfTheWidthOfARobotsShare) {
+  const core::Scenario paper = testing::paper_scenario();
+  const env::GridWorld small(paper, {.robots = 3, .delta = 2});
+  // 82 target cells / 3 robots: sqrt(27.3) / 2 = 2.6 -> 3.
+  EXPECT_EQ(IncrementalClaimedKeys<8>(small).period(), 3);
+  const env::GridWorld one(paper, {.robots = 1, .delta = 2});
+  EXPECT_EQ(IncrementalClaimedKeys<8>(one).period(), 5);
+}
+
+TEST(IncrementalClaims, AnUntrainedTableCoversTheField) {
+  // Like the exact claims, the incremental ones are a policy already: an empty table follows
+  // them and covers the field.
+  const core::Scenario s = core::load_scenario_string(
+      "name = \"g\"\nseed = 9\n[field.random]\ncols = 48\nrows = 48\nobstacles = 230\n"
+      "[robots]\ncount = 16\n[sensing]\nradius = 2\n",
+      "g.toml");
+  const env::GridWorld world(s);
+  AnyQTable inc = make_qtable(2, 4, StateDesign::ObservationClaimedIncremental);
+  AnyQTable exact = make_qtable(2, 4, StateDesign::ObservationClaimed);
+  const EpisodeStats gi = greedy_episode_grid(world, inc, 5000);
+  const EpisodeStats ge = greedy_episode_grid(world, exact, 5000);
+  EXPECT_TRUE(gi.completed);
+  EXPECT_TRUE(ge.completed);
+  EXPECT_LE(gi.steps, ge.steps * 6 / 5) << "no more than a fifth longer than the exact claims";
 }
 
 }  // namespace

@@ -144,7 +144,7 @@ TEST(QTableFile, MismatchedHeaderFields) {
     const char* key;
   } cases[] = {{12, 9, "qtable.header.delta"},      {16, 7, "qtable.header.window_side"},
                {20, 5, "qtable.header.cell_types"}, {24, 5, "qtable.header.actions"},
-               {28, 2, "qtable.header.key_words"},  {32, 4, "qtable.header.state"}};
+               {28, 2, "qtable.header.key_words"},  {32, 250, "qtable.header.state"}};
   for (const Case& c : cases) {
     std::string bytes = good;
     set_u32(bytes, c.offset, c.value);
