@@ -244,7 +244,7 @@ EvalEpisodes<World> run_eval_episodes(const RunOptions& o, const EvalOptions& e,
   };
   const bool recording = !e.record.video.empty() || !e.record.frames.empty();
   EvalEpisodes<World> out;
-  if (recording) out.frame_size = check_record_options(e.record);
+  if (recording) out.frame_size = check_record_options(e.record, &worlds.of(1).map());
   core::Rng rng(o.seed, "evaluation");
   RecordOptions record = e.record;
   if (is_physics<World>() && recording && record.speed == 0) {

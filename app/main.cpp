@@ -97,7 +97,7 @@ void add_record_options(CLI::App* eval, fieldcov::app::RecordOptions& r) {
   eval->add_option("--speed", r.speed,
                    "physics videos: simulated seconds per video second (default: real time, "
                    "sped up to last at most 2 minutes)");
-  eval->add_option("--size", r.size, "frame size in pixels (default 640x640)")->type_name("WxH");
+  eval->add_option("--size", r.size, "frame size in pixels (default 640x640; fields over 64 cells a side: fitted in 1920x1080)")->type_name("WxH");
 }
 
 CLI::App* add_eval(CLI::App& app, Commands& c) {
