@@ -7,7 +7,7 @@ core::Point cell_centre(const env::GridWorld& world, double cell_size, core::Cel
 }
 
 render::Scene raster_scene(const discretizer::GridMap& map, double cell_size, bool obstacle_rects,
-                           const std::function<std::uint8_t(core::Cell)>& first_robot) {
+                           const std::function<std::uint16_t(core::Cell)>& first_robot) {
   render::Scene s;
   s.width = map.cols * cell_size;
   s.height = map.rows * cell_size;
@@ -51,7 +51,7 @@ render::Scene grid_scene(const env::GridWorld& world, const env::GridState& stat
   const bool coverage = options.coverage && !state.first_robot.empty();
   render::Scene s =
       raster_scene(world.map(), cell_size, true,
-                   coverage ? std::function<std::uint8_t(core::Cell)>([&](core::Cell c) {
+                   coverage ? std::function<std::uint16_t(core::Cell)>([&](core::Cell c) {
                      return state.first_robot[static_cast<std::size_t>(world.to_padded(c))];
                    })
                             : nullptr);

@@ -27,7 +27,7 @@ struct GridSceneOptions {
 /// obstacle cells. `first_robot(cell)` gives 1 + the robot that covered a cell first (0: not
 /// covered); pass nullptr to leave coverage out.
 render::Scene raster_scene(const discretizer::GridMap& map, double cell_size, bool obstacle_rects,
-                           const std::function<std::uint8_t(core::Cell)>& first_robot);
+                           const std::function<std::uint16_t(core::Cell)>& first_robot);
 
 /// The parts of a scene both worlds' adapters take from the options alone: the sensing fill, the
 /// overlay lines and the robot-colour legend (for `robots` robots).

@@ -23,14 +23,14 @@ render::Scene physics_scene(const env::PhysicsCoverageWorld& world,
   const core::FieldSpec& field = world.scenario().field;
   const bool coverage = options.coverage && !state.first_robot.empty();
   // Cells under a robot centre right now (mid-step frames): covered as soon as the step ends.
-  std::vector<std::uint8_t> live;
+  std::vector<std::uint16_t> live;
   if (coverage && state.physics) {
     live.assign(state.first_robot.size(), 0);
     for (int r = 0; r < world.robots(); ++r) {
       const core::Cell c = frame.cell_at(state.physics->position(r));
       if (frame.contains(c)) {
         const auto p = static_cast<std::size_t>(world.to_padded(c));
-        if (live[p] == 0) live[p] = static_cast<std::uint8_t>(r + 1);
+        if (live[p] == 0) live[p] = static_cast<std::uint16_t>(r + 1);
       }
     }
   }
@@ -38,7 +38,7 @@ render::Scene physics_scene(const env::PhysicsCoverageWorld& world,
   // robots can use (configuration space), and the true polygons are drawn as outlines on top.
   render::Scene s = raster_scene(
       world.map(), cs, field.has_map(),
-      coverage ? std::function<std::uint8_t(core::Cell)>([&](core::Cell c) -> std::uint8_t {
+      coverage ? std::function<std::uint16_t(core::Cell)>([&](core::Cell c) -> std::uint16_t {
         const auto p = static_cast<std::size_t>(world.to_padded(c));
         if (state.first_robot[p] != 0) return state.first_robot[p];
         return live.empty() || world.map().at(c.col, c.row) != discretizer::CellClass::Free

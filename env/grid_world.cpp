@@ -73,7 +73,7 @@ GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
     s.pos[i] = p;
     s.codes[p] = CellType::Robot;
     s.visits[p] = 1;
-    s.first_robot[p] = static_cast<std::uint8_t>(i + 1);
+    s.first_robot[p] = static_cast<std::uint16_t>(i + 1);
     --s.uncovered;
   }
   s.steps = 0;

@@ -26,9 +26,9 @@ namespace fieldcov::env {
 struct GridState {
   std::vector<discretizer::CellType>
       codes;  ///< per padded cell (+8 slack bytes); a robot's cell reads Robot
-  std::vector<std::int32_t> visits;       ///< per padded cell; covered <=> visits > 0
-  std::vector<std::uint8_t> first_robot;  ///< per padded cell: 1 + robot that covered it, or 0
-  std::vector<std::int32_t> pos;          ///< per robot: padded cell index
+  std::vector<std::int32_t> visits;        ///< per padded cell; covered <=> visits > 0
+  std::vector<std::uint16_t> first_robot;  ///< per padded cell: 1 + robot that covered it, or 0
+  std::vector<std::int32_t> pos;           ///< per robot: padded cell index
   /// Window strips, kept for radius 1 and 2 only (empty beyond): entry kStripSlack + p holds,
   /// for padded cell p, the base-6 value of the 2 delta + 1 cells starting at p, the first most
   /// significant (one row of a window). The observation reads a window's rows from these instead
@@ -226,7 +226,7 @@ inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
   }
   // 2. Rewards in robot order, each at the robot's cell after the moves; 3. coverage.
   std::int32_t* const visits = state.visits.data();
-  std::uint8_t* const first_robot = state.first_robot.data();
+  std::uint16_t* const first_robot = state.first_robot.data();
   std::int32_t uncovered = state.uncovered;
   for (int i = 0; i < robots; ++i) {
     const std::int32_t p = pos[i];
@@ -236,7 +236,7 @@ inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
     // this is m_new_cell - 0; any other cell gets 0 - m_revisit * v.
     rewards[i] = m_new_cell * fresh - m_revisit * v;
     // An uncovered cell has no first robot yet (0).
-    first_robot[p] = static_cast<std::uint8_t>(first_robot[p] + (i + 1) * fresh);
+    first_robot[p] = static_cast<std::uint16_t>(first_robot[p] + (i + 1) * fresh);
     uncovered -= fresh;
     visits[p] = v + 1;
   }

@@ -120,7 +120,7 @@ void PhysicsCoverageWorld::reset(PhysicsCoverageState& s) const {
   for (int i = 0; i < m_robots; ++i) {
     const std::int32_t p = to_padded(m_starts[i]);
     s.visits[p] = 1;
-    s.first_robot[p] = static_cast<std::uint8_t>(i + 1);
+    s.first_robot[p] = static_cast<std::uint16_t>(i + 1);
     s.occupants[p] += 1;
     s.uncovered -= m_is_target[p];
   }
@@ -149,7 +149,7 @@ bool PhysicsCoverageWorld::step_impl(PhysicsCoverageState& s, std::span<const Ac
   FIELDCOV_ASSERT(static_cast<int>(actions.size()) == m_robots);
   FIELDCOV_ASSERT(static_cast<int>(rewards.size()) == m_robots);
   // 1. Act: every robot's primitive at once.
-  std::array<physics::Move, 256> move_buf;
+  std::array<physics::Move, core::limits::kMaxRobots> move_buf;
   for (int i = 0; i < m_robots; ++i) {
     const int a = static_cast<int>(actions[i]);
     move_buf[i] = {kActionDCol[a], kActionDRow[a]};
@@ -166,7 +166,7 @@ bool PhysicsCoverageWorld::step_impl(PhysicsCoverageState& s, std::span<const Ac
   // 2. Cover and score, in robot order (see the header for the rule).
   for (int i = 0; i < m_robots; ++i) {
     const physics::PrimitiveOutcome& out = s.last.robots[i];
-    const std::uint8_t tag = static_cast<std::uint8_t>(i + 1);
+    const std::uint16_t tag = static_cast<std::uint16_t>(i + 1);
     auto bump = [&](core::Cell c) {
       FIELDCOV_ASSERT(m_frame.contains(c));
       const std::int32_t p = to_padded(c);

@@ -68,16 +68,16 @@ struct PhysicsMetrics {
 struct PhysicsCoverageState {
   std::unique_ptr<physics::PhysicsWorld> physics;  ///< built by reset()
   std::vector<std::int32_t> visits;                ///< per padded cell; covered <=> visits > 0
-  std::vector<std::uint8_t> first_robot;  ///< per padded cell: 1 + robot that covered it, or 0
-  std::vector<std::uint8_t> occupants;    ///< per padded cell: robot centres in it
-  std::vector<std::uint8_t> known;        ///< per padded cell: static type seen (shared memory)
-  std::vector<std::uint8_t> seen;         ///< per robot, per window cell (key order): seen now
-  std::vector<core::Cell> cells;          ///< per robot: cell of its centre
-  std::int64_t steps = 0;                 ///< joint steps taken
-  std::int32_t uncovered = 0;             ///< reachable free cells not yet covered
-  bool done = false;                      ///< every target cell covered
-  PhysicsMetrics metrics;                 ///< since reset
-  physics::StepReport last;               ///< what the last joint step did
+  std::vector<std::uint16_t> first_robot;  ///< per padded cell: 1 + robot that covered it, or 0
+  std::vector<std::uint8_t> occupants;     ///< per padded cell: robot centres in it
+  std::vector<std::uint8_t> known;         ///< per padded cell: static type seen (shared memory)
+  std::vector<std::uint8_t> seen;          ///< per robot, per window cell (key order): seen now
+  std::vector<core::Cell> cells;           ///< per robot: cell of its centre
+  std::int64_t steps = 0;                  ///< joint steps taken
+  std::int32_t uncovered = 0;              ///< reachable free cells not yet covered
+  bool done = false;                       ///< every target cell covered
+  PhysicsMetrics metrics;                  ///< since reset
+  physics::StepReport last;                ///< what the last joint step did
 };
 
 /// Options of a physics coverage world beyond the scenario.

@@ -18,8 +18,9 @@ Team resolve_team(const core::Scenario& scenario, int robots, int delta) {
                            "an integer in 1.." + std::to_string(discretizer::kMaxDelta),
                            std::to_string(team.delta));
   }
-  if (team.robots < 1 || team.robots > 254) {  // first_robot stores 1 + robot in a byte
-    throw core::InputError({scenario.source, 0, 0}, "robots.count", "an integer in 1..254",
+  if (team.robots < 1 || team.robots > core::limits::kMaxRobots) {
+    throw core::InputError({scenario.source, 0, 0}, "robots.count",
+                           "an integer in 1.." + std::to_string(core::limits::kMaxRobots),
                            std::to_string(team.robots));
   }
   return team;

@@ -20,7 +20,7 @@ struct Team {
 };
 
 /// The scenario's team, with `robots` / `delta` overriding it when > 0. Throws core::InputError
-/// for a radius outside 1..kMaxDelta or a team outside 1..254 robots.
+/// for a radius outside 1..kMaxDelta or a team outside 1..core::limits::kMaxRobots robots.
 Team resolve_team(const core::Scenario& scenario, int robots, int delta);
 
 /// The cells an episode must cover and the bounds on the joint steps it takes.

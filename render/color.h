@@ -1,6 +1,6 @@
 #pragma once
 // Colours of the figures: a robot palette that keeps robots apart, and apart from the field's own
-// colours, for teams of up to 255 robots.
+// colours, for teams of up to 255 robots (larger teams reuse the colours).
 #include <cstdint>
 
 namespace fieldcov::render {
@@ -11,7 +11,7 @@ struct Rgba {
   bool operator==(const Rgba&) const = default;
 };
 
-/// Robots a palette colour each (Scene::first_robot is a byte); ids beyond repeat from 1.
+/// Robots a palette colour each; ids beyond kPaletteSize repeat from 1.
 inline constexpr int kPaletteSize = 255;
 
 /// Colour of robot `id` (1-based): robots 1..7 Tableau 10's first seven colours, robot 8 its

@@ -18,10 +18,10 @@ enum class SceneCell : std::uint8_t { Free, Obstacle, OutOfBounds };
 struct SceneGrid {
   int cols = 0;
   int rows = 0;
-  double cell_size = 1.0;                 ///< metres per cell
-  std::vector<SceneCell> cells;           ///< row-major, rows * cols
-  std::vector<std::uint8_t> first_robot;  ///< row-major: 1 + robot that covered it first, 0 = not
-  bool draw_lines = true;                 ///< thin grid lines between cells
+  double cell_size = 1.0;                  ///< metres per cell
+  std::vector<SceneCell> cells;            ///< row-major, rows * cols
+  std::vector<std::uint16_t> first_robot;  ///< row-major: 1 + robot that covered it first, 0 = not
+  bool draw_lines = true;                  ///< thin grid lines between cells
 };
 
 /// One robot, as drawn.

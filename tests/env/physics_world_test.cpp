@@ -393,7 +393,10 @@ std::uint64_t hash_large_episode(const PhysicsCoverageWorld& w, int steps) {
     }
   }
   h = fnv(h, st.visits.data(), st.visits.size() * sizeof(st.visits[0]));
-  h = fnv(h, st.first_robot.data(), st.first_robot.size());
+  // One byte per cell, as when first_robot was a byte array (the pinned hashes; these episodes
+  // have fewer than 255 robots, so every owner fits).
+  const std::vector<std::uint8_t> owner_bytes(st.first_robot.begin(), st.first_robot.end());
+  h = fnv(h, owner_bytes.data(), owner_bytes.size());
   h = fnv(h, st.known.data(), st.known.size());
   h = fnv_of(h, st.metrics.sim_time_s);
   h = fnv_of(h, st.metrics.energy_j);

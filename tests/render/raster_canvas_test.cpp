@@ -241,7 +241,7 @@ TEST(RasterCanvas, DrawsASceneLikeTheGlCanvas) {
   s.width = 4;
   s.height = 3;
   s.grid = {
-      4,   3, 1.0, std::vector<SceneCell>(12, SceneCell::Free), std::vector<std::uint8_t>(12, 0),
+      4,   3, 1.0, std::vector<SceneCell>(12, SceneCell::Free), std::vector<std::uint16_t>(12, 0),
       true};
   s.grid.cells[0] = SceneCell::Obstacle;
   s.grid.first_robot[5] = 1;
