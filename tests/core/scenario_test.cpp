@@ -463,7 +463,8 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"learner", "max_steps = 0", ">= 1, got 0"},
         RangeCase{
             "learner", "state = \"cell\"",
-            "\"observation\", \"location\", \"observation+direction\" or \"observation+claimed\", "
+            "\"observation\", \"location\", \"observation+direction\", \"observation+claimed\" or "
+            "\"observation+claimed-incremental\", "
             "got \"cell\""},
         RangeCase{"reward", "new_cell = -1", ">= 0, got -1"},
         RangeCase{"reward", "revisit = -0.5", ">= 0, got -0.5"},
