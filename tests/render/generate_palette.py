@@ -19,7 +19,7 @@ import math
 TABLEAU = [(31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
            (140, 86, 75), (227, 119, 194), (23, 190, 207)]
 OBSTACLE, FREE, OUTSIDE, GRID = (40, 40, 46), (255, 255, 255), (196, 196, 200), (176, 176, 184)
-COUNT = 255  # Scene::first_robot is a byte: robots 1..255
+COUNT = 255  # colours for robots 1..255; they repeat after that
 COVERED_WEIGHT = 1.5
 
 
