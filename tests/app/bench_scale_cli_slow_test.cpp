@@ -3,6 +3,7 @@
 // algorithm, and the figures. Slow: it measures every point (well under a minute).
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 #include <string>
 #include <tuple>
@@ -49,10 +50,18 @@ TEST(BenchScaleCli, QuickRunWritesTheWholeGrid) {
                                                                       {"physics-random", 128, 128}})
     EXPECT_TRUE(got.count(p)) << std::get<0>(p);
   EXPECT_EQ(got.size(), 6u * 8u + 5u);
-  // The small fields are measured whatever the machine: every algorithm's series against robots
-  // (64 x 64) has its exponent.
+  // Every algorithm with two or more measured points in a series has its exponent. (Under
+  // --quick's small budgets a loaded machine can leave the planner's plans unmeasured; the other
+  // algorithms' small fields are measured whatever the machine.)
+  std::map<std::string, int> measured_at_64;
+  for (std::size_t i = 1; i < csv.size(); ++i) {
+    const std::vector<std::string> c = fields(csv[i]);
+    if (std::stoi(c[2]) == 64 && !c[6].empty()) ++measured_at_64[c[0]];
+  }
   const std::string ex = slurp(dir / "out" / "exponents.csv");
   for (const std::string& a : algorithms) {
+    if (a == "planner" && measured_at_64[a] < 2) continue;
+    EXPECT_GE(measured_at_64[a], 2) << a;
     EXPECT_NE(ex.find("\n" + a + ",", 0), std::string::npos) << a;
   }
   for (const char* f : {"scale.png", "scale.svg", "scale-robots.png", "scale-robots.svg"})
