@@ -13,21 +13,14 @@
 #include "core/error.h"
 #include "core/layout.h"
 #include "core/scenario.h"
+#include "support/paper_field.h"
 
 namespace fieldcov::core {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string load_error(const std::string& text) {
-  try {
-    load_scenario_string(text, "test.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError for:\n" << text;
-  return "";
-}
+using testing::load_error;
 
 int count(const std::vector<MapCell>& cells, MapCell what) {
   return static_cast<int>(std::count(cells.begin(), cells.end(), what));

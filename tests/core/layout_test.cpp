@@ -11,21 +11,14 @@
 
 #include "core/error.h"
 #include "core/scenario.h"
+#include "support/paper_field.h"
 
 namespace fieldcov::core {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string load_error(const std::string& text) {
-  try {
-    load_scenario_string(text, "test.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError for:\n" << text;
-  return "";
-}
+using testing::load_error;
 
 int count(const FieldSpec& f, MapCell what) {
   return static_cast<int>(std::count(f.cells.begin(), f.cells.end(), what));

@@ -11,21 +11,14 @@
 #include "core/error.h"
 #include "core/layout.h"
 #include "core/scenario.h"
+#include "support/paper_field.h"
 
 namespace fieldcov::core {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string load_error(const std::string& text) {
-  try {
-    load_scenario_string(text, "test.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError for:\n" << text;
-  return "";
-}
+using testing::load_error;
 
 std::vector<Cell> starts_of(const Scenario& s, int count) {
   return resolve_starts(s, count, map_grid(s.field));
