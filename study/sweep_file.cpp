@@ -316,7 +316,7 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
     sort_by_source(values);
     for (auto& [n, v] : values) {
       const auto dup = std::find_if(spec.vary.begin(), spec.vary.end(),
-                                    [&](const VariedKey& vk) { return vk.key == v.key; });
+                                    [&key = v.key](const VariedKey& vk) { return vk.key == key; });
       if (dup != spec.vary.end()) {
         throw core::InputError::message(v.where, "set." + v.key,
                                         "also varied at " + core::format_location(dup->where) +
