@@ -1,14 +1,12 @@
-// libFuzzer entry: the input is a scenario (TOML or MovingAI) and, on its own, a MovingAI map.
+// libFuzzer entry: the input is a scenario file (TOML, or a MovingAI map given as a scenario).
 // Every input must end in a loaded scenario or a core::InputError; any other exception, a crash,
-// a sanitizer report or a hang is a finding.
+// a sanitizer report, a leak or a hang is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <string_view>
 
 #include "core/error.h"
 #include "core/layout.h"
-#include "core/movingai.h"
 #include "core/scenario.h"
 #include "discretizer/grid_map.h"
 
@@ -34,11 +32,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     exercise(fieldcov::core::load_scenario_string(text, "fuzz.toml"));
-  } catch (const fieldcov::core::InputError&) {
-  }
-  try {
-    const auto map = fieldcov::core::parse_movingai(text, "fuzz.map");
-    FIELDCOV_ASSERT(map.cells.size() == static_cast<std::size_t>(map.cols) * map.rows);
   } catch (const fieldcov::core::InputError&) {
   }
   return 0;
