@@ -23,3 +23,9 @@ target_link_libraries(bench_planner PRIVATE fieldcov_baselines benchmark::benchm
 # Growth with field size and robot count: the scale scenes of app/bench_scenes.h.
 add_executable(bench_scale bench_scale.cpp)
 target_link_libraries(bench_scale PRIVATE fieldcov_app_lib benchmark::benchmark)
+
+# The physics soak (docs/soak.md): random primitives on every library and generated field, robots
+# checked after every joint step. A plain program (bench/physics_soak.h is shared with the test).
+add_executable(physics_soak physics_soak.cpp)
+target_link_libraries(physics_soak PRIVATE fieldcov_env)
+target_compile_definitions(physics_soak PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
