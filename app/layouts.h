@@ -16,6 +16,8 @@
 #include "env/grid_world.h"
 #include "env/physics_world.h"
 #include "env/world.h"
+#include "learner/qlearning.h"
+#include "learner/qtable.h"
 
 namespace fieldcov::app {
 
@@ -86,5 +88,16 @@ class LayoutCycle {
 static_assert(env::CoverageWorld<LayoutCycle<env::GridWorld>>);
 static_assert(env::CoverageWorld<LayoutCycle<env::PhysicsCoverageWorld>>);
 static_assert(env::MetricWorld<LayoutCycle<env::PhysicsCoverageWorld>>);
+
+/// Trains one table across the layouts of `cycle` (learner::train_table on the cycle). One
+/// translation unit per world, so their instantiations compile in parallel.
+learner::TrainResult train_on_layouts(const LayoutCycle<env::GridWorld>& cycle,
+                                      const learner::TrainOptions& options,
+                                      learner::AnyQTable& table,
+                                      const learner::EpisodeCallback& on_episode);
+learner::TrainResult train_on_layouts(const LayoutCycle<env::PhysicsCoverageWorld>& cycle,
+                                      const learner::TrainOptions& options,
+                                      learner::AnyQTable& table,
+                                      const learner::EpisodeCallback& on_episode);
 
 }  // namespace fieldcov::app

@@ -2,8 +2,11 @@
 // One episode of a Q-table watched from outside: a world wrapper with a hook after reset and
 // after every joint step (and, in the physics world, after every physics step inside one), so
 // that the learner's own episode loop drives videos, coverage maps and benchmarks: the watched
-// episode is exactly the episode eval would have run.
+// episode is exactly the episode eval would have run. The hooks are type-erased and the
+// episode is compiled once per world (observed_episode_grid.cpp, observed_episode_physics.cpp),
+// not once per caller's lambda.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <type_traits>
 #include <vector>
@@ -12,19 +15,23 @@
 #include "env/grid_world.h"
 #include "env/physics_world.h"
 #include "env/world.h"
-#include "learner/designs.h"
+#include "learner/qlearning.h"
 #include "learner/qtable.h"
 
 namespace fieldcov::app {
 
+/// A hook that watches a world's state.
+template <class World>
+using StateFn = std::function<void(const typename World::State&)>;
+
 /// `world` with on_state(state) after reset and every joint step, and (physics world, when not
 /// null) on_physics_step(state) after every physics step.
-template <env::CoverageWorld World, class F, class G>
+template <env::CoverageWorld World>
 struct RecordingWorld {
   using State = typename World::State;
   const World& world;
-  F& on_state;
-  G* on_physics_step;  // physics world only; nullptr: none
+  const StateFn<World>& on_state;
+  const StateFn<World>* on_physics_step;  // physics world only; nullptr: none
 
   int robots() const { return world.robots(); }
   int actions() const { return world.actions(); }
@@ -64,27 +71,18 @@ struct RecordingWorld {
   core::Cell cell_of(const State& s, int robot) const { return world.cell_of(s, robot); }
 };
 
-struct NoHook {
-  template <class S>
-  void operator()(const S&) const {}
-};
-
 // The recorder's world is a coverage world like any other (env/world.h).
-template <env::CoverageWorld World>
-using StateHook = void (*)(const typename World::State&);
-static_assert(
-    env::CoverageWorld<RecordingWorld<env::GridWorld, StateHook<env::GridWorld>, NoHook>>);
-static_assert(env::MetricWorld<RecordingWorld<env::PhysicsCoverageWorld,
-                                              StateHook<env::PhysicsCoverageWorld>, NoHook>>);
+static_assert(env::CoverageWorld<RecordingWorld<env::GridWorld>>);
+static_assert(env::MetricWorld<RecordingWorld<env::PhysicsCoverageWorld>>);
 
-// One episode of `table` at `epsilon` without learning, calling on_state(state) after reset and
-// after each joint step, and on_physics_step(state) after each physics step (physics world).
-template <env::CoverageWorld World, class F, class G = NoHook>
-learner::EpisodeStats observed_episode(const World& world, learner::AnyQTable& table,
+/// One episode of `table` at `epsilon` without learning, calling on_state(state) after reset and
+/// after each joint step, and on_physics_step(state) after each physics step (physics world).
+learner::EpisodeStats observed_episode(const env::GridWorld& world, learner::AnyQTable& table,
                                        core::Rng& rng, double epsilon, std::int64_t max_steps,
-                                       F&& on_state, G* on_physics_step = nullptr) {
-  RecordingWorld<World, std::remove_reference_t<F>, G> rw{world, on_state, on_physics_step};
-  return learner::evaluate_table(rw, table, rng, epsilon, max_steps);
-}
+                                       const StateFn<env::GridWorld>& on_state);
+learner::EpisodeStats observed_episode(
+    const env::PhysicsCoverageWorld& world, learner::AnyQTable& table, core::Rng& rng,
+    double epsilon, std::int64_t max_steps, const StateFn<env::PhysicsCoverageWorld>& on_state,
+    const StateFn<env::PhysicsCoverageWorld>* on_physics_step = nullptr);
 
 }  // namespace fieldcov::app

@@ -204,10 +204,12 @@ learner::EpisodeStats recorded_episode(const World& world, const PolicyRef& poli
   const double epsilon = policy.table ? policy.epsilon : 1.0;
   core::Rng unused(0, "greedy");
   core::Rng* draws = policy.table && policy.epsilon == 0.0 ? &unused : &rng;
+  const StateFn<World> state_fn = [&](const State& s) { on_state(s); };
   if constexpr (std::is_same_v<World, env::PhysicsCoverageWorld>) {
-    return observed_episode(world, *table, *draws, epsilon, max_steps, on_state, &on_physics);
+    const StateFn<World> physics_fn = [&](const State& s) { on_physics(s); };
+    return observed_episode(world, *table, *draws, epsilon, max_steps, state_fn, &physics_fn);
   } else {
-    return observed_episode(world, *table, *draws, epsilon, max_steps, on_state);
+    return observed_episode(world, *table, *draws, epsilon, max_steps, state_fn);
   }
 }
 

@@ -136,13 +136,16 @@ TrainResult train_table(const World& world, const TrainOptions& options, AnyQTab
   }
   return with_design(world, table, options.variant, [&](auto& q, auto& keys) {
     using Keys = std::decay_t<decltype(keys)>;
-    if (paper) {
-      // The paper's loop, exactly as before the variants existed: zero rows, and the
-      // hyperparameters of the variant applied (none for the paper's configuration).
-      TrainOptions plain = options;
-      plain.learner = options.variant.apply(options.learner);
-      plain.variant = {};
-      return train_with<Keys, false>(world, q, plain, keys, on_episode);
+    // The paper's loop runs observation tables only: compiled for that design alone.
+    if constexpr (Keys::kDesign == StateDesign::Observation) {
+      if (paper) {
+        // The paper's loop, exactly as before the variants existed: zero rows, and the
+        // hyperparameters of the variant applied (none for the paper's configuration).
+        TrainOptions plain = options;
+        plain.learner = options.variant.apply(options.learner);
+        plain.variant = {};
+        return train_with<Keys, false>(world, q, plain, keys, on_episode);
+      }
     }
     return train_with<Keys, true>(world, q, options, keys, on_episode);
   });
@@ -161,6 +164,20 @@ EpisodeStats evaluate_table(const World& world, AnyQTable& table, core::Rng& rng
     typename World::State state;
     return run_episode_with<std::decay_t<decltype(keys)>, false>(world, q, state, rng, p, keys);
   });
+}
+
+/// The greedy episode of `table` on `world`: epsilon 0, no updates (and no random draws).
+template <env::CoverageWorld World>
+EpisodeStats greedy_table(const World& world, AnyQTable& table, std::int64_t max_steps) {
+  core::Rng unused(0, "greedy");  // epsilon 0 draws nothing
+  return evaluate_table(world, table, unused, 0.0, max_steps);
+}
+
+/// An episode of uniformly random joint steps on `world` (epsilon 1 on an empty table).
+template <env::CoverageWorld World>
+EpisodeStats random_table(const World& world, core::Rng& rng, std::int64_t max_steps) {
+  AnyQTable empty = make_qtable(world.delta(), world.actions());
+  return evaluate_table(world, empty, rng, 1.0, max_steps);
 }
 
 }  // namespace fieldcov::learner
