@@ -8,13 +8,16 @@
 #include "core/error.h"
 #include "core/layout.h"
 #include "core/scenario.h"
+#include "discretizer/cspace.h"
 #include "discretizer/grid_map.h"
 
 namespace {
 
-// Resolves the starts of a loaded scenario when its raster is small enough to be quick.
+// Resolves the starts of a loaded scenario when its raster is small enough to be quick (a metric
+// field's raster takes a distance to every edge per cell: up to 4096^2 cells is valid but slow).
 void exercise(const fieldcov::core::Scenario& s) {
-  if (!s.field.has_map() || static_cast<long>(s.field.cols) * s.field.rows <= 4096) {
+  const fieldcov::discretizer::GridFrame frame = fieldcov::discretizer::grid_frame(s.field);
+  if (static_cast<long>(frame.cols) * frame.rows <= 4096) {
     if (s.field.has_map() || s.field.boundary.size() + s.field.obstacles.size() < 64) {
       const auto starts = fieldcov::discretizer::start_cells(s, s.robots.count);
       FIELDCOV_ASSERT(static_cast<int>(starts.size()) == s.robots.count);
