@@ -11,7 +11,7 @@ if [ $# -gt 0 ]; then
 fi
 echo "== fieldcov: training the paper's field (3 robots, delta 2, 1000 episodes) =="
 run=runs/paper-12x12-grid-N3-d2-s1
-./build/fieldcov train scenarios/paper-12x12.toml --robots 3 --delta 2 --seed 1 --out "$run"
+./build/fieldcov train scenarios/paper-12x12.toml --robots 3 --delta 2 --seed 1 --out "$run" --overwrite
 echo "== fieldcov: a video of the trained robots covering the field (greedy policy) =="
 ./build/fieldcov eval scenarios/paper-12x12.toml --policy "$run/qtable.bin" --episodes 1 \
   --video "$run/greedy.mp4" --fps 4 --size 640x640 --quiet

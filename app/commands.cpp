@@ -21,6 +21,7 @@
 #include "app/train_run.h"
 #include "baselines/baseline.h"
 #include "core/io.h"
+#include "core/run_dir.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
 #include "env/world.h"
@@ -131,11 +132,16 @@ int write_train_pictures(const RunOptions& o, const std::string& dir,
 template <env::CoverageWorld World>
 int train_in(const RunOptions& o, const core::Scenario& scenario, const World& base) {
   const std::string dir = o.out.empty() ? default_run_dir(o, base) : o.out;
+  core::RunDir run_dir(dir, core::process_command_line("train"), {.overwrite = o.overwrite});
   TrainRun<World> run = run_training(o, scenario, base);
+  // A location table keeps the field of its first episode (eval refuses it on another).
+  learner::record_field(run.table, (run.cycle ? run.cycle->world(0) : base).map());
   const TrainSummary summary = train_summary(o, scenario, base, run);
   write_train_files(dir, run.result.episodes, run.table, summary);
   std::fputs(train_report(summary, scenario, dir).c_str(), stdout);
-  return write_train_pictures(o, dir, scenario, run.final_world(base), run, summary);
+  const int status = write_train_pictures(o, dir, scenario, run.final_world(base), run, summary);
+  run_dir.finish(core::RunStatus::Complete);
+  return status;
 }
 
 }  // namespace
@@ -167,6 +173,31 @@ void check_epsilon(const EvalOptions& e, const EvalPolicy& p) {
   }
 }
 
+std::string field_text(const learner::FieldRaster& f) {
+  return std::to_string(f.cols) + " x " + std::to_string(f.rows) + " field (raster hash " +
+         fmt_printf("%016llx", static_cast<unsigned long long>(f.hash)) + ")";
+}
+
+// A location table's keys are cell indices of the raster it was trained on: refused on another.
+void check_table_field(const std::string& policy, const learner::QTableInfo& info,
+                       const discretizer::GridMap& map) {
+  if (info.design != learner::StateDesign::Location) return;
+  if (!info.field) {
+    std::fprintf(stderr,
+                 "fieldcov: warning: %s: a location table of format version 1 records no field; "
+                 "it is not checked against this one\n",
+                 policy.c_str());
+    return;
+  }
+  const learner::FieldRaster here = learner::field_raster(map);
+  if (*info.field == here) return;
+  throw core::InputError::message(
+      {policy, 0, 0}, "qtable.field",
+      "a location-state table trained on a " + field_text(*info.field) +
+          " does not fit this " + field_text(here) +
+          ": its keys are cells of the field it was trained on (observation tables are portable)");
+}
+
 // A table fits a world of its radius and move set.
 template <env::CoverageWorld World>
 void check_table_fits(const RunOptions& o, const EvalOptions& e, const EvalPolicy& p,
@@ -183,6 +214,7 @@ void check_table_fits(const RunOptions& o, const EvalOptions& e, const EvalPolic
         std::to_string(world.actions()) + " actions (robots.actions of " + o.scenario + ")",
         std::to_string(p.info.actions));
   }
+  check_table_field(e.policy, p.info, world.map());
 }
 
 // The worlds eval's episodes run on: `base`, or (--layout-seed S / --layouts K) episode k on
@@ -306,11 +338,16 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
   check_epsilon(e, policy);
   check_table_fits(o, e, policy, worlds.of(1));
   const EvalSize n = eval_size(o, e, scenario, worlds);
+  std::optional<core::RunDir> run_dir;
+  if (!o.out.empty())
+    run_dir.emplace(o.out, core::process_command_line("eval"),
+                    core::OpenMode{.overwrite = o.overwrite});
   const EvalEpisodes<World> run = run_eval_episodes(o, e, scenario, policy, worlds, n);
   const EvalSummary summary = eval_summary(o, e, scenario, policy, worlds, n, run.episodes);
-  if (!o.out.empty()) write_eval_files(o.out, run.episodes, summary);
+  if (run_dir) write_eval_files(o.out, run.episodes, summary);
   std::fputs(eval_report(summary, o.out).c_str(), stdout);
   std::fputs(recording_report(e.record, run.frames, run.frame_size).c_str(), stdout);
+  if (run_dir) run_dir->finish(core::RunStatus::Complete);
   return 0;
 }
 
@@ -407,8 +444,9 @@ int cmd_replay(const RunOptions& o, const std::string& actions_csv, const std::s
   check_world(o);
   const core::Scenario s = load_with_flags(o);
   return with_world(o, s, [&](const auto& world) {
-    const ActionScript script = parse_action_csv(core::read_file(actions_csv, "actions"),
-                                                 actions_csv, world.robots(), world.actions());
+    const ActionScript script =
+        parse_action_csv(core::read_file_bounded(actions_csv, kMaxActionsBytes, "actions"),
+                         actions_csv, world.robots(), world.actions());
     core::write_file_atomic(trace_out, replay_trace(world, script));
     std::printf("replayed %zu steps of %d robots; trace in %s\n", script.size(), world.robots(),
                 trace_out.c_str());

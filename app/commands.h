@@ -21,6 +21,7 @@ struct RunOptions {
   std::uint64_t seed = 1;         ///< --seed: exploration seed
   std::vector<std::string> sets;  ///< --set KEY=VALUE
   std::string out;                ///< --out DIR ("" = default run directory)
+  bool overwrite = false;         ///< --overwrite: replace the run the --out folder holds
   bool quiet = false;             ///< --quiet: no progress bar
   std::string learner = "paper";  ///< --learner paper|tuned (train)
   bool figures = true;            ///< train: false with --no-figures (summary.md still written)

@@ -15,6 +15,7 @@
 #include "app/paper.h"
 #include "app/progress.h"
 #include "core/error.h"
+#include "core/run_dir.h"
 #include "core/version.h"
 #include "study/sweep.h"
 
@@ -46,6 +47,13 @@ void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_learning) {
     cmd->add_option("--seed", o.seed, "exploration seed")->check(kSeedCheck);
     cmd->add_flag("--quiet", o.quiet, "no progress bar");
   }
+}
+
+// --overwrite of the commands that write a run folder (core/run_dir.h).
+CLI::Option* add_overwrite(CLI::App* cmd, bool& overwrite) {
+  return cmd->add_flag("--overwrite", overwrite,
+                       "replace the run the output folder holds (its files are removed first; "
+                       "other files are kept)");
 }
 
 // Every subcommand's options, filled by CLI11.
@@ -82,6 +90,7 @@ CLI::App* add_train(CLI::App& app, Commands& c) {
                   "skip learning-curve.png/.svg and coverage.png (summary.md is still written)");
   train->add_option("--out", o.out,
                     "run directory (default runs/<scenario>-<world>-N<n>-d<delta>-s<seed>)");
+  add_overwrite(train, o.overwrite);
   return train;
 }
 
@@ -124,6 +133,7 @@ CLI::App* add_eval(CLI::App& app, Commands& c) {
                    "step cap per episode (default learner.max_steps; physics world: at most 20 "
                    "per cell to cover)");
   eval->add_option("--out", o.out, "write episodes.csv and summary.json here");
+  add_overwrite(eval, o.overwrite);
   add_record_options(eval, e.record);
   return eval;
 }
@@ -158,6 +168,7 @@ CLI::App* add_sweep(CLI::App& app, Commands& c) {
   sweep->add_option("--jobs", o.jobs, "worker threads (results do not depend on it)");
   sweep->add_option("--out", o.out,
                     "output folder (default sweeps/<sweep-file-stem>/); a rerun into it resumes");
+  add_overwrite(sweep, o.overwrite);
   sweep->add_flag("--quiet", o.quiet, "no progress bar, no table on stdout");
   return sweep;
 }
@@ -168,6 +179,7 @@ CLI::App* add_paper(CLI::App& app, Commands& c) {
       "paper", "the paper's Table I/II experiments beside the authors' numbers, with figures");
   paper->add_option("--seeds", o.seeds, "exploration seeds per run (default 5)");
   paper->add_option("--out", o.out, "output folder (default paper/)");
+  add_overwrite(paper, o.overwrite);
   paper->add_option("--world", o.world, "grid (default) or physics")
       ->check(CLI::IsMember({"grid", "physics"}));
   paper->add_option("--jobs", o.jobs, "worker threads (results do not depend on it)");
@@ -224,6 +236,7 @@ int run(const CLI::App& app, Commands& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fieldcov::core::set_process_command_line(argc, argv);
   CLI::App app{"fieldcov: multi-robot field coverage by observation-based Q-learning"};
   app.set_version_flag("--version", fieldcov::kVersion);
   app.require_subcommand(1);

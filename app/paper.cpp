@@ -16,6 +16,7 @@
 #include "app/train_figures.h"
 #include "baselines/baseline.h"
 #include "core/io.h"
+#include "core/run_dir.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
 #include "env/world.h"
@@ -384,8 +385,11 @@ int cmd_paper(const PaperOptions& o) {
     throw core::InputError({"--world", 0, 0}, "world", "grid or physics", "'" + o.world + "'");
   check_writable_dir(o.out, "--out");
   const core::Scenario base = core::load_scenario(o.scenario);
-  if (o.world == "physics") return paper_in<env::PhysicsCoverageWorld>(o, base);
-  return paper_in<env::GridWorld>(o, base);
+  core::RunDir run(o.out, core::process_command_line("paper"), {.overwrite = o.overwrite});
+  const int status = o.world == "physics" ? paper_in<env::PhysicsCoverageWorld>(o, base)
+                                          : paper_in<env::GridWorld>(o, base);
+  run.finish(core::RunStatus::Complete);
+  return status;
 }
 
 }  // namespace fieldcov::app

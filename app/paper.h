@@ -32,6 +32,7 @@ struct PaperOptions {
   int jobs = 1;               ///< worker threads (results do not depend on it)
   std::string out = "paper";  ///< output folder
   bool quiet = false;         ///< no progress bar
+  bool overwrite = false;     ///< --overwrite: replace the run the folder holds
 };
 
 /// Runs the experiments and writes DIR/tables.md, DIR/runs.csv, fig3-robots.png/.svg,

@@ -120,7 +120,7 @@ ActionScript parse_action_csv(const std::string& text, const std::string& name, 
     }
     if (f.size() != 3) {
       throw core::InputError({name, line_no, 1}, "row", "3 columns (step,robot,action)",
-                             std::to_string(f.size()));
+                             std::to_string(f.size()) + (f.size() == 1 ? " column" : " columns"));
     }
     const long step = parse_positive(f[0], name, line_no, "step");
     const long robot = parse_positive(f[1], name, line_no, "robot");

@@ -1,5 +1,6 @@
 #pragma once
 // Replays of given action sequences, for step-by-step checks against other implementations.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,9 @@ namespace fieldcov::app {
 
 /// Actions per step: steps[s][i] is robot i's action at step s + 1.
 using ActionScript = std::vector<std::vector<env::Action>>;
+
+/// The largest action CSV `replay --actions` reads (64 MiB: millions of rows).
+inline constexpr std::uint64_t kMaxActionsBytes = 64u << 20;
 
 /// Parses a `step,robot,action` CSV (steps from 1, robots from 1, every robot once per step).
 /// Throws core::InputError naming file:line:column and the column name.

@@ -1,5 +1,6 @@
 #include "core/movingai.h"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -10,6 +11,7 @@
 #include <iterator>
 #include <vector>
 
+#include "core/io.h"
 #include "core/toml_diagnostics.h"
 
 namespace fieldcov::core {
@@ -137,16 +139,21 @@ MovingAiMap parse_movingai(std::string_view text, const std::string& source_name
   for (int r = 0; r < height; ++r) {
     const std::size_t li = 4 + static_cast<std::size_t>(r);
     if (li >= lines.size() || (lines[li].text.empty() && li + 1 >= lines.size())) {
-      throw InputError(at(line_at(li), 0), "map",
+      throw InputError(at(line_at(li), 1), "map",
                        std::to_string(height) + " rows (height " + std::to_string(height) + ")",
-                       std::to_string(r));
+                       "the end of the file after " + std::to_string(r) +
+                           (r == 1 ? " row" : " rows"));
     }
     const Line& line = lines[li];
     if (line.text.size() != static_cast<std::size_t>(width)) {
       throw InputError(
-          at(line, 0), "map",
+          // The column where the row should end (too long) or where it ends (too short).
+          at(line, static_cast<int>(std::min(line.text.size(), static_cast<std::size_t>(width))) +
+                       1),
+          "map",
           "rows of " + std::to_string(width) + " characters (width " + std::to_string(width) + ")",
-          "row " + std::to_string(r + 1) + " with " + std::to_string(line.text.size()));
+          "row " + std::to_string(r + 1) + " with " + std::to_string(line.text.size()) +
+              (line.text.size() == 1 ? " character" : " characters"));
     }
     for (int c = 0; c < width; ++c) {
       MapCell cell = MapCell::Free;
@@ -186,30 +193,7 @@ MovingAiMap parse_movingai(std::string_view text, const std::string& source_name
 }
 
 std::string read_input_file(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw InputError::message({path, 0, 0}, "", "cannot read the " + what + ": no such file");
-  }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError::message({path, 0, 0}, "", "cannot read the " + what + ": it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError::message({path, 0, 0}, "",
-                              "cannot read the " + what + ": " + std::strerror(errno));
-  }
-  std::string text;
-  std::array<char, 1 << 16> buffer{};
-  while (in) {
-    in.read(buffer.data(), buffer.size());
-    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > limits::kMaxFileBytes) {
-      throw InputError::message({path, 0, 0}, "",
-                                "cannot read the " + what + ": larger than " +
-                                    std::to_string(limits::kMaxFileBytes >> 20) + " MiB");
-    }
-  }
-  return text;
+  return read_file_bounded(path, limits::kMaxFileBytes, what);
 }
 
 MovingAiMap load_movingai(const std::string& path) {

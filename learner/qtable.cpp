@@ -19,6 +19,10 @@ constexpr char kMagic[8] = {'F', 'C', 'Q', 'T', 'A', 'B', 'L', 'E'};
 constexpr std::uint32_t kFormatVersion = 1;
 // magic, version, delta, window side, cell types, actions, key words, state design, entries
 constexpr std::size_t kHeaderBytes = 8 + 7 * 4 + 8;
+// Version 2 (location tables only): the header is followed by the field the table was trained
+// on: columns, rows (u32 each) and the raster hash (u64) of FieldRaster.
+constexpr std::uint32_t kFieldFormatVersion = 2;
+constexpr std::size_t kFieldBytes = 4 + 4 + 8;
 // The "state design" field (StateDesign); files of the paper's design (0) are unchanged.
 constexpr std::uint32_t kStateLast = kStateDesigns - 1;
 
@@ -171,9 +175,12 @@ std::string serialize_qtable(const AnyQTable& any) {
         constexpr int W = std::decay_t<decltype(q)>::kWords;
         std::string out;
         const auto keys = q.sorted_keys();
-        out.reserve(kHeaderBytes + keys.size() * (W * 8 + q.actions() * 8) + 4);
+        out.reserve(kHeaderBytes + kFieldBytes + keys.size() * (W * 8 + q.actions() * 8) + 4);
         out.append(kMagic, sizeof(kMagic));
-        put<std::uint32_t>(out, kFormatVersion);
+        // Location tables that know their field are version 2 with the field after the
+        // header; every other table is written as before (version 1).
+        const bool with_field = q.design() == StateDesign::Location && q.field().has_value();
+        put<std::uint32_t>(out, with_field ? kFieldFormatVersion : kFormatVersion);
         put<std::uint32_t>(out, static_cast<std::uint32_t>(q.delta()));
         put<std::uint32_t>(out, static_cast<std::uint32_t>(discretizer::window_side(q.delta())));
         put<std::uint32_t>(out, discretizer::kCellTypes);
@@ -181,6 +188,11 @@ std::string serialize_qtable(const AnyQTable& any) {
         put<std::uint32_t>(out, W);
         put<std::uint32_t>(out, static_cast<std::uint32_t>(q.design()));
         put<std::uint64_t>(out, keys.size());
+        if (with_field) {
+          put<std::uint32_t>(out, static_cast<std::uint32_t>(q.field()->cols));
+          put<std::uint32_t>(out, static_cast<std::uint32_t>(q.field()->rows));
+          put<std::uint64_t>(out, q.field()->hash);
+        }
         for (const auto& k : keys) {
           for (int j = 0; j < W; ++j) put<std::uint64_t>(out, k.w[j]);
           for (double v : *q.find(k)) put<double>(out, v);
@@ -195,8 +207,11 @@ void save_qtable(const AnyQTable& table, const std::string& path) {
   core::write_file_atomic(path, serialize_qtable(table));
 }
 
-AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
-                            QTableInfo* out_info) {
+namespace {
+
+// The header, checked field by field (all but the entry count against the file size); `at` is
+// left after it (and after the field section of a version-2 location table).
+QTableInfo parse_header(const std::string& bytes, const std::string& name, std::size_t& at) {
   if (bytes.size() < kHeaderBytes + 4) {
     throw corrupt(name, "header", "at least " + std::to_string(kHeaderBytes + 4) + " bytes",
                   std::to_string(bytes.size()) + " bytes (truncated file?)");
@@ -204,11 +219,13 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
   if (std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
     throw corrupt(name, "header.magic", "a fieldcov qtable.bin (magic FCQTABLE)", "other bytes");
   }
-  std::size_t at = sizeof(kMagic);
+  at = sizeof(kMagic);
   QTableInfo info;
   info.format_version = get<std::uint32_t>(bytes, at);
-  if (info.format_version != kFormatVersion) {
-    throw corrupt(name, "header.version", "format version " + std::to_string(kFormatVersion),
+  if (info.format_version != kFormatVersion && info.format_version != kFieldFormatVersion) {
+    throw corrupt(name, "header.version",
+                  "format version " + std::to_string(kFormatVersion) + " (or " +
+                      std::to_string(kFieldFormatVersion) + ": a location table with its field)",
                   std::to_string(info.format_version));
   }
   info.delta = static_cast<int>(get<std::uint32_t>(bytes, at));
@@ -223,11 +240,14 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
                   std::to_string(info.delta));
   }
   if (info.window_side != discretizer::window_side(info.delta)) {
-    throw corrupt(name, "header.window_side", std::to_string(discretizer::window_side(info.delta)),
+    throw corrupt(name, "header.window_side",
+                  std::to_string(discretizer::window_side(info.delta)) + " (2 delta + 1 for delta " +
+                      std::to_string(info.delta) + ")",
                   std::to_string(info.window_side));
   }
   if (info.cell_types != discretizer::kCellTypes) {
-    throw corrupt(name, "header.cell_types", std::to_string(discretizer::kCellTypes),
+    throw corrupt(name, "header.cell_types",
+                  std::to_string(discretizer::kCellTypes) + " (the cell classes of this fieldcov)",
                   std::to_string(info.cell_types));
   }
   if (info.actions != 4 && info.actions != 8) {
@@ -242,29 +262,106 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
   info.design = static_cast<StateDesign>(design);
   const int words = state_key_words(info.delta, info.design);
   if (info.key_words != words) {
-    throw corrupt(name, "header.key_words", std::to_string(words), std::to_string(info.key_words));
+    throw corrupt(name, "header.key_words",
+                  std::to_string(words) + " (the key width of a " + state_design_name(info.design) +
+                      " table of delta " + std::to_string(info.delta) + ")",
+                  std::to_string(info.key_words));
   }
+  if (info.format_version == kFieldFormatVersion) {
+    if (info.design != StateDesign::Location) {
+      throw corrupt(name, "header.version",
+                    "format version " + std::to_string(kFormatVersion) + " for a " +
+                        state_design_name(info.design) + " table (version " +
+                        std::to_string(kFieldFormatVersion) + " is for location tables)",
+                    std::to_string(info.format_version));
+    }
+    if (bytes.size() < kHeaderBytes + kFieldBytes + 4) {
+      throw corrupt(name, "field", std::to_string(kFieldBytes) + " bytes of field after the header",
+                    "a shorter file (truncated file?)");
+    }
+    FieldRaster f;
+    f.cols = static_cast<int>(get<std::uint32_t>(bytes, at));
+    f.rows = static_cast<int>(get<std::uint32_t>(bytes, at));
+    f.hash = get<std::uint64_t>(bytes, at);
+    info.field = f;
+  }
+  return info;
+}
+
+// The size a file with this header must have; throws when no file can.
+std::uint64_t file_bytes(const QTableInfo& info, const std::string& name) {
   const std::uint64_t entry_bytes = 8ull * info.key_words + 8ull * info.actions;
-  const std::uint64_t payload = bytes.size() - kHeaderBytes - 4;
-  if (info.entries > payload / entry_bytes || info.entries * entry_bytes != payload) {
-    throw corrupt(name, "header.entries",
-                  std::to_string(payload / entry_bytes) + " entries (from the file size)",
-                  std::to_string(info.entries) + " (truncated or padded file?)");
+  const std::uint64_t fixed = kHeaderBytes + (info.field ? kFieldBytes : 0) + 4;
+  if (info.entries > (UINT64_MAX - fixed) / entry_bytes) {
+    throw corrupt(name, "header.entries", "an entry count a file can hold",
+                  std::to_string(info.entries));
   }
+  return fixed + info.entries * entry_bytes;
+}
+
+void check_size(const QTableInfo& info, std::uint64_t size, const std::string& name) {
+  const std::uint64_t want = file_bytes(info, name);
+  if (size != want) {
+    throw corrupt(name, "header.entries",
+                  "a file of " + std::to_string(want) + " bytes for the header's " +
+                      std::to_string(info.entries) + " entries",
+                  std::to_string(size) + " bytes (truncated or padded file?)");
+  }
+}
+
+}  // namespace
+
+AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
+                            QTableInfo* out_info) {
+  std::size_t at = 0;
+  const QTableInfo info = parse_header(bytes, name, at);
+  check_size(info, bytes.size(), name);
   std::size_t crc_at = bytes.size() - 4;
   const std::uint32_t stored = get<std::uint32_t>(bytes, crc_at);
   const std::uint32_t actual = crc(bytes.data(), bytes.size() - 4);
   if (stored != actual) {
-    throw corrupt(name, "checksum", "CRC-32 " + std::to_string(actual),
+    throw corrupt(name, "checksum", "the CRC-32 of the file's bytes, " + std::to_string(actual),
                   std::to_string(stored) + " (corrupt file)");
   }
   if (out_info) *out_info = info;
-  return info.actions == 4 ? read_entries_words<4>(bytes, at, info, name)
-                           : read_entries_words<8>(bytes, at, info, name);
+  AnyQTable table = info.actions == 4 ? read_entries_words<4>(bytes, at, info, name)
+                                      : read_entries_words<8>(bytes, at, info, name);
+  if (info.field) set_table_field(table, *info.field);
+  return table;
 }
 
 AnyQTable load_qtable(const std::string& path, QTableInfo* info) {
-  return load_qtable_bytes(core::read_file(path, "policy"), path, info);
+  // The header says how big the file must be: checked before the rest is read, so a wrong or
+  // endless file (a device, a huge file) is refused after reading a few dozen bytes.
+  const std::uint64_t size = core::input_file_size(path, "policy");
+  const std::string head = core::read_file_head(path, kHeaderBytes + kFieldBytes + 4, "policy");
+  std::size_t at = 0;
+  if (head.size() < kHeaderBytes + 4) return load_qtable_bytes(head, path, info);  // too short
+  check_size(parse_header(head, path, at), size, path);
+  return load_qtable_bytes(core::read_file_bounded(path, size, "policy"), path, info);
+}
+
+FieldRaster field_raster(const discretizer::GridMap& map) {
+  std::string bytes;
+  bytes.reserve(map.cells.size());
+  for (const discretizer::CellClass c : map.cells) {
+    bytes.push_back(c == discretizer::CellClass::Free ? '.' : '#');
+  }
+  return FieldRaster{map.cols, map.rows,
+                     core::digest64(std::to_string(map.cols) + "x" + std::to_string(map.rows) +
+                                    "\n" + bytes)};
+}
+
+void record_field(AnyQTable& table, const discretizer::GridMap& map) {
+  if (table_design(table) == StateDesign::Location) set_table_field(table, field_raster(map));
+}
+
+std::optional<FieldRaster> table_field(const AnyQTable& t) {
+  return std::visit([](const auto& q) { return q.field(); }, t);
+}
+
+void set_table_field(AnyQTable& t, const FieldRaster& field) {
+  std::visit([&](auto& q) { q.set_field(field); }, t);
 }
 
 }  // namespace fieldcov::learner

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -14,6 +15,7 @@
 
 #include "core/error.h"
 #include "core/scenario.h"
+#include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "learner/huge_pages.h"
 
@@ -37,6 +39,20 @@ constexpr int window_words(int delta) {
          discretizer::kCellsPerWord;
 }
 
+/// The field a location-state table was trained on: its raster's size and a hash of which
+/// cells are free (field_raster). A location key is a cell index, meaningless on another raster,
+/// so such a table is refused on a field whose FieldRaster differs; observation keys are local
+/// and their tables carry none.
+struct FieldRaster {
+  int cols = 0;
+  int rows = 0;
+  std::uint64_t hash = 0;  ///< core::digest64 of "<cols>x<rows>\n" and a '.' or '#' per cell
+  bool operator==(const FieldRaster&) const = default;
+};
+
+/// The FieldRaster of a grid map (free cells '.', every other class '#').
+FieldRaster field_raster(const discretizer::GridMap& map);
+
 /// A Q-table for keys of W 64-bit words and A actions (4 or 8).
 template <int W, int A>
 class QTable {
@@ -57,6 +73,9 @@ class QTable {
   /// What the keys are.
   StateDesign design() const { return m_design; }
   static constexpr int actions() { return A; }
+  /// The field a location table was trained on (nullopt: not recorded, or another design).
+  const std::optional<FieldRaster>& field() const { return m_field; }
+  void set_field(const FieldRaster& field) { m_field = field; }
   /// Number of states (rows).
   std::size_t states() const { return m_index.size(); }
   /// Slots allocated; it changes exactly when a growth moved the rows.
@@ -111,6 +130,7 @@ class QTable {
   static constexpr Row kZero{};
   int m_delta;
   StateDesign m_design;
+  std::optional<FieldRaster> m_field;
   absl::flat_hash_map<Key, Row, absl::Hash<Key>, std::equal_to<Key>,
                       HugePageAllocator<std::pair<const Key, Row>>>
       m_index;
@@ -133,11 +153,16 @@ struct QTableInfo {
   int key_words = 0;
   StateDesign design = StateDesign::Observation;
   std::uint64_t entries = 0;
+  /// Format version 2 (location tables): the field the table was trained on.
+  std::optional<FieldRaster> field;
 };
 
-/// Writes the table to `path` atomically: header, entries sorted by key, CRC-32 trailer.
+/// Writes the table to `path` atomically: header, entries sorted by key, CRC-32 trailer (a
+/// location table with a field: format version 2, the field after the header; else version 1).
 void save_qtable(const AnyQTable& table, const std::string& path);
-/// Reads a table; throws core::InputError naming the file and what is wrong with it.
+/// Reads a table; throws core::InputError naming the file and what is wrong with it. The
+/// file's size is checked against its header before the rest is read; a folder, a FIFO or a
+/// device is refused unread.
 AnyQTable load_qtable(const std::string& path, QTableInfo* info = nullptr);
 /// The same from bytes in memory (`name` is used in messages).
 AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
@@ -152,5 +177,10 @@ int table_actions(const AnyQTable& t);
 std::size_t table_states(const AnyQTable& t);
 /// Bytes per state of any table.
 double table_bytes_per_state(const AnyQTable& t);
+/// The field of any table (FieldRaster), and setting it.
+std::optional<FieldRaster> table_field(const AnyQTable& t);
+void set_table_field(AnyQTable& t, const FieldRaster& field);
+/// Records `map` as the field of a location-state table (other designs are left without one).
+void record_field(AnyQTable& table, const discretizer::GridMap& map);
 
 }  // namespace fieldcov::learner

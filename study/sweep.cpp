@@ -15,6 +15,8 @@
 
 #include "core/error.h"
 #include "core/io.h"
+#include "core/movingai.h"
+#include "core/run_dir.h"
 #include "core/scenario.h"
 #include "env/grid_world.h"
 #include "env/physics_world.h"
@@ -78,16 +80,28 @@ std::string trial_path(const std::string& dir, const TrialSpec& t) {
   return (fs::path(dir) / "trials" / (t.hash + ".json")).string();
 }
 
-// The trial file's result if it holds this trial.
+// The trial file's result if it holds this trial. A file that does not (edited, truncated,
+// another description) is computed again, with a warning.
 std::optional<TrialResult> read_existing(const std::string& path, const TrialSpec& t) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  std::string problem;
   try {
-    const nlohmann::json j = nlohmann::json::parse(core::read_file(path, "trial"));
-    return read_trial_json(j, t);
-  } catch (const std::exception&) {  // unreadable or not JSON: computed again
-    return std::nullopt;
+    const nlohmann::json j =
+        nlohmann::json::parse(core::read_file_bounded(path, core::limits::kMaxFileBytes, "trial"));
+    problem = trial_file_mismatch(j, t);
+    if (problem.empty()) {
+      if (std::optional<TrialResult> r = read_trial_json(j, t)) return r;
+      problem = "its result is incomplete";
+    }
+  } catch (const nlohmann::json::exception&) {
+    problem = "it is not JSON (truncated?)";
+  } catch (const core::InputError& e) {
+    problem = e.what();
   }
+  std::fprintf(stderr, "fieldcov: warning: %s: %s; the trial is computed again\n", path.c_str(),
+               problem.c_str());
+  return std::nullopt;
 }
 
 std::string status_of(const TrialSpec& t, const TrialResult& r) {
@@ -110,7 +124,7 @@ SweepReport sweep(const SweepOptions& o) {
 
   // Every configuration's scenario is loaded, and its world built once, before any trial runs:
   // bad keys and values fail here, naming the sweep file's line.
-  const std::string scenario_text = core::read_file(spec.scenario_path, "scenario");
+  const std::string scenario_text = core::read_input_file(spec.scenario_path, "scenario");
   std::vector<core::Scenario> scenarios;
   std::vector<std::string> digests;
   scenarios.reserve(configs.size());
@@ -123,7 +137,7 @@ SweepReport sweep(const SweepOptions& o) {
     }
     std::string digested = scenario_text;
     if (!s.field.map_file.empty()) {
-      digested += "\n# map file\n" + core::read_file(s.field.map_file, "map");
+      digested += "\n# map file\n" + core::read_input_file(s.field.map_file, "map");
     }
     digests.push_back(digest(digested));
     scenarios.push_back(std::move(s));
@@ -147,6 +161,9 @@ SweepReport sweep(const SweepOptions& o) {
   // The default folder is named by the file's stem (even when `name` is set).
   report.out_dir = o.out.empty() ? (fs::path("sweeps") / fs::path(o.path).stem()).string() : o.out;
   report.trials = static_cast<std::int64_t>(trials.size());
+  // A rerun into the folder resumes (unless --overwrite): the trial files are checked one by one.
+  core::RunDir run(report.out_dir, core::process_command_line("sweep"),
+                   {.overwrite = o.overwrite, .resume = !o.overwrite, .resume_complete = true});
 
   // Finished trials of an earlier run.
   std::vector<std::optional<TrialResult>> results(trials.size());
@@ -239,6 +256,7 @@ SweepReport sweep(const SweepOptions& o) {
     core::write_file_atomic((dir / "timings.csv").string(), timings_csv(records));
     core::write_file_atomic((dir / "table.md").string(), table_markdown(spec, configs, records));
   }
+  run.finish(report.complete ? core::RunStatus::Complete : core::RunStatus::Interrupted);
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return report;
 }

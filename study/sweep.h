@@ -37,6 +37,7 @@ struct SweepOptions {
   int jobs = 1;           ///< worker threads (>= 1)
   std::string out;        ///< output folder; "" = sweeps/<sweep-file-stem>
   bool quiet = false;     ///< no summary and table on stdout
+  bool overwrite = false; ///< --overwrite: remove an earlier run's files first (no resume)
   bool progress = false;  ///< draw a progress bar on stderr (the CLI: stderr is a terminal)
   /// Replaces the built-in bar when set (the CLI may pass its own app::Progress).
   ProgressCallback on_progress;

@@ -191,7 +191,8 @@ const char* policy_name(PolicyKind p) {
 }
 
 SweepSpec parse_sweep(const std::string& path) {
-  return parse_sweep_string(core::read_file(path, "sweep"), path);
+  return parse_sweep_string(core::read_file_bounded(path, core::limits::kMaxFileBytes, "sweep file"),
+                            path);
 }
 
 SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "baselines/baseline.h"
+#include "core/io.h"
 #include "core/rng.h"
 #include "core/version.h"
 #include "env/grid_world.h"
@@ -131,17 +132,7 @@ std::optional<double> TrialResult::sim_time_s() const {
   return sum / static_cast<double>(episodes.size());
 }
 
-std::string digest(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ull;
-  }
-  h = core::mix64(h);
-  char buffer[17];
-  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(h));
-  return buffer;
-}
+std::string digest(const std::string& bytes) { return core::digest_hex(bytes); }
 
 ordered_json trial_description(const SweepSpec& spec, const Configuration& config,
                                std::uint64_t seed, const std::string& scenario_digest,
@@ -223,14 +214,29 @@ ordered_json trial_json(const TrialSpec& trial, const TrialResult& r) {
   j["description"] = trial.description;
   j["result"] = std::move(result);
   j["timing"] = {{"seconds", r.seconds}, {"train_seconds", r.train_seconds}};
+  j["checksum"] = digest(nlohmann::json::parse(j.dump()).dump());
   return j;
+}
+
+std::string trial_file_mismatch(const nlohmann::json& j, const TrialSpec& trial) {
+  if (!j.is_object() || !j.contains("format") || j.at("format") != kTrialFormat)
+    return "not a trial file of format " + std::to_string(kTrialFormat);
+  if (!j.contains("checksum") || !j.at("checksum").is_string()) return "it has no checksum";
+  nlohmann::json rest = j;
+  rest.erase("checksum");
+  if (j.at("checksum").get<std::string>() != digest(rest.dump()))
+    return "its checksum does not match its contents (edited or truncated)";
+  // Compare descriptions key by key, whatever the order they were read in.
+  if (!j.contains("description") ||
+      j.at("description") != nlohmann::json::parse(trial.description.dump()) ||
+      j.value("hash", std::string()) != trial.hash)
+    return "it holds another trial's description";
+  return "";
 }
 
 std::optional<TrialResult> read_trial_json(const nlohmann::json& j, const TrialSpec& trial) {
   try {
-    if (!j.is_object() || j.value("format", 0) != kTrialFormat) return std::nullopt;
-    // Compare descriptions key by key, whatever the order they were read in.
-    if (j.at("description") != nlohmann::json::parse(trial.description.dump())) return std::nullopt;
+    if (!trial_file_mismatch(j, trial).empty()) return std::nullopt;
     const auto& res = j.at("result");
     TrialResult r;
     r.free_cells = res.at("free_cells").get<int>();

@@ -94,10 +94,15 @@ TrialResult run_trial(const core::Scenario& scenario, const Configuration& confi
                       std::uint64_t seed, int eval_episodes,
                       std::optional<std::int64_t> eval_max_steps);
 
-/// The trial file: {"format", "hash", "description", "result", "timing"}.
+/// The trial file: {"format", "hash", "description", "result", "timing", "checksum"}; the
+/// checksum is digest() of the rest of the file (its JSON, keys sorted, compact), so an edited
+/// or truncated file is found.
 nlohmann::ordered_json trial_json(const TrialSpec& trial, const TrialResult& result);
 /// Reads a trial file's result; nullopt when the file is not a trial file of `trial` (another
 /// description, another format, or unreadable).
 std::optional<TrialResult> read_trial_json(const nlohmann::json& j, const TrialSpec& trial);
+/// Why a parsed trial file is not `trial`'s ("" when it is): another format, no or a wrong
+/// checksum, another description. read_trial_json returns nullopt for each.
+std::string trial_file_mismatch(const nlohmann::json& j, const TrialSpec& trial);
 
 }  // namespace fieldcov::study

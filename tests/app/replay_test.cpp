@@ -153,7 +153,7 @@ TEST(ActionCsv, BadHeader) {
 
 TEST(ActionCsv, WrongColumnCount) {
   EXPECT_EQ(parse_error(std::string(kHeader) + "1,1\n"),
-            "acts.csv:2:1: row: expected 3 columns (step,robot,action), got 2");
+            "acts.csv:2:1: row: expected 3 columns (step,robot,action), got 2 columns");
   EXPECT_NE(parse_error(std::string(kHeader) + "1,1,left,4\n").find("acts.csv:2:1: row:"),
             std::string::npos);
 }

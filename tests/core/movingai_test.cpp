@@ -103,20 +103,21 @@ TEST(MovingAi, SizesMustBePositiveIntegersWithinTheLimit) {
 
 TEST(MovingAi, RowsOfTheWrongLengthOrCount) {
   EXPECT_THAT(parse_error("type octile\nheight 2\nwidth 3\nmap\n...\n..\n"),
-              HasSubstr("room.map:6: map: expected rows of 3 characters (width 3), got row 2 "
-                        "with 2"));
+              HasSubstr("room.map:6:3: map: expected rows of 3 characters (width 3), got row 2 "
+                        "with 2 characters"));
   EXPECT_THAT(parse_error("type octile\nheight 2\nwidth 3\nmap\n....\n...\n"),
-              HasSubstr("room.map:5: map: expected rows of 3 characters (width 3), got row 1 "
-                        "with 4"));
+              HasSubstr("room.map:5:4: map: expected rows of 3 characters (width 3), got row 1 "
+                        "with 4 characters"));
   EXPECT_THAT(parse_error("type octile\nheight 3\nwidth 3\nmap\n...\n...\n"),
-              HasSubstr("map: expected 3 rows (height 3), got 2"));
+              HasSubstr("room.map:7:1: map: expected 3 rows (height 3), got the end of the file "
+                        "after 2 rows"));
   EXPECT_THAT(parse_error("type octile\nheight 1\nwidth 3\nmap\n...\n...\n"),
               HasSubstr("room.map:6:1: map: expected only 1 rows (height 1) and blank lines after "
                         "them, got more: \"...\""));
   // An empty line inside the map is a row of the wrong length.
   EXPECT_THAT(parse_error("type octile\nheight 2\nwidth 3\nmap\n\n...\n"),
-              HasSubstr("room.map:5: map: expected rows of 3 characters (width 3), got row 1 "
-                        "with 0"));
+              HasSubstr("room.map:5:1: map: expected rows of 3 characters (width 3), got row 1 "
+                        "with 0 characters"));
 }
 
 TEST(MovingAi, UnknownCharacterNamesRowColumnAndChar) {
@@ -238,7 +239,7 @@ TEST(MovingAiScenario, MapFileIsRelativeToTheScenarioFolder) {
     load_scenario(bad);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("bad.map:6: map: expected rows of 2 characters"));
+    EXPECT_THAT(e.what(), HasSubstr("bad.map:6:2: map: expected rows of 2 characters"));
   }
   // map_file with holes is refused; map_file must be a string.
   const std::string holes = testing::spit(

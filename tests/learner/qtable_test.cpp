@@ -196,5 +196,87 @@ TEST(QTableFile, OutOfRangeKeyAndNonFiniteValue) {
   EXPECT_NE(load_error(nan).find("NaN"), std::string::npos);
 }
 
+// --- location tables know their field (format version 2); the file size against the header ---
+
+using discretizer::CellClass;
+
+discretizer::GridMap two_cells(CellClass second) {
+  discretizer::GridMap map;
+  map.cols = 2;
+  map.rows = 1;
+  map.cells = {CellClass::Free, second};
+  return map;
+}
+
+std::uint32_t version_of(const std::string& bytes) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + 8, 4);
+  return v;
+}
+
+AnyQTable location_table() {
+  AnyQTable t = make_qtable(2, 4, StateDesign::Location);
+  std::visit([](auto& q) { (*q.find_or_insert({{5}}))[1] = 2.5; }, t);
+  return t;
+}
+
+TEST(QTableField, TheRasterHashSeesWhichCellsAreFree) {
+  const FieldRaster a = field_raster(two_cells(CellClass::Free));
+  EXPECT_EQ(a, field_raster(two_cells(CellClass::Free)));
+  EXPECT_NE(a, field_raster(two_cells(CellClass::Obstacle)));
+  EXPECT_EQ(a.cols, 2);
+  EXPECT_EQ(a.rows, 1);
+}
+
+TEST(QTableField, ALocationTableRoundTripsItsFieldInFormatTwo) {
+  AnyQTable t = location_table();
+  const std::string plain = serialize_qtable(t);
+  EXPECT_EQ(version_of(plain), 1u);  // without a field: the old bytes
+  record_field(t, two_cells(CellClass::Obstacle));
+  const std::string bytes = serialize_qtable(t);
+  EXPECT_EQ(version_of(bytes), 2u);
+  EXPECT_EQ(bytes.size(), plain.size() + 16);
+  QTableInfo info;
+  const AnyQTable back = load_qtable_bytes(bytes, "policy.bin", &info);
+  ASSERT_TRUE(info.field.has_value());
+  EXPECT_EQ(*info.field, field_raster(two_cells(CellClass::Obstacle)));
+  EXPECT_EQ(table_field(back), info.field);
+  EXPECT_EQ(serialize_qtable(back), bytes);
+  EXPECT_EQ(table_states(back), 1u);
+}
+
+TEST(QTableField, ObservationTablesStayFormatOneWithoutAField) {
+  AnyQTable t = make_qtable(2, 4);
+  record_field(t, two_cells(CellClass::Free));  // ignored: observation keys are local
+  EXPECT_FALSE(table_field(t).has_value());
+  EXPECT_EQ(version_of(serialize_qtable(t)), 1u);
+  // Format 2 is for location tables only.
+  std::string bytes = serialize_qtable(t);
+  const std::uint32_t two = 2;
+  std::memcpy(bytes.data() + 8, &two, 4);
+  EXPECT_NE(load_error(bytes).find("version 2 is for location tables"), std::string::npos)
+      << load_error(bytes);
+}
+
+TEST(QTableField, TheFileSizeIsCheckedAgainstTheHeaderBeforeReading) {
+  const testing::TestDir dir;
+  std::string bytes = serialize_qtable(location_table());
+  // The header claims 10^12 entries: refused from the first bytes, whatever follows.
+  const std::uint64_t huge = 1000000000000ull;
+  std::memcpy(bytes.data() + 36, &huge, 8);
+  const std::string path = testing::spit(dir / "q.bin", bytes);
+  try {
+    load_qtable(path);
+    FAIL() << "loaded";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("qtable.header.entries: expected a file of"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("got " + std::to_string(bytes.size()) + " bytes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace fieldcov::learner

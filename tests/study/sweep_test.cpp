@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -307,15 +308,17 @@ TEST(Sweep, ResultsDoNotDependOnJobs) {
   EXPECT_EQ(one.computed, 12);
   const std::string csv = slurp(dir / "j1" / "results.csv");
   EXPECT_EQ(csv, slurp(dir / "j2" / "results.csv"));
-  // Same trial files apart from the timing.
+  // Same trial files apart from the timing (and the checksum, which covers it).
   const auto j1 = trial_files(dir / "j1"), j2 = trial_files(dir / "j2");
   EXPECT_EQ(j1.size(), 12u);
   ASSERT_EQ(j1.size(), j2.size());
   for (const auto& [name, text] : j1) {
     ASSERT_EQ(j2.count(name), 1u) << name;
     nlohmann::json a = nlohmann::json::parse(text), b = nlohmann::json::parse(j2.at(name));
-    a.erase("timing");
-    b.erase("timing");
+    for (const char* key : {"timing", "checksum"}) {
+      a.erase(key);
+      b.erase(key);
+    }
     EXPECT_EQ(a, b) << name;
   }
 
@@ -435,6 +438,45 @@ TEST(Sweep, ChangedSweepFileNeverMixesResults) {
   spit(victim, text);
   EXPECT_EQ(run(path, dir / "fresh", 2).computed, 1);
   EXPECT_NE(slurp(victim), text);
+}
+
+TEST(Sweep, EditedTruncatedOrForeignTrialFilesAreRecomputedWithAWarning) {
+  const testing::TestDir dir = test_dir();
+  const std::string path = spit(dir / "tiny.toml",
+                                "scenario = \"paper.toml\"\nseeds = 4\n[vary]\n"
+                                "policy = [\"frontier\"]\n[eval]\nmax_steps = 3000\n");
+  ASSERT_TRUE(run(path, dir / "out", 1).complete);
+  const std::string results = slurp(dir / "out" / "results.csv");
+  const auto files = trial_files(dir / "out");
+  ASSERT_EQ(files.size(), 4u);
+  auto it = files.begin();
+  const fs::path trials = dir / "out" / "trials";
+  // Hand-edited: steps below any bound, still valid JSON.
+  const auto [edited, edited_text] = *it++;
+  std::string text = edited_text;
+  const auto at = text.find("\"steps\": ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find(',', at) - at, "\"steps\": 1");
+  spit(trials / edited, text);
+  // Truncated.
+  const auto [cut, cut_text] = *it++;
+  spit(trials / cut, cut_text.substr(0, cut_text.size() / 2));
+  // Another trial's file under this trial's name.
+  const auto [foreign, foreign_text] = *it++;
+  spit(trials / foreign, it->second);
+
+  ::testing::internal::CaptureStderr();
+  const SweepReport again = run(path, dir / "out", 1);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(again.computed, 3);
+  EXPECT_EQ(again.reused, 1);
+  EXPECT_EQ(slurp(dir / "out" / "results.csv"), results);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 3) << err;
+  EXPECT_HAS(err, edited + ": its checksum does not match its contents (edited or truncated); "
+                  "the trial is computed again");
+  EXPECT_HAS(err, cut + ": it is not JSON (truncated?)");
+  EXPECT_HAS(err, foreign + ": it holds another trial's description");
+  EXPECT_NE(slurp(trials / edited), text);  // recomputed
 }
 
 TEST(Sweep, PhysicsWorldTrialRecordsSimulatedTime) {

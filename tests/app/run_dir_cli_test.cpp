@@ -1,0 +1,217 @@
+// Run folders through the built binary (core/run_dir.h, docs/cli.md "Run folders"): concurrent
+// writers never mix runs, a rerun never leaves a mixed folder, --overwrite, stale temporary
+// files, bad file arguments (a folder, a FIFO, /dev/zero) refused at once, and location tables
+// refused on another field.
+#include <sys/stat.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/io.h"
+#include "support/cli.h"
+
+namespace fieldcov::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::expect_bad_input;
+using testing::files_of;
+using testing::kPaper;
+using testing::quote;
+using testing::read_json;
+using testing::Result;
+using testing::run;
+using testing::slurp;
+using testing::spit;
+using testing::TestDir;
+
+#define EXPECT_HAS(haystack, needle) \
+  EXPECT_NE((haystack).find(needle), std::string::npos) << "text: " << (haystack)
+
+// run.json lists exactly the folder's files (run.json and the lock aside), each with its size
+// and digest.
+void expect_manifest_matches(const fs::path& out) {
+  const json m = read_json(out / "run.json");
+  EXPECT_EQ(m["status"], "complete");
+  std::map<std::string, std::string> files = files_of(out);
+  files.erase("run.json");
+  files.erase(".fieldcov.lock");
+  ASSERT_EQ(m["files"].size(), files.size()) << m.dump(2);
+  for (const auto& [name, bytes] : files) {
+    ASSERT_TRUE(m["files"].contains(name)) << name;
+    EXPECT_EQ(m["files"][name]["bytes"], bytes.size()) << name;
+    EXPECT_EQ(m["files"][name]["digest"], core::digest_hex(bytes)) << name;
+  }
+}
+
+std::string eval_args(const fs::path& out, int seed, const std::string& extra = "") {
+  return "eval " + quote(kPaper) + " --policy random --episodes 2 --seed " + std::to_string(seed) +
+         " --out " + quote(out) + " --quiet " + extra;
+}
+
+TEST(RunDirCli, ConcurrentWritersNeverMixRunsAndNeverFailSpuriously) {
+  const TestDir dir;
+  int locked = 0, refused = 0;
+  for (int pair = 0; pair < 16; ++pair) {
+    const fs::path out = dir / ("run" + std::to_string(pair));
+    const fs::path a = dir / ("a" + std::to_string(pair)), b = dir / ("b" + std::to_string(pair));
+    fs::create_directories(a);
+    fs::create_directories(b);
+    // Both started together (the second a little later on odd pairs), each exit status saved.
+    auto one = [&](const fs::path& d, int seed) {
+      return "(cd " + quote(d) + " && " + quote(testing::kBinary) + " " + eval_args(out, seed) +
+             " >out 2>err; echo $? >rc)";
+    };
+    const std::string cmd = one(a, 1) + " & " + (pair % 2 ? "sleep 0.01; " : "") + one(b, 2) +
+                            " & wait";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const int rc_a = std::stoi(slurp(a / "rc")), rc_b = std::stoi(slurp(b / "rc"));
+    ASSERT_EQ(rc_a + rc_b, 2) << "exactly one wins, the other exits 2: " << rc_a << " " << rc_b
+                              << "\n" << slurp(a / "err") << slurp(b / "err");
+    const std::string loser_err = slurp((rc_a == 2 ? a : b) / "err");
+    EXPECT_EQ(std::count(loser_err.begin(), loser_err.end(), '\n'), 1) << loser_err;
+    if (loser_err.find("another fieldcov run is writing into this folder (pid ") !=
+        std::string::npos) {
+      EXPECT_HAS(loser_err, "eval ");
+      ++locked;
+    } else {
+      EXPECT_HAS(loser_err, "holds a complete `eval` run");
+      ++refused;
+    }
+    // The folder holds the winner's run alone.
+    const int winner_seed = rc_a == 0 ? 1 : 2;
+    EXPECT_EQ(read_json(out / "summary.json")["seed"], winner_seed);
+    const json m = read_json(out / "run.json");
+    EXPECT_NE(std::find(m["args"].begin(), m["args"].end(), std::to_string(winner_seed)),
+              m["args"].end());
+    expect_manifest_matches(out);
+  }
+  std::printf("16 pairs: %d refused by the lock, %d by the finished run\n", locked, refused);
+}
+
+TEST(RunDirCli, ARerunWithoutOverwriteLeavesTheFolderUntouched) {
+  const TestDir dir;
+  const fs::path out = dir / "run";
+  ASSERT_EQ(run(dir, "train " + quote(kPaper) + " --episodes 3 --no-figures --quiet --out " +
+                         quote(out)).status, 0);
+  expect_manifest_matches(out);
+  spit(out / "notes.txt", "kept");
+  const auto before = files_of(out);
+  expect_bad_input(run(dir, eval_args(out, 1)), {"holds a complete `train` run", "--overwrite"});
+  expect_bad_input(run(dir, "train " + quote(kPaper) + " --episodes 3 --quiet --out " + quote(out)),
+                   {"run.json"});
+  EXPECT_EQ(files_of(out), before);
+
+  // --overwrite: only the new run (and the user's file) is left.
+  ASSERT_EQ(run(dir, eval_args(out, 1, "--overwrite")).status, 0);
+  EXPECT_FALSE(fs::exists(out / "qtable.bin"));
+  EXPECT_FALSE(fs::exists(out / "summary.md"));
+  EXPECT_EQ(slurp(out / "notes.txt"), "kept");
+  EXPECT_EQ(read_json(out / "run.json")["command"], "eval");
+  std::map<std::string, std::string> files = files_of(out);
+  files.erase("notes.txt");
+  EXPECT_EQ(files.size(), 4u);  // episodes.csv, summary.json, run.json, .fieldcov.lock
+}
+
+TEST(RunDirCli, TheNextWriterRemovesStaleTemporaryFiles) {
+  const TestDir dir;
+  const fs::path out = dir / "run";
+  // What a writer killed during its renames leaves: its temporary files, and no run.json.
+  spit(out / ".summary.json.fieldcov-99999-3.tmp", "{\"half");
+  spit(out / "episodes.csv.tmp", "episode,st");  // the name earlier versions used
+  ASSERT_EQ(run(dir, eval_args(out, 1)).status, 0);
+  EXPECT_FALSE(fs::exists(out / ".summary.json.fieldcov-99999-3.tmp"));
+  EXPECT_FALSE(fs::exists(out / "episodes.csv.tmp"));
+  expect_manifest_matches(out);
+}
+
+TEST(RunDirCli, SameSeedSameFilesInFreshFolders) {
+  const TestDir dir;
+  for (const char* name : {"one", "two"})
+    ASSERT_EQ(run(dir, eval_args(dir / name, 7)).status, 0);
+  // Only run.json carries times.
+  EXPECT_EQ(slurp(dir / "one" / "episodes.csv"), slurp(dir / "two" / "episodes.csv"));
+  EXPECT_EQ(read_json(dir / "one" / "run.json")["files"], read_json(dir / "two" / "run.json")["files"]);
+}
+
+// --- every file argument: a folder, a FIFO and /dev/zero exit 2 at once ---
+
+TEST(RunDirCli, NonRegularFileArgumentsExitTwoAtOnce) {
+  const TestDir dir;
+  const std::string fifo = (dir / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directories(dir / "folder.toml");
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"/dev/zero", "it is not a regular file"},
+      {fifo, "it is not a regular file"},
+      {(dir / "folder.toml").string(), "it is a directory"}};
+  const std::string p = quote(kPaper);
+  const std::vector<std::string> commands = {
+      "train X --quiet --out " + quote(dir / "t"),
+      "validate X",
+      "render X --out " + quote(dir / "r.png"),
+      "eval " + p + " --policy X --episodes 1 --out " + quote(dir / "e"),
+      "replay " + p + " --actions X --out " + quote(dir / "trace.csv"),
+      "sweep X --out " + quote(dir / "s") + " --quiet",
+      "paper --scenario X --seeds 1 --out " + quote(dir / "p") + " --quiet",
+  };
+  auto timed = [&](const std::string& args, Result* r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    *r = run(dir, args);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  // Starting the process alone (shared libraries) can take a good part of a second on a loaded
+  // machine: each refusal must come within a second of that.
+  Result version;
+  const double startup = timed("--version", &version);
+  for (const auto& [file, why] : bad) {
+    for (std::string args : commands) {
+      const std::string quoted = quote(file);
+      args.replace(args.find(" X") + 1, 1, quoted);
+      Result r;
+      const double seconds = timed(args, &r);
+      SCOPED_TRACE(args);
+      expect_bad_input(r, {file, why});
+      EXPECT_LT(seconds, startup + 1.0);
+    }
+  }
+}
+
+// --- location tables know their field ---
+
+TEST(RunDirCli, ALocationTableIsRefusedOnAnotherField) {
+  const TestDir dir;
+  ASSERT_EQ(run(dir, "train " + quote(kPaper) +
+                         " --set learner.state=location --episodes 3 --no-figures --quiet --out " +
+                         quote(dir / "loc"))
+                .status,
+            0);
+  const std::string table = quote(dir / "loc" / "qtable.bin");
+  EXPECT_EQ(run(dir, "eval " + quote(kPaper) + " --policy " + table +
+                         " --episodes 1 --max-steps 50")
+                .status,
+            0);
+  const std::string empty = quote(std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/empty-12x12.toml");
+  expect_bad_input(run(dir, "eval " + empty + " --policy " + table + " --episodes 1"),
+                   {"qtable.field", "a location-state table trained on a 12 x 12 field",
+                    "does not fit this 12 x 12 field"});
+  // Observation tables stay portable.
+  ASSERT_EQ(run(dir, "train " + quote(kPaper) + " --episodes 3 --no-figures --quiet --out " +
+                         quote(dir / "obs"))
+                .status,
+            0);
+  EXPECT_EQ(run(dir, "eval " + empty + " --policy " + quote(dir / "obs" / "qtable.bin") +
+                         " --episodes 1 --max-steps 50")
+                .status,
+            0);
+}
+
+}  // namespace
+}  // namespace fieldcov::app
