@@ -1,6 +1,7 @@
 #include "app/commands.h"
 
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "app/progress.h"
 #include "app/recording.h"
 #include "app/replay.h"
+#include "app/resume.h"
 #include "app/report.h"
 #include "app/run_files.h"
 #include "app/summary.h"
@@ -132,14 +134,26 @@ int write_train_pictures(const RunOptions& o, const std::string& dir,
 template <env::CoverageWorld World>
 int train_in(const RunOptions& o, const core::Scenario& scenario, const World& base) {
   const std::string dir = o.out.empty() ? default_run_dir(o, base) : o.out;
-  core::RunDir run_dir(dir, core::process_command_line("train"), {.overwrite = o.overwrite});
-  TrainRun<World> run = run_training(o, scenario, base);
+  core::RunDir run_dir(dir, core::process_command_line("train"),
+                       {.overwrite = o.overwrite, .resume = o.resume});
+  TrainRun<World> run = run_training(o, scenario, base, &run_dir);
+  if (run.result.interrupted) {
+    // SIGINT / SIGTERM between episodes: the checkpoint is written; the run is interrupted.
+    run_dir.finish(core::RunStatus::Interrupted);
+    std::fprintf(stderr,
+                 "fieldcov: train stopped by %s after episode %zu of %d; checkpoint in %s/%s "
+                 "(continue with the same command and --resume %s)\n",
+                 run.stop_signal == SIGTERM ? "SIGTERM" : "SIGINT", run.result.episodes.size(),
+                 run.options.learner.episodes, dir.c_str(), kCheckpointFile, dir.c_str());
+    return stopped_exit_status(run.stop_signal);
+  }
   // A location table keeps the field of its first episode (eval refuses it on another).
   learner::record_field(run.table, (run.cycle ? run.cycle->world(0) : base).map());
   const TrainSummary summary = train_summary(o, scenario, base, run);
   write_train_files(dir, run.result.episodes, run.table, summary);
   std::fputs(train_report(summary, scenario, dir).c_str(), stdout);
   const int status = write_train_pictures(o, dir, scenario, run.final_world(base), run, summary);
+  remove_checkpoint(run_dir);
   run_dir.finish(core::RunStatus::Complete);
   return status;
 }
@@ -148,6 +162,7 @@ int train_in(const RunOptions& o, const core::Scenario& scenario, const World& b
 
 int cmd_train(const RunOptions& o) {
   check_world(o);
+  if (o.checkpoint_every) parse_checkpoint_every(*o.checkpoint_every);  // before the folder opens
   const core::Scenario scenario = load_with_flags(o);
   return with_world(o, scenario, [&](const auto& world) { return train_in(o, scenario, world); });
 }
@@ -248,12 +263,28 @@ template <env::CoverageWorld World>
 EvalSize eval_size(const RunOptions& o, const EvalOptions& e, const core::Scenario& scenario,
                    const EvalWorlds<World>& worlds) {
   const EvalSize n{o.episodes.value_or(worlds.on_layouts ? worlds.layouts : 10),
-                   e.max_steps.value_or(learner::default_eval_cap(worlds.of(1), scenario.learner))};
+                   e.max_steps.value_or(eval_cap_at_size(worlds.of(1), scenario.learner))};
   if (n.episodes < 1)
     throw core::InputError({"--episodes", 0, 0}, "episodes", ">= 1", std::to_string(n.episodes));
   if (n.cap < 1)
     throw core::InputError({"--max-steps", 0, 0}, "max_steps", ">= 1", std::to_string(n.cap));
   return n;
+}
+
+// Joint steps per cell to cover that a recorded grid-world episode runs at most (the physics
+// world's evaluation cap is the same): a video of a policy that neither finishes nor cycles
+// (one that explores) stays minutes long, not hours.
+constexpr std::int64_t kVideoStepsPerCell = 20;
+
+// The step cap of a recorded episode: eval's, and in the grid world at most kVideoStepsPerCell
+// per cell to cover.
+template <env::CoverageWorld World>
+std::int64_t video_cap(const World& world, std::int64_t cap) {
+  if constexpr (is_physics<World>()) {
+    return cap;
+  } else {
+    return std::min<std::int64_t>(cap, kVideoStepsPerCell * std::max(1, world.target_cells()));
+  }
 }
 
 // eval's episodes, the first one recorded when --video or --frames asks.
@@ -286,12 +317,17 @@ EvalEpisodes<World> run_eval_episodes(const RunOptions& o, const EvalOptions& e,
     record.episode_sim_seconds = episode(worlds.of(1), probe).sim_time_s;
   }
   Progress progress(n.episodes, !o.quiet && Progress::stderr_is_terminal(), "eval");
+  // Joint steps inside long episodes (only with a bar: no bar, no hook).
+  int done = 0;
+  const learner::StepHook inside = [&](std::int64_t steps) { progress.update_inside(done, steps); };
+  const learner::ScopedStepHook hook(progress.enabled() ? &inside : nullptr);
   for (int k = 1; k <= n.episodes; ++k) {
+    done = k - 1;
     learner::EpisodeStats s =
         recording && k == 1
             ? record_episode(scenario, worlds.of(1),
                              PolicyRef{p.table ? &*p.table : nullptr, p.baseline, e.epsilon}, rng,
-                             n.cap, p.builtin ? e.policy : std::string("qtable"), record,
+                             video_cap(worlds.of(1), n.cap), p.builtin ? e.policy : std::string("qtable"), record,
                              out.frame_size, &out.frames)
             : episode(worlds.of(k), rng);
     s.episode = k;

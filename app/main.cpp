@@ -59,6 +59,7 @@ CLI::Option* add_overwrite(CLI::App* cmd, bool& overwrite) {
 // Every subcommand's options, filled by CLI11.
 struct Commands {
   RunOptions train, eval, render, validate, replay;
+  std::string train_resume;  ///< train --resume DIR
   bool no_figures = false;
   fieldcov::app::EvalOptions eval_e;
   std::string render_out;
@@ -88,9 +89,21 @@ CLI::App* add_train(CLI::App& app, Commands& c) {
                     "each episode: layout seeds from the scenario's seed on");
   train->add_flag("--no-figures", c.no_figures,
                   "skip learning-curve.png/.svg and coverage.png (summary.md is still written)");
-  train->add_option("--out", o.out,
-                    "run directory (default runs/<scenario>-<world>-N<n>-d<delta>-s<seed>)");
-  add_overwrite(train, o.overwrite);
+  auto* out = train->add_option(
+      "--out", o.out, "run directory (default runs/<scenario>-<world>-N<n>-d<delta>-s<seed>)");
+  auto* overwrite = add_overwrite(train, o.overwrite);
+  train
+      ->add_option("--checkpoint-every", o.checkpoint_every,
+                   "write DIR/checkpoint.bin every N episodes or every Ns seconds of training "
+                   "(default 60s; removed when the run completes)")
+      ->type_name("N|Ns");
+  train
+      ->add_option("--resume", c.train_resume,
+                   "continue the interrupted (Ctrl-C, SIGTERM, killed) run in DIR from its "
+                   "checkpoint, with the scenario and flags it was started with")
+      ->type_name("DIR")
+      ->excludes(out)
+      ->excludes(overwrite);
   return train;
 }
 
@@ -208,6 +221,10 @@ int run(const CLI::App& app, Commands& c) {
   try {
     if (app.got_subcommand("train")) {
       c.train.figures = !c.no_figures;
+      if (!c.train_resume.empty()) {
+        c.train.out = c.train_resume;
+        c.train.resume = true;
+      }
       return a::cmd_train(c.train);
     }
     if (app.got_subcommand("eval")) return a::cmd_eval(c.eval, c.eval_e);

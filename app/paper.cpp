@@ -203,6 +203,12 @@ PaperResults run_all(const PaperOptions& o, const core::Scenario& base) {
   std::atomic<int> next{0}, done{0};
   const auto t0 = std::chrono::steady_clock::now();
   auto worker = [&] {
+    // Joint steps inside long trials (large fields, the physics world): this thread's episode.
+    const learner::StepHook inside = [&](std::int64_t steps) {
+      const std::lock_guard<std::mutex> g(lock);
+      progress.update_inside(done, steps, "trial");
+    };
+    const learner::ScopedStepHook hook(progress.enabled() ? &inside : nullptr);
     for (int i = next++; i < total + kRunCount; i = next++) {
       if (i < total) {
         out.trials[i / seeds][i % seeds] = run_trial<World>(base, kRuns[i / seeds], i % seeds + 1);

@@ -57,6 +57,14 @@ void Progress::update(std::int64_t done, const std::string& status) {
   m_drawn = true;
 }
 
+void Progress::update_inside(std::int64_t done, std::int64_t steps, const std::string& unit) {
+  // Called every few hundred joint steps: the clock first, the text only when it is drawn.
+  if (!m_enabled || std::chrono::steady_clock::now() - m_last < std::chrono::milliseconds(100))
+    return;
+  update(done, unit + " " + std::to_string(done + 1) + "/" + std::to_string(m_total) + ", step " +
+                   std::to_string(steps));
+}
+
 void Progress::finish() {
   if (m_enabled && m_drawn) {
     std::fprintf(stderr, "\r\033[K");

@@ -14,7 +14,12 @@ class Progress {
   ~Progress();
   /// Reports `done` units finished, with a short status text after the bar.
   void update(std::int64_t done, const std::string& status);
+  /// Inside unit `done + 1` (an episode): its joint steps so far, as "episode e/E, step s"
+  /// (`unit` names the units).
+  void update_inside(std::int64_t done, std::int64_t steps, const std::string& unit = "episode");
   void finish();
+  /// Whether the bar is shown (a disabled bar needs no hooks).
+  bool enabled() const { return m_enabled; }
 
   /// True when stderr is a terminal.
   static bool stderr_is_terminal();

@@ -15,7 +15,11 @@ std::string table_one_line(const TrainSummary& s) {
       static_cast<unsigned long long>(s.seed), s.episodes, static_cast<long long>(s.steps_max),
       static_cast<long long>(s.steps_min), s.long_run ? "avg after ep. 500" : "avg",
       s.steps_avg_after_500,
-      s.final_greedy_steps ? std::to_string(*s.final_greedy_steps).c_str() : "did not finish",
+      s.final_greedy_steps   ? std::to_string(*s.final_greedy_steps).c_str()
+      : s.final_greedy_cycle ? fmt_printf("cycles after %lld joint steps",
+                                          static_cast<long long>(s.final_greedy_cycle->after))
+                                   .c_str()
+                             : "did not finish",
       static_cast<long long>(s.bound_counting), static_cast<long long>(s.bound_parity));
 }
 
@@ -91,6 +95,13 @@ std::string eval_report(const EvalSummary& s, const std::string& out) {
                                 s.delta, s.aggregate.completed, s.episodes);
   text += eval_steps_text(s);
   text += fmt_printf(", mean coverage %.1f%%\n", 100.0 * s.aggregate.coverage_mean);
+  if (s.cycle) {
+    text += fmt_printf(
+        "%d of %d episodes stopped in a cycle (their whole state repeats): the first cycles "
+        "after %lld joint steps, period %lld\n",
+        s.cycle->episodes, s.episodes, static_cast<long long>(s.cycle->after),
+        static_cast<long long>(s.cycle->period));
+  }
   text += eval_physics_line(s);
   if (!out.empty()) text += fmt_printf("results in %s/\n", out.c_str());
   return text;

@@ -81,6 +81,7 @@ TrainSummary make_train_summary(const core::Scenario& scenario, const std::strin
   s.long_run = t1.long_run;
   if (run.greedy.completed) s.final_greedy_steps = run.greedy.steps;
   s.final_greedy_coverage = static_cast<double>(run.greedy.covered) / run.greedy.target;
+  s.final_greedy_cycle = cycle_summary(std::span<const env::EpisodeStats>(&run.greedy, 1));
   s.moves = run.moves;
   s.train_seconds = run.train_seconds;
   s.moves_per_second = per_second(static_cast<double>(run.moves), run.train_seconds);
@@ -135,6 +136,19 @@ EvalPhysics eval_physics(std::span<const env::EpisodeStats> episodes) {
 
 }  // namespace
 
+std::optional<CycleSummary> cycle_summary(std::span<const env::EpisodeStats> episodes) {
+  std::optional<CycleSummary> c;
+  for (const env::EpisodeStats& e : episodes) {
+    if (e.cycle_after == 0) continue;
+    if (c) {
+      ++c->episodes;
+    } else {
+      c = CycleSummary{e.cycle_after, e.cycle_period, 1};
+    }
+  }
+  return c;
+}
+
 EvalSummary make_eval_summary(const core::Scenario& scenario, const std::string& world_name,
                               const WorldFacts& world, const EvalRun& run) {
   EvalSummary s;
@@ -150,6 +164,7 @@ EvalSummary make_eval_summary(const core::Scenario& scenario, const std::string&
   s.max_steps = run.max_steps;
   s.free_cells = world.free_cells;
   s.aggregate = eval_aggregate(run.episodes, run.parity);
+  s.cycle = cycle_summary(run.episodes);
   s.bound_counting = world.bounds.counting;
   s.bound_parity = world.bounds.parity;
   s.layouts = run.layouts;
@@ -226,6 +241,10 @@ void to_json(ordered_json& j, const TrainSummary& s) {
   j["steps_avg_after_500"] = s.steps_avg_after_500;
   j["final_greedy_steps"] = or_null(s.final_greedy_steps);
   j["final_greedy_coverage"] = s.final_greedy_coverage;
+  if (s.final_greedy_cycle) {
+    j["final_greedy_cycle"] = {{"after", s.final_greedy_cycle->after},
+                               {"period", s.final_greedy_cycle->period}};
+  }
   j["moves"] = s.moves;
   j["train_seconds"] = s.train_seconds;
   j["moves_per_second"] = s.moves_per_second;
@@ -253,6 +272,11 @@ void to_json(ordered_json& j, const EvalSummary& s) {
   j["max_steps"] = s.max_steps;
   j["free_cells"] = s.free_cells;
   add_aggregate(j, s.aggregate);
+  if (s.cycle) {
+    j["cycle"] = {{"after", s.cycle->after},
+                  {"period", s.cycle->period},
+                  {"episodes", s.cycle->episodes}};
+  }
   j["bound_counting"] = s.bound_counting;
   j["bound_parity"] = s.bound_parity;
   if (s.layouts) {

@@ -75,6 +75,16 @@ struct LearnerSummary {
   std::int64_t max_steps = 0;
 };
 
+/// A greedy grid-world episode that cycles (learner::CycleWatch): stopped after `after` joint
+/// steps, its state recurring every `period`; `episodes` of eval's episodes cycled (the figures
+/// are the first one's).
+struct CycleSummary {
+  std::int64_t after = 0, period = 0;
+  int episodes = 1;
+};
+/// The cycle of the first episode of `episodes` that cycled, if any.
+std::optional<CycleSummary> cycle_summary(std::span<const env::EpisodeStats> episodes);
+
 /// train's summary.json, in key order.
 struct TrainSummary {
   std::string scenario, scenario_file, world;
@@ -89,6 +99,8 @@ struct TrainSummary {
   bool long_run = false;  ///< more than 500 episodes (not serialised: the report's wording)
   std::optional<std::int64_t> final_greedy_steps;  ///< null: the greedy episode did not finish
   double final_greedy_coverage = 0.0;
+  /// The greedy episode cycled: "final_greedy_cycle" {after, period} (the key only then).
+  std::optional<CycleSummary> final_greedy_cycle;
   std::int64_t moves = 0;
   double train_seconds = 0.0, moves_per_second = 0.0;
   std::size_t q_states = 0;
@@ -154,6 +166,8 @@ struct EvalSummary {
   std::int64_t max_steps = 0;
   int free_cells = 0;
   EvalAggregate aggregate;
+  /// Episodes cycled: "cycle" {after, period, episodes} (the key only then).
+  std::optional<CycleSummary> cycle;
   std::int64_t bound_counting = 0, bound_parity = 0;  ///< the first layout's
   std::optional<int> layouts;                         ///< with --layouts / --layout-seed
   std::uint64_t layout_seed = 0;                      ///< the first layout's (with `layouts`)

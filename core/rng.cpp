@@ -1,5 +1,7 @@
 #include "core/rng.h"
 
+#include <sstream>
+
 namespace fieldcov::core {
 
 std::uint64_t mix64(std::uint64_t x) {
@@ -22,5 +24,22 @@ std::uint64_t fnv1a(std::string_view s) {
 
 Rng::Rng(std::uint64_t seed, std::string_view stream)
     : m_engine(mix64(mix64(seed) ^ fnv1a(stream))) {}
+
+std::string Rng::state() const {
+  std::ostringstream out;
+  out << m_engine;
+  return out.str();
+}
+
+bool Rng::set_state(const std::string& text) {
+  std::istringstream in(text);
+  std::mt19937_64 engine;
+  in >> engine;
+  if (in.fail()) return false;
+  in >> std::ws;
+  if (!in.eof()) return false;
+  m_engine = engine;
+  return true;
+}
 
 }  // namespace fieldcov::core

@@ -3,6 +3,7 @@
 // distributions are not, so fieldcov samples with its own functions below.
 #include <cstdint>
 #include <random>
+#include <string>
 #include <string_view>
 
 namespace fieldcov::core {
@@ -34,6 +35,12 @@ class Rng {
   double uniform() { return static_cast<double>(m_engine() >> 11) * 0x1.0p-53; }
 
   bool operator==(const Rng&) const = default;
+
+  /// The engine's whole state as text (the standard's operator<< of std::mt19937_64: 312 words
+  /// and the position, exact), for checkpoints.
+  std::string state() const;
+  /// Restores a state() text; false (and the stream unchanged) when `text` is not one.
+  bool set_state(const std::string& text);
 
  private:
   __extension__ typedef unsigned __int128 U128;  // GCC and Clang; -Wpedantic knows no 128-bit type

@@ -25,6 +25,10 @@ struct EpisodeStats {
   std::int64_t collisions = 0;         ///< robot-robot and robot-field contact begins
   double energy_j = 0.0;               ///< actuator work, joules
   std::int64_t failed_primitives = 0;  ///< primitives that did not arrive
+  // A greedy grid-world episode whose whole state repeated (learner/qlearning.h): it stopped at
+  // cycle_after joint steps, its state recurring every cycle_period steps (0: no cycle found).
+  std::int64_t cycle_after = 0;
+  std::int64_t cycle_period = 0;
 };
 
 /// Fills the end-of-episode fields of `stats` from `world` in `state`: steps, coverage, `done`,

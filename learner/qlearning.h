@@ -10,8 +10,10 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -20,6 +22,7 @@
 #include "core/scenario.h"
 #include "env/actions.h"
 #include "env/episode.h"
+#include "env/grid_world.h"
 #include "env/world.h"
 #include "learner/options.h"
 #include "learner/qtable.h"
@@ -35,6 +38,9 @@ struct EpisodeParams {
   double alpha = 0.01;
   double gamma = 0.6;
   double q_init = 0.0;  ///< value of a new row (run_episode_with<Keys, true> only)
+  /// Stop a greedy grid-world episode (epsilon 0, no learning) whose state repeats (CycleWatch),
+  /// reporting the cycle in its stats, instead of running it to max_steps.
+  bool stop_cycles = true;
 };
 
 /// What one episode did (env/episode.h: episode results belong to the world, so the baselines
@@ -75,6 +81,81 @@ inline int greedy_action(const double* q, int actions) {
   for (int a = 1; a < actions; ++a) best = q[a] > q[best] ? a : best;
   return best;
 }
+
+/// A progress hook inside episodes (progress bars of long episodes): while a ScopedStepHook is
+/// alive on a thread, every episode the learner's loop runs on that thread calls it every
+/// kStepHookEvery joint steps with the joint steps so far. It only watches: results do not
+/// depend on it, and without one the loop pays one compare of two registers per joint step.
+using StepHook = std::function<void(std::int64_t steps)>;
+inline constexpr std::int64_t kStepHookEvery = 256;
+namespace detail {
+inline thread_local const StepHook* t_step_hook = nullptr;
+}
+/// Sets the step hook of this thread for its lifetime (the previous one is restored after).
+class ScopedStepHook {
+ public:
+  explicit ScopedStepHook(const StepHook* hook) : m_previous(detail::t_step_hook) {
+    detail::t_step_hook = hook != nullptr && *hook ? hook : nullptr;
+  }
+  ~ScopedStepHook() { detail::t_step_hook = m_previous; }
+  ScopedStepHook(const ScopedStepHook&) = delete;
+  ScopedStepHook& operator=(const ScopedStepHook&) = delete;
+
+ private:
+  const StepHook* m_previous;
+};
+
+/// Cycle detection of greedy grid-world episodes. With epsilon 0 and no learning, a grid-world
+/// episode is a deterministic function of its state: the robots' cells and the coverage map (the
+/// keys of the observation, location, direction and exact claimed designs are functions of
+/// these; the incremental claims carry weights and are not watched). Coverage only grows, so a
+/// state can recur only while the covered count stays the same, and then the coverage map is the
+/// same too: the watch compares the robots' cells alone (a hash each step, an exact compare when
+/// it matches) against a saved state, Brent's way (the saved state moves forward at powers of
+/// two), and starts over whenever a cell is covered. It finds a cycle of period P entered after
+/// M joint steps of constant coverage within about kQuiet + 2 (M + P) steps.
+class CycleWatch {
+ public:
+  /// Joint steps of constant coverage after which the watch starts: a greedy policy that still
+  /// covers never pays for it.
+  static constexpr std::int64_t kQuiet = 64;
+
+  /// Watches the state after joint step `steps` with `covered` cells covered and the robots on
+  /// padded cells `pos`. Returns the period when this state was seen before, else 0.
+  std::int64_t watch(std::span<const std::int32_t> pos, int covered, std::int64_t steps) {
+    if (covered != m_covered) {
+      m_covered = covered;
+      m_since = steps;
+      m_saved_step = -1;
+      return 0;
+    }
+    if (steps - m_since < kQuiet) return 0;
+    const std::uint64_t h = hash(pos);
+    if (m_saved_step >= 0 && h == m_hash && std::equal(pos.begin(), pos.end(), m_saved.begin())) {
+      return steps - m_saved_step;
+    }
+    if (m_saved_step < 0 || steps - m_saved_step >= m_power) {
+      m_power = m_saved_step < 0 ? 1 : 2 * m_power;
+      m_saved.assign(pos.begin(), pos.end());
+      m_hash = h;
+      m_saved_step = steps;
+    }
+    return 0;
+  }
+
+ private:
+  static std::uint64_t hash(std::span<const std::int32_t> pos) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (const std::int32_t p : pos) h = core::mix64(h ^ static_cast<std::uint32_t>(p));
+    return h;
+  }
+  int m_covered = -1;
+  std::int64_t m_since = 0;
+  std::int64_t m_saved_step = -1;
+  std::int64_t m_power = 1;
+  std::uint64_t m_hash = 0;
+  std::vector<std::int32_t> m_saved;
+};
 
 /// Table size (slots) beyond which the learning loop prefetches the robots' next slots: about
 /// the size of a last-level cache (2^19 slots: 20 MiB at delta <= 2 with four actions).
@@ -153,6 +234,15 @@ requires KeyMaker<Keys, World> EpisodeStats episode_loop(const World& world, QTa
   stats.epsilon = p.epsilon;
   const double keep = 1.0 - p.alpha;
   bool done = world.is_done(state);
+  const StepHook* const hook = t_step_hook;
+  std::int64_t next_hook = hook ? kStepHookEvery : std::numeric_limits<std::int64_t>::max();
+  // Greedy grid-world episodes can be watched for cycles (CycleWatch): a deterministic world and
+  // keys that are a function of its state.
+  constexpr bool kWatchable =
+      !kLearn && std::is_same_v<typename World::State, env::GridState> &&
+      Keys::kDesign != StateDesign::ObservationClaimedIncremental;
+  [[maybe_unused]] const bool watch_cycles = kWatchable && p.stop_cycles && p.epsilon == 0.0;
+  [[maybe_unused]] CycleWatch cycles;
   while (!done && state.steps < p.max_steps) {
     // One coin for the whole team.
     if (p.epsilon > 0.0 && rng.uniform() < p.epsilon) {
@@ -203,6 +293,20 @@ requires KeyMaker<Keys, World> EpisodeStats episode_loop(const World& world, QTa
     }
     std::swap(cur, next);
     std::swap(cur_key, next_key);
+    if (state.steps >= next_hook) [[unlikely]] {
+      (*hook)(state.steps);
+      next_hook = state.steps + kStepHookEvery;
+    }
+    if constexpr (kWatchable) {
+      if (watch_cycles && !done) {
+        const std::int64_t period = cycles.watch(state.pos, world.covered(state), state.steps);
+        if (period > 0) {
+          stats.cycle_after = state.steps;
+          stats.cycle_period = period;
+          break;
+        }
+      }
+    }
   }
   finish_episode_stats(world, state, done, stats);
   stats.q_states = table.states();
@@ -234,6 +338,38 @@ EpisodeStats run_episode(const World& world, QTable<W, A>& table, typename World
   return run_episode_with<ObservationKeys<Cells>, false>(world, table, state, rng, p, keys);
 }
 
+struct TrainResult;
+
+/// What the training loop carries from one episode to the next, in full: a run continued from
+/// it (TrainControl::resume) trains exactly as the run it was taken from (learner/checkpoint.h
+/// stores it with the table).
+struct TrainProgress {
+  std::vector<EpisodeStats> episodes;  ///< the episodes done, in order
+  double epsilon = 0.0;                ///< epsilon of the last episode done
+  std::string rng;                     ///< the exploration stream's state (core::Rng::state)
+  std::int64_t moves = 0;              ///< robot-moves so far
+  double train_seconds = 0.0;          ///< wall time of the training loop so far
+};
+
+/// The loop's state between two episodes, as TrainControl::at_boundary sees it.
+struct TrainPoint {
+  int done;                   ///< episodes done
+  double epsilon;             ///< epsilon of episode `done`
+  const core::Rng& rng;       ///< the exploration stream
+  const TrainResult& result;  ///< episodes and moves so far
+  double train_seconds;       ///< training wall time so far (earlier sessions included)
+};
+
+/// Checkpoints and interruption of a training run (default: none, the plain loop).
+struct TrainControl {
+  /// Continue from here instead of episode 1 (the table passed in holds the table of that point).
+  const TrainProgress* resume = nullptr;
+  /// Called after every training episode (after the episode callback); returning true stops the
+  /// run there: TrainResult::interrupted, no greedy episode (after the last episode it is
+  /// ignored). Its time is not training time (TrainResult::train_seconds).
+  std::function<bool(const TrainPoint&)> at_boundary;
+};
+
 /// Training settings (the scenario's [learner] section plus the run seed).
 struct TrainOptions {
   core::LearnerSpec learner;
@@ -244,6 +380,8 @@ struct TrainOptions {
   /// Variations beyond the paper (default: none). train_grid / train_physics honour them; the
   /// template train<Cells> is the paper's loop and ignores them.
   LearnerOptions variant;
+  /// Resuming and checkpoints (default: a plain run).
+  TrainControl control;
 };
 
 /// The outcome of a training run.
@@ -252,6 +390,8 @@ struct TrainResult {
   std::int64_t moves = 0;      ///< robot-moves (robots x joint steps) in training
   double train_seconds = 0.0;  ///< wall time of the training loop alone
   EpisodeStats greedy;         ///< one greedy (epsilon = 0, no updates) episode after training
+  /// TrainControl::at_boundary stopped the run after episodes.size() episodes (no greedy episode).
+  bool interrupted = false;
 };
 
 /// Calls f(std::integral_constant<int, Delta>) for a runtime radius 1..kMaxDelta, so loops can
@@ -298,8 +438,29 @@ requires KeyMaker<Keys, World> TrainResult train_with(const World& world, QTable
   p.learn = true;
   double epsilon = spec.epsilon;
   result.episodes.reserve(static_cast<std::size_t>(spec.episodes));
+  const TrainControl& control = options.control;
+  double earlier_seconds = 0.0;  // of the sessions before a resume
+  int first = 1;
+  if (control.resume) {
+    const TrainProgress& from = *control.resume;
+    FIELDCOV_ASSERT(static_cast<int>(from.episodes.size()) <= spec.episodes);
+    result.episodes = from.episodes;
+    result.moves = from.moves;
+    epsilon = from.episodes.empty() ? spec.epsilon : from.epsilon;
+    if (!from.episodes.empty()) {
+      const bool restored = rng.set_state(from.rng);
+      FIELDCOV_ASSERT(restored);
+    }
+    earlier_seconds = from.train_seconds;
+    first = static_cast<int>(from.episodes.size()) + 1;
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  for (int e = 1; e <= spec.episodes; ++e) {
+  std::chrono::steady_clock::duration paused{};  // in at_boundary (checkpoints): not training
+  auto seconds = [&] {
+    return earlier_seconds +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0 - paused).count();
+  };
+  for (int e = first; e <= spec.episodes; ++e) {
     epsilon *= spec.decay;  // decayed before the episode: episode 1 uses 0.792
     if (epsilon < options.variant.epsilon_min) epsilon = options.variant.epsilon_min;
     p.epsilon = epsilon;
@@ -308,9 +469,18 @@ requires KeyMaker<Keys, World> TrainResult train_with(const World& world, QTable
     result.moves += s.steps * world.robots();
     result.episodes.push_back(s);
     if (on_episode) on_episode(result.episodes.back());
+    if (control.at_boundary) {
+      const auto b0 = std::chrono::steady_clock::now();
+      const bool stop = control.at_boundary(TrainPoint{e, epsilon, rng, result, seconds()});
+      paused += std::chrono::steady_clock::now() - b0;
+      if (stop && e < spec.episodes) {
+        result.train_seconds = seconds();
+        result.interrupted = true;
+        return result;
+      }
+    }
   }
-  result.train_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.train_seconds = seconds();
   EpisodeParams greedy = p;
   greedy.epsilon = options.variant.eval_epsilon;
   greedy.learn = false;

@@ -113,11 +113,13 @@ TEST(CliTrain, WritesTheRunDirectory) {
   EXPECT_EQ(j["q_states"], std::stoll(testing::fields(rows.back())[6])) << rows.back();
   // 30 episodes are far too few for the paper's learner (its Table I runs 1000): with seed 5 the
   // greedy episode after training falls into a cycle once it has covered 22 of the 85 cells and
-  // runs to its step cap, so the summary has no greedy steps (null, docs/cli.md) and that
-  // coverage. Same binary, scenario and seed, same episode: this is the one outcome.
+  // stops there (final_greedy_cycle), so the summary has no greedy steps (null, docs/cli.md) and
+  // that coverage. Same binary, scenario and seed, same episode: this is the one outcome.
   EXPECT_TRUE(j["final_greedy_steps"].is_null()) << j["final_greedy_steps"];
   EXPECT_EQ(j["greedy_max_steps"], 100000);
   EXPECT_DOUBLE_EQ(j["final_greedy_coverage"].get<double>(), 22.0 / 85.0);
+  ASSERT_TRUE(j.contains("final_greedy_cycle")) << j.dump(2);
+  EXPECT_LT(j["final_greedy_cycle"]["after"].get<std::int64_t>(), 100000);
 }
 
 json without_timing(json j) {
@@ -183,17 +185,25 @@ TEST(CliEval, QTablePolicyWritesItsSummary) {
   EXPECT_EQ(j["bound_parity"], 29);
   // Trained as in CliTrain.WritesTheRunDirectory (30 episodes, seed 5): the greedy episode
   // cycles after covering 22 of the 85 cells. Evaluation is greedy too, from the same starts, so
-  // each of the 3 episodes is that episode, cut at --max-steps: none completes, no step figures
-  // (null), and the coverage is the training's final greedy coverage.
+  // each of the 3 episodes is that episode, stopped where its state repeats (the "cycle" key)
+  // well before --max-steps: none completes, no step figures (null), and the coverage is the
+  // training's final greedy coverage.
   EXPECT_EQ(j["completed_fraction"], 0.0);
   EXPECT_DOUBLE_EQ(j["coverage_mean"].get<double>(), 22.0 / 85.0);
   EXPECT_DOUBLE_EQ(j["coverage_mean"].get<double>(),
                    read_json(dir / "run/summary.json")["final_greedy_coverage"].get<double>());
   for (const char* key : {"steps_mean", "steps_std", "steps_min", "steps_max", "ratio_parity"})
     EXPECT_TRUE(j[key].is_null()) << key << ": " << j[key];
+  ASSERT_TRUE(j.contains("cycle")) << j.dump(2);
+  EXPECT_EQ(j["cycle"]["episodes"], 3);
+  EXPECT_GE(j["cycle"]["period"].get<int>(), 1);
+  const std::int64_t after = j["cycle"]["after"];
+  EXPECT_LT(after, 3000);
+  EXPECT_EQ(read_json(dir / "run/summary.json")["final_greedy_cycle"]["after"], after);
+  EXPECT_NE(r.out.find("3 of 3 episodes stopped in a cycle"), std::string::npos) << r.out;
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const std::vector<std::string> f = testing::fields(rows[k]);
-    EXPECT_EQ(f[1], "3000") << "runs to the cap: " << rows[k];
+    EXPECT_EQ(f[1], std::to_string(after)) << "stops at the cycle: " << rows[k];
     EXPECT_EQ(f[4], "22") << rows[k];
     EXPECT_EQ(rows[k].substr(1), rows[1].substr(1)) << "greedy episodes are all alike";
   }
