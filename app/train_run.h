@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "app/commands.h"
+#include "app/format.h"
 #include "app/layouts.h"
 #include "app/progress.h"
 #include "app/resume.h"
