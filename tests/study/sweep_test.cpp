@@ -292,7 +292,7 @@ TEST(SweepErrors, EvalSection) {
 TEST(SweepErrors, InvalidTomlAndMissingFile) {
   EXPECT_HAS(parse_error("scenario = \"paper.toml\"\n[vary\n"), "sweep.toml:2:");
   EXPECT_HAS(input_error([] { parse_sweep("no-such-sweep.toml"); }),
-             "no-such-sweep.toml: cannot open sweep file");
+             "no-such-sweep.toml: cannot read the sweep file: no such file");
 }
 
 // --- running -------------------------------------------------------------------------------
