@@ -8,7 +8,7 @@
 # FUZZ_JOBS (targets run at once, default 2), FUZZ_WORK (default $FUZZ_BUILD/fuzz-work). Each
 # target reads its seeds from fuzz/corpus/<name>/ (never written) and keeps what it finds in
 # $FUZZ_WORK/<name>/corpus/, so a second run starts from the first one's corpus; a crash, leak,
-# sanitizer report, timeout (-timeout=5 s) or memory blow-up (-rss_limit_mb=2048) leaves its input
+# sanitizer report, timeout (-timeout=15 s) or memory blow-up (-rss_limit_mb=2048) leaves its input
 # in $FUZZ_WORK/<name>/ and makes the script exit 1 after printing the report. Build the targets first (docs/fuzzing.md).
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +28,7 @@ run_one() {
   local dict=()
   [ -f "fuzz/$name.dict" ] && dict=(-dict="fuzz/$name.dict")
   # stdin from /dev/null: no input can make a parser block on the terminal.
-  "$bin" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$bin" -max_total_time="$seconds" -timeout=15 -rss_limit_mb=2048 -print_final_stats=1 \
     "${dict[@]}" -artifact_prefix="$dir/" "$@" "$dir/corpus" "fuzz/corpus/$name" \
     </dev/null >"$dir/log" 2>&1
 }

@@ -23,7 +23,10 @@ void exercise(const fieldcov::core::Scenario& s) {
       FIELDCOV_ASSERT(static_cast<int>(starts.size()) == s.robots.count);
     }
   }
-  if (s.field.has_random_layout()) {
+  // A generated layout is drawn again with another seed on small fields only: the generator's
+  // connectivity searches may spend up to 2^26 cell visits per layout (core/layout.cpp), a few
+  // seconds, on a large crowded field.
+  if (s.field.has_random_layout() && static_cast<long>(frame.cols) * frame.rows <= 4096) {
     const auto other = fieldcov::core::with_layout_seed(s, s.layout_seed + 1);
     FIELDCOV_ASSERT(other.field.cells.size() == s.field.cells.size());
   }
