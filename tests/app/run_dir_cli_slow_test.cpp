@@ -31,8 +31,8 @@ TEST(RunDirCli, ConcurrentWritersNeverMixRunsAndNeverFailSpuriously) {
   const TestDir dir;
   int locked = 0, refused = 0;
   for (int pair = 0; pair < 16; ++pair) {
-    const fs::path out = dir / ("run" + std::to_string(pair));
-    const fs::path a = dir / ("a" + std::to_string(pair)), b = dir / ("b" + std::to_string(pair));
+    const std::string n = std::to_string(pair);
+    const fs::path out = dir / ("run" + n), a = dir / ("a" + n), b = dir / ("b" + n);
     fs::create_directories(a);
     fs::create_directories(b);
     // Both started together (the second a little later on odd pairs), each exit status saved.

@@ -18,6 +18,7 @@
 #include "study/sweep_file.h"
 #include "study/table.h"
 #include "study/trial.h"
+#include "support/input_error.h"
 #include "support/tmpdir.h"
 
 namespace fieldcov::study {
@@ -25,6 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using testing::input_error;
 using testing::slurp;
 using testing::spit;
 
@@ -35,17 +37,6 @@ testing::TestDir test_dir() {
   fs::copy_file(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios" / "paper-12x12.toml",
                 dir / "paper.toml");
   return dir;
-}
-
-// The message of the InputError `f` throws ("" when it throws none).
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const core::InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Parses `text` as sweep.toml in a test folder and returns the InputError's message.
