@@ -56,10 +56,10 @@ struct TrainRun {
 /// the default cap is max(learner.max_steps, kCapPerBound x the counting bound).
 inline constexpr std::int64_t kCapPerBound = 10;
 
-/// The step cap of an evaluation or of train's greedy episode when none is given:
-/// learner::default_eval_cap, and in the grid world at least kCapPerBound times the field's
-/// counting lower bound (unchanged on the library scenarios, whose bounds are far below
-/// learner.max_steps).
+/// The step cap of an evaluation when --max-steps is not given: learner::default_eval_cap, and
+/// in the grid world at least kCapPerBound times the field's counting lower bound (unchanged on
+/// the library scenarios, whose bounds are far below learner.max_steps). train's greedy episode
+/// keeps learner::default_eval_cap, so train's outputs do not change.
 template <env::CoverageWorld World>
 std::int64_t eval_cap_at_size(const World& world, const core::LearnerSpec& spec) {
   const std::int64_t cap = learner::default_eval_cap(world, spec);
@@ -77,7 +77,7 @@ learner::TrainOptions train_options(const RunOptions& o, const core::Scenario& s
                                     const World& world) {
   return learner::make_train_options(scenario.learner, *learner::parse_learner_name(o.learner),
                                      explicit_keys(o), o.seed,
-                                     eval_cap_at_size(world, scenario.learner));
+                                     learner::default_eval_cap(world, scenario.learner));
 }
 
 /// Trains a table on `base` (or on --layouts K generated layouts), with a progress bar unless
