@@ -66,6 +66,7 @@ class ClaimSplit {
     m_seen.assign(padded, 0);
     m_dist.assign(padded, 0);
     m_first.assign(padded, -1);
+    m_parent.assign(padded, -1);
     m_generation = 0;
     m_bfs_generation = 0;
     const auto n = static_cast<std::size_t>(robots);
@@ -75,12 +76,17 @@ class ClaimSplit {
     m_digit.assign(n, 0);
     m_front.assign(n, {});
     m_level.assign(n, 0);
+    m_path.assign(n, {});
+    m_path_pos.assign(n, 0);
+    m_path_generation.assign(n, 0);
   }
 
   /// Claims and digits for robots standing on padded cells `robots`, with per padded cell visit
   /// counts `visits` (0: uncovered).
+  /// With `keep_paths`, each robot's path to the cell its digit points at is kept for update().
   template <class Visits>
-  void compute(std::span<const std::int32_t> robots, const Visits& visits) {
+  void compute(std::span<const std::int32_t> robots, const Visits& visits,
+               bool keep_paths = false) {
     const int n = m_robots;
     std::fill(m_weight.begin(), m_weight.end(), 0.0);
     std::int64_t uncovered = 0;
@@ -97,7 +103,8 @@ class ClaimSplit {
     }
     split(robots, visits, uncovered);
     for (int i = 0; i < n; ++i) {
-      m_digit[static_cast<std::size_t>(i)] = digit(robots, visits, i);
+      m_digit[static_cast<std::size_t>(i)] = keep_paths ? search_path(robots, visits, i)
+                                                        : digit(robots, visits, i);
     }
   }
 
@@ -105,13 +112,16 @@ class ClaimSplit {
   /// claims and weights of compute(); after that the weights are carried from split to split and
   /// a split is redone, with one balancing round, only every period() joint steps (the robots'
   /// claims are kept in between, and each robot's claimed uncovered cells counted down as they are
-  /// covered); the digits are searched every step, from the current cells and coverage, as in
-  /// compute(). `step` is the state's joint step count.
+  /// covered); each robot's digit is searched as in compute() and the path of the search kept:
+  /// while the robot moves along it, its end is uncovered and no split has happened, the digit is
+  /// the next move on it (between splits the end stays one of the robot's nearest claimed
+  /// uncovered cells, so the digit is a searched one up to ties). `step` is the state's joint step
+  /// count.
   template <class Visits>
   void update(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t step) {
     const int n = m_robots;
     if (step == 0 || m_split_step < 0 || step < m_split_step) {
-      compute(robots, visits);
+      compute(robots, visits, true);
       m_split_step = step;
       return;
     }
@@ -139,7 +149,7 @@ class ClaimSplit {
       }
     }
     for (int i = 0; i < n; ++i) {
-      m_digit[static_cast<std::size_t>(i)] = digit(robots, visits, i);
+      m_digit[static_cast<std::size_t>(i)] = follow(robots, visits, i);
     }
   }
 
@@ -183,6 +193,7 @@ class ClaimSplit {
   void split(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t uncovered) {
     const int n = m_robots;
     next_generation(m_generation, m_settled, &m_open);
+    if (m_generation == 1) std::fill(m_path_generation.begin(), m_path_generation.end(), 0u);
     std::priority_queue<Front, std::vector<Front>, std::greater<Front>> fronts;
     for (int j = 0; j < n; ++j) {
       const auto ju = static_cast<std::size_t>(j);
@@ -236,8 +247,11 @@ class ClaimSplit {
     m_claimed[0] += static_cast<int>(uncovered - reached);
   }
 
+  // The digit of robot i from a search (see the top of this file); `cell` (when not null) gets
+  // the cell it points at, and m_parent holds the search tree back to the robot.
   template <class Visits>
-  int digit(std::span<const std::int32_t> robots, const Visits& visits, int i) {
+  int digit(std::span<const std::int32_t> robots, const Visits& visits, int i,
+            std::int32_t* cell = nullptr) {
     const std::int32_t start = robots[static_cast<std::size_t>(i)];
     const bool claims = m_reached[static_cast<std::size_t>(i)] > 0;
     next_generation(m_bfs_generation, m_seen);
@@ -247,6 +261,7 @@ class ClaimSplit {
     m_dist[static_cast<std::size_t>(start)] = 0;
     m_first[static_cast<std::size_t>(start)] = -1;
     int digit = 0, nearest = 0;
+    std::int32_t digit_cell = -1, nearest_cell = -1;
     std::int32_t digit_dist = std::numeric_limits<std::int32_t>::max();
     int digit_open = 5;
     for (std::size_t head = 0; head < m_queue.size(); ++head) {
@@ -257,6 +272,7 @@ class ClaimSplit {
         const int move = 1 + m_first[pi];
         if (nearest == 0) {
           nearest = move;
+          nearest_cell = p;
           if (!claims && nearest != 0) break;  // claims nothing: the nearest is the answer
         }
         if (owner(pi) == i) {
@@ -268,6 +284,7 @@ class ClaimSplit {
           }
           if (open < digit_open) {
             digit = move;
+            digit_cell = p;
             digit_dist = m_dist[pi];
             digit_open = open;
           }
@@ -280,11 +297,60 @@ class ClaimSplit {
           m_seen[qi] = m_bfs_generation;
           m_dist[qi] = m_dist[pi] + 1;
           m_first[qi] = p == start ? static_cast<std::int8_t>(a) : m_first[pi];
+          m_parent[qi] = p;
           m_queue.push_back(q);
         }
       }
     }
+    if (cell != nullptr) *cell = digit != 0 ? digit_cell : nearest_cell;
     return digit != 0 ? digit : nearest;
+  }
+
+  // The digit of robot i by a search, keeping the path from the robot to the cell it points at.
+  template <class Visits>
+  int search_path(std::span<const std::int32_t> robots, const Visits& visits, int i) {
+    const auto iu = static_cast<std::size_t>(i);
+    std::int32_t cell = -1;
+    const int d = digit(robots, visits, i, &cell);
+    std::vector<std::int32_t>& path = m_path[iu];
+    path.clear();
+    m_path_pos[iu] = 0;
+    if (d == 0 || cell < 0) return d;
+    const std::int32_t start = robots[iu];
+    for (std::int32_t p = cell; p != start; p = m_parent[static_cast<std::size_t>(p)]) {
+      path.push_back(p);
+    }
+    path.push_back(start);
+    std::reverse(path.begin(), path.end());
+    m_path_generation[iu] = m_generation;
+    return d;
+  }
+
+  // update()'s digit of robot i: along the kept path while it is still good (made since the last
+  // split, its end still uncovered, the robot on it or one cell further along), else by a search.
+  template <class Visits>
+  int follow(std::span<const std::int32_t> robots, const Visits& visits, int i) {
+    const auto iu = static_cast<std::size_t>(i);
+    const std::vector<std::int32_t>& path = m_path[iu];
+    if (path.size() < 2 || m_path_generation[iu] != m_generation ||
+        visits[static_cast<std::size_t>(path.back())] != 0) {
+      return search_path(robots, visits, i);
+    }
+    std::size_t pos = m_path_pos[iu];
+    const std::int32_t at = robots[iu];
+    if (path[pos] != at) {
+      if (pos + 2 < path.size() && path[pos + 1] == at) {
+        ++pos;
+      } else {
+        return search_path(robots, visits, i);
+      }
+    }
+    m_path_pos[iu] = pos;
+    const std::int32_t step = path[pos + 1] - path[pos];
+    for (int a = 0; a < 4; ++a) {
+      if (env::kActionDRow[a] * m_stride + env::kActionDCol[a] == step) return 1 + a;
+    }
+    return search_path(robots, visits, i);  // not reached: a path moves one cell at a time
   }
 
   std::vector<std::uint8_t> m_target;  ///< per padded cell: a target cell
@@ -312,7 +378,13 @@ class ClaimSplit {
   std::uint32_t m_bfs_generation = 0;
   std::vector<std::int32_t> m_dist;
   std::vector<std::int8_t> m_first;
+  std::vector<std::int32_t> m_parent;  ///< the search tree: each cell's predecessor
   std::vector<std::int32_t> m_queue;
+  // update()'s kept paths, per robot: the cells from where it was when its digit was searched to
+  // the cell the digit points at, its position on it, and the split it was made in.
+  std::vector<std::vector<std::int32_t>> m_path;
+  std::vector<std::size_t> m_path_pos;
+  std::vector<std::uint32_t> m_path_generation;
 };
 
 }  // namespace fieldcov::learner

@@ -229,8 +229,9 @@ class DirectionKeys {
 /// With `Incremental` (StateDesign::ObservationClaimedIncremental, IncrementalClaimedKeys) the
 /// claims are redone with one balancing round, from the weights of the last split, only every
 /// ClaimSplit::period() joint steps (learner/claims.h, ClaimSplit::update): the same digit rules
-/// on claims that are at most that many steps old, at a cost per joint step that grows with the
-/// square root of the field rather than ten times the field.
+/// on claims that are at most that many steps old (a robot's digit follows the path of its last
+/// search while it stays on it), at a cost per joint step that grows with the square root of the
+/// field rather than ten times the field.
 template <int Cells, bool Incremental = false>
 class ClaimedDirectionKeys {
  public:

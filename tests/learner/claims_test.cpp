@@ -201,6 +201,89 @@ TEST(IncrementalClaims, StartAsTheExactClaimsAndSplitAgainEveryPeriod) {
   EXPECT_EQ(splits, 60 / inc.period());
 }
 
+// BFS distances over target cells from padded cell `from` (-1: not reached).
+std::vector<int> distances_from(const env::GridWorld& world, std::int32_t from,
+                                const std::vector<std::uint8_t>& target) {
+  std::vector<int> dist(target.size(), -1);
+  std::vector<std::int32_t> queue{from};
+  dist[static_cast<std::size_t>(from)] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::int32_t p = queue[head];
+    for (int a = 0; a < 4; ++a) {
+      const std::int32_t q = p + env::kActionDRow[a] * world.stride() + env::kActionDCol[a];
+      const auto qi = static_cast<std::size_t>(q);
+      if (target[qi] && dist[qi] < 0) {
+        dist[qi] = dist[static_cast<std::size_t>(p)] + 1;
+        queue.push_back(q);
+      }
+    }
+  }
+  return dist;
+}
+
+TEST(IncrementalClaims, KeptPathsPointAlongAShortestPathToANearestClaim) {
+  // update() keeps each robot's path to its target between searches. Whatever the robots do
+  // (here: random moves, so they leave their paths often), every digit must still be the first
+  // move of a shortest path to one of the robot's nearest claimed uncovered cells (or, for a robot
+  // that claims none it reaches, to a nearest uncovered cell), as the searched digits are.
+  const core::Scenario s = core::load_scenario_string(
+      "name = \"g\"\nseed = 5\n[field.random]\ncols = 32\nrows = 32\nobstacles = 90\n"
+      "[robots]\ncount = 6\n[sensing]\nradius = 2\n",
+      "g.toml");
+  const env::GridWorld world(s);
+  IncrementalClaimedKeys<8> inc(world);
+  std::vector<std::uint8_t> target;
+  std::vector<std::int32_t> cells;
+  mark_target_cells(world, world.delta(), target, cells);
+  env::GridState state;
+  world.reset(state);
+  inc.prepare(world, state);
+  core::Rng rng(11, "claims-test");
+  std::vector<env::Action> actions(6);
+  std::vector<double> rewards(6);
+  int checked = 0;
+  for (int t = 0; t < 400 && !state.done; ++t) {
+    for (int i = 0; i < 6; ++i) {
+      const int d = inc.digits()[i];
+      // Follow the digit half of the time, else a random move.
+      actions[i] = static_cast<env::Action>(d != 0 && rng.below(2) == 0 ? d - 1 : rng.below(4));
+    }
+    world.step(state, actions, rewards);
+    inc.prepare(world, state);
+    for (int i = 0; i < 6; ++i) {
+      const int d = inc.digits()[i];
+      if (d == 0) continue;
+      const std::int32_t at = world.to_padded(world.cell_of(state, i));
+      const std::vector<int> dist = distances_from(world, at, target);
+      // The nearest claimed uncovered cells' distance, and the nearest uncovered one's.
+      int claimed = -1, any = -1;
+      for (const std::int32_t c : cells) {
+        const auto ci = static_cast<std::size_t>(c);
+        if (state.visits[ci] != 0 || dist[ci] < 0) continue;
+        if (any < 0 || dist[ci] < any) any = dist[ci];
+        if (inc.claimant(c, 6) == i && (claimed < 0 || dist[ci] < claimed)) claimed = dist[ci];
+      }
+      const int goal = claimed >= 0 ? claimed : any;
+      ASSERT_GE(goal, 1) << "step " << state.steps << " robot " << i;
+      const std::int32_t next =
+          at + env::kActionDRow[d - 1] * world.stride() + env::kActionDCol[d - 1];
+      ASSERT_TRUE(target[static_cast<std::size_t>(next)]) << "the digit moves onto the field";
+      // From the next cell, some such cell is goal - 1 moves away.
+      const std::vector<int> from_next = distances_from(world, next, target);
+      bool closer = false;
+      for (const std::int32_t c : cells) {
+        const auto ci = static_cast<std::size_t>(c);
+        if (state.visits[ci] != 0 || dist[ci] != goal) continue;
+        if (claimed >= 0 && inc.claimant(c, 6) != i) continue;
+        closer = closer || from_next[ci] == goal - 1;
+      }
+      EXPECT_TRUE(closer) << "step " << state.steps << " robot " << i << " digit " << d;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 500);
+}
+
 TEST(IncrementalClaims, ThePeriodIsHalfTheWidthOfARobotsShare) {
   const core::Scenario paper = testing::paper_scenario();
   const env::GridWorld small(paper, {.robots = 3, .delta = 2});
