@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FIELDCOV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FIELDCOV_SLOW_TESTS "Build the slow test binaries (test_<module>_slow) too" ON)
 option(FIELDCOV_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(FIELDCOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FIELDCOV_WERROR "Treat warnings as errors" OFF)

@@ -25,7 +25,7 @@ function(fieldcov_test module)
   if(fast)
     fieldcov_test_binary(test_${module} ${module} "${fast}" ${ARGN})
   endif()
-  if(slow)
+  if(slow AND FIELDCOV_SLOW_TESTS)
     fieldcov_test_binary(test_${module}_slow ${module} "${slow}" ${ARGN})
     # gtest_discover_tests flattens a list of labels, so both are set by a script that ctest
     # reads after the discovered tests (test_<module>_slow_TESTS lists them).
