@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli.h"
+#include "support/expect.h"
 #include "support/spawn.h"
 
 namespace fieldcov::app {
@@ -31,9 +32,6 @@ using testing::run;
 using testing::slurp;
 using testing::spit;
 using testing::TestDir;
-
-#define EXPECT_HAS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "text: " << (haystack)
 
 std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli.h"
+#include "support/expect.h"
 #include "support/run_dir.h"
 
 namespace fieldcov::app {
@@ -23,9 +24,6 @@ using testing::quote;
 using testing::read_json;
 using testing::slurp;
 using testing::TestDir;
-
-#define EXPECT_HAS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "text: " << (haystack)
 
 TEST(RunDirCli, ConcurrentWritersNeverMixRunsAndNeverFailSpuriously) {
   const TestDir dir;

@@ -15,6 +15,7 @@
 
 #include "core/io.h"
 #include "support/cli.h"
+#include "support/expect.h"
 #include "support/run_dir.h"
 
 namespace fieldcov::app {
@@ -34,9 +35,6 @@ using testing::run;
 using testing::slurp;
 using testing::spit;
 using testing::TestDir;
-
-#define EXPECT_HAS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "text: " << (haystack)
 
 TEST(RunDirCli, ARerunWithoutOverwriteLeavesTheFolderUntouched) {
   const TestDir dir;

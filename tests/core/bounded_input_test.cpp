@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/io.h"
 #include "core/movingai.h"
+#include "support/expect.h"
 #include "support/input_error.h"
 #include "support/tmpdir.h"
 
@@ -18,9 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using testing::input_error;
 using testing::spit;
-
-#define EXPECT_HAS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "message: " << (haystack)
 
 TEST(BoundedInput, RefusesWhatIsNotARegularFile) {
   const testing::TestDir dir;

@@ -16,6 +16,7 @@
 
 #include "core/error.h"
 #include "core/io.h"
+#include "support/expect.h"
 #include "support/input_error.h"
 #include "support/tmpdir.h"
 
@@ -32,9 +33,6 @@ CommandLine command(const std::string& name) {
   return CommandLine{name, {"fieldcov", name, "--out", "x"}};
 }
 
-
-#define EXPECT_HAS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "message: " << (haystack)
 
 TEST(RunDir, FinishWritesAManifestWithEveryFilesDigest) {
   const testing::TestDir dir;

@@ -18,6 +18,7 @@
 #include "study/sweep_file.h"
 #include "study/table.h"
 #include "study/trial.h"
+#include "support/expect.h"
 #include "support/input_error.h"
 #include "support/tmpdir.h"
 
@@ -56,9 +57,6 @@ std::string sweep_error(const std::string& text) {
   o.max_trials = 0;
   return input_error([&] { sweep(o); });
 }
-
-#define EXPECT_HAS(haystack, needle) \
-  EXPECT_NE((haystack).find(needle), std::string::npos) << "message: " << (haystack)
 
 // The small sweep of the determinism and resume tests: 2 robot counts x {random, frontier,
 // qlearning (20 episodes)} x 2 seeds = 12 trials.
