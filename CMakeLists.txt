@@ -15,6 +15,8 @@ option(FIELDCOV_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(FIELDCOV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FIELDCOV_WERROR "Treat warnings as errors" OFF)
 option(FIELDCOV_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+option(FIELDCOV_PYTHON "Build the Python module in python/ (on when pybind11 and NumPy are found)" ON)
+option(FIELDCOV_MPI "Build sweeps over MPI (on when an MPI library is found)" ON)
 
 # Determinism: no fused multiply-add contraction, so results do not depend on the compiler's choice.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
@@ -32,6 +34,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(absl REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
+
+# The optional parts: each file finds what it needs and says whether it is built
+# (FIELDCOV_HAVE_PYTHON, FIELDCOV_HAVE_MPI); before the modules, as it may set code generation.
+include(cmake/FieldcovPython.cmake)
+include(cmake/FieldcovMPI.cmake)
 
 configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 
@@ -106,4 +113,7 @@ if(FIELDCOV_BUILD_BENCH)
 endif()
 if(FIELDCOV_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(FIELDCOV_HAVE_PYTHON)
+  add_subdirectory(python)
 endif()

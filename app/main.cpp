@@ -14,10 +14,10 @@
 #include "app/commands.h"
 #include "app/paper.h"
 #include "app/progress.h"
+#include "app/sweep_cli.h"
 #include "core/error.h"
 #include "core/run_dir.h"
 #include "core/version.h"
-#include "study/sweep.h"
 
 namespace {
 
@@ -65,7 +65,7 @@ struct Commands {
   std::string render_out;
   std::optional<std::string> render_size;
   std::string actions_csv, trace_out;
-  fieldcov::study::SweepOptions sweep;
+  fieldcov::app::SweepCommand sweep;
   fieldcov::app::PaperOptions paper;
   bool quick = false;
   std::string bench_scenario = "scenarios/paper-12x12.toml";
@@ -174,18 +174,6 @@ CLI::App* add_replay(CLI::App& app, Commands& c) {
   return replay;
 }
 
-CLI::App* add_sweep(CLI::App& app, Commands& c) {
-  fieldcov::study::SweepOptions& o = c.sweep;
-  auto* sweep = app.add_subcommand("sweep", "many trials (configurations x seeds), one table");
-  sweep->add_option("sweep_file", o.path, "sweep file (.toml, see study/README.md)")->required();
-  sweep->add_option("--jobs", o.jobs, "worker threads (results do not depend on it)");
-  sweep->add_option("--out", o.out,
-                    "output folder (default sweeps/<sweep-file-stem>/); a rerun into it resumes");
-  add_overwrite(sweep, o.overwrite);
-  sweep->add_flag("--quiet", o.quiet, "no progress bar, no table on stdout");
-  return sweep;
-}
-
 CLI::App* add_paper(CLI::App& app, Commands& c) {
   fieldcov::app::PaperOptions& o = c.paper;
   auto* paper = app.add_subcommand(
@@ -232,10 +220,7 @@ int run(const CLI::App& app, Commands& c) {
     if (app.got_subcommand("validate")) return a::cmd_validate(c.validate);
     if (app.got_subcommand("replay")) return a::cmd_replay(c.replay, c.actions_csv, c.trace_out);
     if (app.got_subcommand("paper")) return a::cmd_paper(c.paper);
-    if (app.got_subcommand("sweep")) {
-      c.sweep.progress = !c.sweep.quiet && a::Progress::stderr_is_terminal();
-      return fieldcov::study::run_sweep(c.sweep);
-    }
+    if (app.got_subcommand("sweep")) return c.sweep.run();
     if (app.got_subcommand("bench")) {
       if (c.bench_scale) return a::scale::cmd_bench_scale(c.quick, c.bench_out);
       return a::cmd_bench(c.bench_scenario, c.quick);
@@ -258,10 +243,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", fieldcov::kVersion);
   app.require_subcommand(1);
   Commands c;
-  for (auto* add : {add_train, add_eval, add_render, add_validate, add_replay, add_sweep, add_paper,
-                    add_bench}) {
+  for (auto* add : {add_train, add_eval, add_render, add_validate, add_replay, add_paper, add_bench}) {
     add(app, c);
   }
+  c.sweep.add(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages fieldcov needs, skipping those already present. Idempotent.
+# --torch also installs PyTorch (python3-torch, large) for the DQN example (docs/python.md).
 set -euo pipefail
 
 packages=(
@@ -8,7 +9,15 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libbox2d-dev libstb-dev libosmesa6-dev ffmpeg fonts-dejavu-core
   clang libclang-rt-14-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
+  libopenmpi-dev openmpi-bin
 )
+for arg in "$@"; do
+  case "$arg" in
+    --torch) packages+=(python3-torch) ;;
+    *) echo "setup: unknown option '$arg' (known: --torch)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
