@@ -69,14 +69,15 @@ def episode_ratio(scenario, episodes):
     window) in C++."""
     rng = np.random.default_rng(1)
     scripts = [rng.integers(0, 4, size=(20_000, 3)) for _ in range(episodes)]
+    lists = [script.tolist() for script in scripts]
     env = fieldcov.parallel_env(scenario, max_steps=20_000)
     agents = env.possible_agents
     used = []
     t0 = time.perf_counter()
-    for script in scripts:
+    for script in lists:
         env.reset()
         n = 0
-        for joint in script.tolist():
+        for joint in script:
             env.step(dict(zip(agents, joint)))
             n += 1
             if not env.agents:

@@ -41,6 +41,7 @@ class Discrete(Space):
         super().__init__((), np.int64, seed)
         self.n = int(n)
         self.start = int(start)
+        self._block, self._next = [], 0
 
     def sample(self, mask=None):
         """A uniform draw; with `mask` (n values of 0 / 1, dtype int8) among the 1s only (the
@@ -53,7 +54,17 @@ class Discrete(Space):
             if allowed.size == 0:
                 return self.start
             return int(self.start + self._np_random.choice(allowed))
-        return int(self.start + self._np_random.integers(self.n))
+        # Draws come from a block of 1024 drawn at once (a numpy call per draw costs more than
+        # an env step); the sequence depends only on the seed.
+        if self._next >= len(self._block):
+            self._block = (self.start + self._np_random.integers(self.n, size=1024)).tolist()
+            self._next = 0
+        self._next += 1
+        return self._block[self._next - 1]
+
+    def seed(self, seed=None):
+        self._block, self._next = [], 0
+        return super().seed(seed)
 
     def contains(self, x):
         if isinstance(x, (int, np.integer)):

@@ -7,6 +7,7 @@
 #include <array>
 #include <condition_variable>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -57,10 +58,10 @@ struct Reader<env::GridWorld> {
     const int stride = w.stride();
     const std::int32_t p = s.pos[robot];
     const discretizer::CellType* codes = s.codes.data();
-    for (int r = -d; r <= d; ++r) {
-      const discretizer::CellType* row = codes + p + r * stride;
-      for (int c = -d; c <= d; ++c) *out++ = static_cast<std::uint8_t>(row[c]);
-    }
+    // The codes are bytes (CellType is a uint8_t enum), a window row is contiguous.
+    static_assert(sizeof(discretizer::CellType) == 1);
+    const int side = 2 * d + 1;
+    for (int r = -d; r <= d; ++r, out += side) std::memcpy(out, codes + p + r * stride - d, side);
   }
 };
 

@@ -85,9 +85,10 @@ def test_termination_when_covered(paper):
     planner = fieldcov.PlannerPolicy()
     obs, infos = env.reset()
     steps = 0
-    while env.agents:
+    while env.agents and steps < 1000:
         obs, rewards, terms, truncs, infos = env.step(planner.act(env))
         steps += 1
+    assert env.agents == []
     assert all(terms.values()) and not any(truncs.values())
     assert infos["robot_0"]["covered"] == infos["robot_0"]["target_cells"] == 85
     assert steps > 28  # at least the parity bound, 29 joint steps (docs/paper/tables.md)
