@@ -26,12 +26,20 @@ void write_train_files(const std::string& dir, std::span<const env::EpisodeStats
                        const learner::AnyQTable& table, const TrainSummary& summary) {
   core::write_file_atomic(dir + "/episodes.csv", episodes_csv(episodes));
   learner::save_qtable(table, dir + "/qtable.bin");
+  if (summary.study) {
+    core::write_file_atomic(dir + "/coverage.csv",
+                            coverage_csv(*summary.study, summary.physics.has_value()));
+  }
   core::write_file_atomic(dir + "/summary.json", summary_json_text(summary));
 }
 
 void write_eval_files(const std::string& dir, std::span<const env::EpisodeStats> episodes,
                       const EvalSummary& summary) {
   core::write_file_atomic(dir + "/episodes.csv", episodes_csv(episodes));
+  if (summary.study) {
+    core::write_file_atomic(dir + "/coverage.csv",
+                            coverage_csv(*summary.study, summary.physics.has_value()));
+  }
   core::write_file_atomic(dir + "/summary.json", summary_json_text(summary));
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "app/format.h"
 #include "core/version.h"
 #include "learner/runner.h"
 
@@ -82,6 +83,7 @@ TrainSummary make_train_summary(const core::Scenario& scenario, const std::strin
   if (run.greedy.completed) s.final_greedy_steps = run.greedy.steps;
   s.final_greedy_coverage = static_cast<double>(run.greedy.covered) / run.greedy.target;
   s.final_greedy_cycle = cycle_summary(std::span<const env::EpisodeStats>(&run.greedy, 1));
+  s.study = study_summary(std::span<const env::EpisodeStats>(&run.greedy, 1));
   s.moves = run.moves;
   s.train_seconds = run.train_seconds;
   s.moves_per_second = per_second(static_cast<double>(run.moves), run.train_seconds);
@@ -123,6 +125,64 @@ EvalAggregate eval_aggregate(std::span<const env::EpisodeStats> episodes,
   a.steps_max = static_cast<std::int64_t>(*std::max_element(done_steps.begin(), done_steps.end()));
   a.ratio_parity = ratio / n;
   return a;
+}
+
+std::optional<StudySummary> study_summary(std::span<const env::EpisodeStats> episodes) {
+  std::optional<StudySummary> out;
+  double sim_full = 0.0;
+  int full = 0;
+  for (const env::EpisodeStats& e : episodes) {
+    if (!e.detail) continue;
+    if (!out) out.emplace();
+    StudySummary& s = *out;
+    ++s.episodes;
+    s.redundant_cells_mean += static_cast<double>(e.redundant_cells);
+    s.path_length_mean += env::total_path(e);
+    if (s.path_length_per_robot_mean.size() < e.path.size()) {
+      s.path_length_per_robot_mean.resize(e.path.size(), 0.0);
+    }
+    for (std::size_t i = 0; i < e.path.size(); ++i) s.path_length_per_robot_mean[i] += e.path[i];
+    s.idle_steps_mean += static_cast<double>(env::total_idle(e));
+    s.move_failures.blocked += e.move_failures.blocked;
+    s.move_failures.robot += e.move_failures.robot;
+    s.move_failures.corner += e.move_failures.corner;
+    s.move_failures.stalled += e.move_failures.stalled;
+    s.move_failures.timed_out += e.move_failures.timed_out;
+    s.messages_mean += static_cast<double>(e.messages);
+    s.bytes_mean += static_cast<double>(e.bytes);
+    s.failed_robots_mean += e.failed_robots;
+    s.lost_cells_mean += e.lost_cells;
+    if (e.physics && e.completed) {
+      sim_full += e.sim_time_s;
+      ++full;
+    }
+    s.traces.push_back(e.trace);
+  }
+  if (!out) return out;
+  StudySummary& s = *out;
+  const double n = s.episodes;
+  s.redundant_cells_mean /= n;
+  s.path_length_mean /= n;
+  for (double& p : s.path_length_per_robot_mean) p /= n;
+  s.idle_steps_mean /= n;
+  s.messages_mean /= n;
+  s.bytes_mean /= n;
+  s.failed_robots_mean /= n;
+  s.lost_cells_mean /= n;
+  if (full > 0) s.sim_time_to_full_s_mean = sim_full / full;
+  return out;
+}
+
+std::string coverage_csv(const StudySummary& study, bool physics) {
+  std::string out = "episode,step,sim_time_s,covered\n";
+  for (std::size_t e = 0; e < study.traces.size(); ++e) {
+    for (const env::CoveragePoint& p : study.traces[e]) {
+      out += std::to_string(e + 1) + "," + std::to_string(p.step) + "," +
+             (physics ? fmt_double(p.sim_time_s) : std::string()) + "," +
+             std::to_string(p.covered) + "\n";
+    }
+  }
+  return out;
 }
 
 namespace {
@@ -170,6 +230,7 @@ EvalSummary make_eval_summary(const core::Scenario& scenario, const std::string&
   s.layouts = run.layouts;
   s.layout_seed = run.layout_seed;
   if (world.physics) s.physics = eval_physics(run.episodes);
+  s.study = study_summary(run.episodes);
   s.version = kVersion;
   return s;
 }
@@ -206,6 +267,26 @@ void add_train_physics(ordered_json& j, const TrainPhysics& p) {
   j["final_greedy_energy_j"] = p.final_greedy.energy_j;
   j["final_greedy_failed_primitives"] = p.final_greedy.failed_primitives;
   j["physics"] = settings_json(p.settings);
+}
+
+ordered_json study_json(const StudySummary& s) {
+  ordered_json j;
+  j["episodes"] = s.episodes;
+  j["redundant_cells_mean"] = s.redundant_cells_mean;
+  j["path_length_mean"] = s.path_length_mean;
+  j["path_length_per_robot_mean"] = s.path_length_per_robot_mean;
+  j["idle_steps_mean"] = s.idle_steps_mean;
+  j["move_failures"] = {{"blocked", s.move_failures.blocked},
+                        {"robot", s.move_failures.robot},
+                        {"corner", s.move_failures.corner},
+                        {"stalled", s.move_failures.stalled},
+                        {"timed_out", s.move_failures.timed_out}};
+  j["messages_mean"] = s.messages_mean;
+  j["bytes_mean"] = s.bytes_mean;
+  j["failed_robots_mean"] = s.failed_robots_mean;
+  j["lost_cells_mean"] = s.lost_cells_mean;
+  j["sim_time_to_full_s_mean"] = or_null(s.sim_time_to_full_s_mean);
+  return j;
 }
 
 void add_aggregate(ordered_json& j, const EvalAggregate& a) {
@@ -255,6 +336,7 @@ void to_json(ordered_json& j, const TrainSummary& s) {
   j["learner"] = {{"name", l.name},          {"state", l.state},     {"alpha", l.alpha},
                   {"gamma", l.gamma},        {"epsilon", l.epsilon}, {"decay", l.decay},
                   {"max_steps", l.max_steps}};
+  if (s.study) j["study"] = study_json(*s.study);
   j["version"] = s.version;
 }
 
@@ -273,9 +355,8 @@ void to_json(ordered_json& j, const EvalSummary& s) {
   j["free_cells"] = s.free_cells;
   add_aggregate(j, s.aggregate);
   if (s.cycle) {
-    j["cycle"] = {{"after", s.cycle->after},
-                  {"period", s.cycle->period},
-                  {"episodes", s.cycle->episodes}};
+    j["cycle"] = {
+        {"after", s.cycle->after}, {"period", s.cycle->period}, {"episodes", s.cycle->episodes}};
   }
   j["bound_counting"] = s.bound_counting;
   j["bound_parity"] = s.bound_parity;
@@ -290,6 +371,7 @@ void to_json(ordered_json& j, const EvalSummary& s) {
     j["energy_j_mean"] = s.physics->energy_j_mean;
     j["failed_primitives"] = s.physics->failed_primitives;
   }
+  if (s.study) j["study"] = study_json(*s.study);
   j["version"] = s.version;
 }
 

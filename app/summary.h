@@ -58,6 +58,29 @@ struct PhysicsSettings {
 };
 PhysicsSettings physics_settings(const core::Scenario& scenario);
 
+/// The study metrics ([metrics] detail, [failures], [communication]; env/realism.h): the key
+/// "study" of summary.json, only when the episodes have them. Means are per episode.
+struct StudySummary {
+  int episodes = 0;
+  double redundant_cells_mean = 0.0;  ///< target cells covered more than once
+  double path_length_mean = 0.0;      ///< summed over robots: cells (grid) or metres (physics)
+  std::vector<double> path_length_per_robot_mean;
+  double idle_steps_mean = 0.0;     ///< summed over robots
+  env::MoveFailures move_failures;  ///< in all episodes, by cause
+  double messages_mean = 0.0;
+  double bytes_mean = 0.0;
+  double failed_robots_mean = 0.0;
+  double lost_cells_mean = 0.0;
+  std::optional<double> sim_time_to_full_s_mean;  ///< physics: completed episodes' simulated time
+  /// Not serialised: the coverage curves (one per episode) for coverage.csv.
+  std::vector<std::vector<env::CoveragePoint>> traces;
+};
+/// The study summary of `episodes`, or nullopt when none has the metrics (EpisodeStats::detail).
+std::optional<StudySummary> study_summary(std::span<const env::EpisodeStats> episodes);
+/// coverage.csv: "episode,step,sim_time_s,covered", one row per point of each curve (episodes
+/// numbered from 1; sim_time_s empty in the grid world).
+std::string coverage_csv(const StudySummary& study, bool physics);
+
 /// train's physics keys: training totals, then the final greedy episode's own figures.
 struct TrainPhysics {
   PhysicsTotals totals;
@@ -107,6 +130,7 @@ struct TrainSummary {
   std::int64_t greedy_max_steps = 0;
   std::optional<TrainPhysics> physics;  ///< physics world only
   LearnerSummary learner;
+  std::optional<StudySummary> study;  ///< the final greedy episode's study metrics, when on
   std::string version;
 };
 
@@ -172,6 +196,7 @@ struct EvalSummary {
   std::optional<int> layouts;                         ///< with --layouts / --layout-seed
   std::uint64_t layout_seed = 0;                      ///< the first layout's (with `layouts`)
   std::optional<EvalPhysics> physics;                 ///< physics world only
+  std::optional<StudySummary> study;                  ///< study metrics, when on
   std::string version;
 };
 

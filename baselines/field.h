@@ -48,7 +48,18 @@ struct View {
   std::vector<int> robots;            ///< per robot: cell index
   std::vector<std::uint8_t> covered;  ///< per map cell: covered (visit count > 0)
   std::int64_t step = 0;              ///< joint steps taken so far
+  /// Per robot: 1 when it has failed ([failures], env/realism.h: it never moves again and its
+  /// cell is an obstacle); empty when the world has no failures.
+  std::vector<std::uint8_t> failed;
+  /// Limited communication ([communication], env/realism.h): per robot, per map cell
+  /// (robot-major), 1 when the robot knows the cell covered; empty when the team shares one map.
+  std::vector<std::uint8_t> know;
 };
+
+/// Whether robot `i` of `view` has failed.
+inline bool has_failed(const View& view, int i) {
+  return !view.failed.empty() && view.failed[static_cast<std::size_t>(i)] != 0;
+}
 
 /// The field of a world from its raster, targets, starts and team.
 Field make_field(const discretizer::GridMap& map, const std::vector<std::uint8_t>& target,
@@ -89,6 +100,29 @@ void read_view(const World& world, const typename World::State& state, const Fie
     }
   }
   view.step = state.steps;
+  if constexpr (requires { state.failed; }) {
+    view.failed = state.failed;
+  } else {
+    view.failed.clear();
+  }
+  view.know.clear();
+  if constexpr (requires { state.know; }) {
+    if (!state.know.empty()) {
+      const std::size_t cells = field.free.size();
+      const std::size_t padded = state.visits.size();
+      view.know.assign(cells * static_cast<std::size_t>(field.robots), 0);
+      for (int i = 0; i < field.robots; ++i) {
+        const std::uint8_t* k = state.know.data() + static_cast<std::size_t>(i) * padded;
+        std::uint8_t* out = view.know.data() + static_cast<std::size_t>(i) * cells;
+        for (int r = 0; r < field.rows; ++r) {
+          for (int c = 0; c < field.cols; ++c) {
+            const std::size_t m = static_cast<std::size_t>(r) * field.cols + c;
+            out[m] = field.free[m] && k[world.to_padded({c, r})] ? 1 : 0;
+          }
+        }
+      }
+    }
+  }
 }
 
 /// The cell one move `a` leads to from `from` when `passable` allows it, else kUnreached: the

@@ -23,8 +23,25 @@ void FrontierPolicy::begin(const Field& field, const View& view) {
   m_goals.assign(n, -1);
   m_intents.assign(n, Intent{});
   m_through.assign(n, 0);
+  m_failed.assign(n, 0);
+  m_own.clear();
   m_mover.reset(m_field);
   observe(view);
+  note_failures(view);
+}
+
+void FrontierPolicy::note_failures(const View& view) {
+  if (view.failed.empty()) return;
+  for (int i = 0; i < m_field.robots; ++i) {
+    if (!view.failed[i] || m_failed[i]) continue;
+    m_failed[i] = 1;
+    // A failed robot's cell is an obstacle from now on: no search enters it, no goal is there.
+    const int cell = view.robots[i];
+    set_cell(cell, true, m_covered[cell] != 0);
+    m_field.free[cell] = 0;
+    m_field.target[cell] = 0;
+    set_cell(cell, true, m_covered[cell] != 0);
+  }
 }
 
 void FrontierPolicy::set_cell(int cell, bool known, bool covered) {
@@ -94,8 +111,30 @@ int FrontierPolicy::far_distance(const View& view, int robot, int cell) {
 }
 
 void FrontierPolicy::choose(const View& view, std::span<env::Action> out) {
+  if (!view.know.empty()) {
+    // Limited communication: each robot's own policy on its own knowledge (see the header).
+    const std::size_t cells = m_field.free.size();
+    const bool start = m_own.empty();
+    if (start) m_own.resize(static_cast<std::size_t>(m_field.robots));
+    m_own_view.robots = view.robots;
+    m_own_view.step = view.step;
+    m_own_view.failed = view.failed;
+    m_own_view.know.clear();
+    m_own_out.resize(out.size());
+    for (int i = 0; i < m_field.robots; ++i) {
+      const auto first = view.know.begin() + static_cast<std::ptrdiff_t>(i * cells);
+      m_own_view.covered.assign(first, first + static_cast<std::ptrdiff_t>(cells));
+      FrontierPolicy& own = m_own[static_cast<std::size_t>(i)];
+      if (start) own.begin(m_field, m_own_view);
+      own.choose(m_own_view, m_own_out);
+      out[static_cast<std::size_t>(i)] = m_own_out[static_cast<std::size_t>(i)];
+      m_goals[static_cast<std::size_t>(i)] = own.goals()[static_cast<std::size_t>(i)];
+    }
+    return;
+  }
   const Field& f = m_field;
   observe(view);
+  note_failures(view);
   for (int k = 0; k < f.robots; ++k) {
     ++m_occupied[view.robots[k]];
     m_clear[view.robots[k]] = 0;
@@ -117,6 +156,14 @@ void FrontierPolicy::choose(const View& view, std::span<env::Action> out) {
 
   for (int i = 0; i < f.robots; ++i) {
     const int cur = view.robots[i];
+    if (!m_failed.empty() && m_failed[i]) {
+      // Failed: no goal, no claim; the others take its share as they take any unclaimed cell.
+      m_goals[i] = -1;
+      m_through[i] = 0;
+      m_intents[i].idle = true;
+      m_clear[cur] = 0;
+      continue;
+    }
     // Known free or unknown, other robots' cells blocked (1-2), or not (3).
     m_clear[cur] = m_open[cur] && m_occupied[cur] == 1;
     auto blocked = [&](int x) { return m_clear[x] != 0; };

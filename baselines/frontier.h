@@ -11,6 +11,11 @@
 // disc sensing or occlusion this knows a little more than the robots' sensors see: it uses the
 // square window all the same.)
 //
+// Limited communication ([communication], env/realism.h): each robot runs the policy on what it
+// knows covered (its own copy of the policy, with its own known map and claims, fed with a view
+// whose coverage is its knowledge), and takes its own action from it; robot positions are known
+// to all (the mover needs them).
+//
 // One joint step, in robot order:
 //   1. Search (BFS) from the robot over known free and unknown cells, other robots' cells
 //      blocked. Goal: the nearest known uncovered cell no earlier robot has claimed. Among equally
@@ -71,6 +76,8 @@ class FrontierPolicy {
 
  private:
   void observe(const View& view);
+  /// Takes the robots failed since the last view out of the team: their cells become obstacles.
+  void note_failures(const View& view);
   /// Sets a cell's known and covered flags, keeping m_open and the counts in step.
   void set_cell(int cell, bool known, bool covered);
   /// Claims a goal for this step.
@@ -85,6 +92,10 @@ class FrontierPolicy {
   std::vector<int> m_goals;
   std::vector<Intent> m_intents;
   std::vector<std::uint8_t> m_through;  // per robot: its goal was found through other robots
+  std::vector<std::uint8_t> m_failed;   // per robot: failed (seen in a view)
+  std::vector<FrontierPolicy> m_own;    // limited communication: each robot's own policy
+  View m_own_view;
+  std::vector<env::Action> m_own_out;
   std::vector<std::uint8_t> m_covered;  // the coverage this policy last saw (its view's)
   std::vector<std::uint8_t> m_open;     // known free or unknown in-map cells
   std::vector<std::uint8_t> m_loose;    // known free, not covered

@@ -61,6 +61,7 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
     if (m_desired[i] < 0) continue;
     const int k = m_occupant[m_desired[i]] - 1;
     if (k < 0 || k == i) continue;
+    if (has_failed(view, k)) continue;  // it cannot make way (its cell is not free anyway)
     if (intents[k].idle) {
       if (m_make_way[k] < 0) m_make_way[k] = i;
     } else if (m_desired[k] == view.robots[i] && k > i) {
@@ -136,6 +137,10 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
 
   for (int i = 0; i < n; ++i) {
     const int cur = view.robots[i];
+    if (has_failed(view, i)) {
+      out[i] = env::Action::Left;  // the world ignores a failed robot's action
+      continue;
+    }
     if (m_make_way[i] >= 0) {
       // Step off the requester's way: prefer cells not nearer its goal than this one.
       const int r = m_make_way[i];

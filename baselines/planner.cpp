@@ -26,6 +26,40 @@ void PlannerPolicy::begin(const Field& field, const View& view) {
   m_claims.clear();
   m_occupied.assign(cells, 0);
   m_mover.reset(m_field);
+  m_failed_seen = 0;
+  m_replans = 0;
+  m_survivors.clear();
+  m_replan.reset();
+}
+
+void PlannerPolicy::replan(const View& view) {
+  Field f = m_field;
+  m_survivors.clear();
+  std::vector<int> sources;
+  for (int i = 0; i < m_field.robots; ++i) {
+    const int cell = view.robots[i];
+    if (has_failed(view, i)) {
+      f.free[cell] = 0;
+      f.target[cell] = 0;
+    } else {
+      m_survivors.push_back(i);
+      sources.push_back(cell);
+    }
+  }
+  // The target cells the survivors can still reach, split among them from where they stand.
+  std::vector<int> dist;
+  bfs(f, f.target, sources, dist);
+  for (std::size_t c = 0; c < f.target.size(); ++c) f.target[c] = f.target[c] && dist[c] >= 0;
+  for (const int cell : sources) f.target[cell] = 1;
+  f.starts = sources;
+  f.robots = static_cast<int>(m_survivors.size());
+  m_sub_view.robots = sources;
+  m_sub_view.covered = view.covered;
+  m_sub_view.step = view.step;
+  m_sub_view.failed.clear();
+  m_replan.reset(std::make_unique<PlannerPolicy>(m_options));
+  m_replan->begin(f, m_sub_view);
+  ++m_replans;
 }
 
 void PlannerPolicy::begin(const Field& field, const View& view, Plan plan) {
@@ -85,6 +119,31 @@ int PlannerPolicy::far_distance(const View& view, int robot, int cell) {
 }
 
 void PlannerPolicy::choose(const View& view, std::span<env::Action> out) {
+  if (!view.failed.empty()) {
+    int failed = 0;
+    for (int i = 0; i < m_field.robots; ++i) failed += has_failed(view, i) ? 1 : 0;
+    if (failed > 0) {
+      // The world ignores failed robots' actions; the survivors follow their own plan, made
+      // again whenever more robots have failed.
+      std::fill(out.begin(), out.end(), env::Action::Left);
+      if (failed == m_field.robots) return;
+      if (failed != m_failed_seen) {
+        replan(view);
+        m_failed_seen = failed;
+      }
+      for (std::size_t k = 0; k < m_survivors.size(); ++k) {
+        m_sub_view.robots[k] = view.robots[static_cast<std::size_t>(m_survivors[k])];
+      }
+      m_sub_view.covered = view.covered;
+      m_sub_view.step = view.step;
+      m_sub_out.resize(m_survivors.size());
+      m_replan->choose(m_sub_view, m_sub_out);
+      for (std::size_t k = 0; k < m_survivors.size(); ++k) {
+        out[static_cast<std::size_t>(m_survivors[k])] = m_sub_out[k];
+      }
+      return;
+    }
+  }
   const Field& f = m_field;
   const int n = f.robots;
   for (int i = 0; i < n; ++i) {

@@ -54,6 +54,7 @@
 // state is one array for all robots (a cell's route and index in it) and cleared where set, as in
 // the frontier baseline (frontier.h). The moves are exactly those of full-field searches.
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -63,6 +64,28 @@
 #include "env/actions.h"
 
 namespace fieldcov::baselines {
+
+/// A unique_ptr that copies what it points at (so a policy holding one stays copyable).
+template <class T>
+class DeepPtr {
+ public:
+  DeepPtr() = default;
+  DeepPtr(const DeepPtr& o) : m_p(o.m_p ? std::make_unique<T>(*o.m_p) : nullptr) {}
+  DeepPtr& operator=(const DeepPtr& o) {
+    if (this != &o) m_p = o.m_p ? std::make_unique<T>(*o.m_p) : nullptr;
+    return *this;
+  }
+  DeepPtr(DeepPtr&&) noexcept = default;
+  DeepPtr& operator=(DeepPtr&&) noexcept = default;
+  ~DeepPtr() = default;
+  void reset(std::unique_ptr<T> p = nullptr) { m_p = std::move(p); }
+  T* get() const { return m_p.get(); }
+  T* operator->() const { return m_p.get(); }
+  explicit operator bool() const { return m_p != nullptr; }
+
+ private:
+  std::unique_ptr<T> m_p;
+};
 
 /// The planner policy. Call reset() after the world's reset, then act() before every step.
 class PlannerPolicy {
@@ -95,10 +118,18 @@ class PlannerPolicy {
 
   /// The plan of the current field.
   const Plan& plan() const { return m_plan; }
+  /// Failures ([failures], env/realism.h): the plan the survivors follow since the last failure
+  /// (made when a view first shows it: the target cells they can still reach, without the failed
+  /// robots' cells, split among the survivors from where they stand), or nullptr before any.
+  const Plan* survivors_plan() const { return m_replan ? &m_replan->plan() : nullptr; }
+  /// Replans made in this episode (one per joint step at which new failures were seen).
+  int replans() const { return m_replans; }
 
  private:
   /// Indexes m_plan: each cell's route and position, the routes' prefix lengths.
   void index_plan();
+  /// Plans again for the robots that have not failed in `view` (see survivors_plan()).
+  void replan(const View& view);
   /// Steps from `cell` to robot `robot`'s goal over the cells its search used this step.
   int far_distance(const View& view, int robot, int cell);
 
@@ -132,6 +163,13 @@ class PlannerPolicy {
   LevelSearch m_back;           // from a goal: distances around its robot
   LevelSearch m_far;            // from robot m_far_robot's goal: what the mover asks farther out
   int m_far_robot = -1;
+  // Failures: the survivors' own planner on the field without the failed robots' cells.
+  int m_failed_seen = 0;  // failed robots when it was made
+  int m_replans = 0;
+  std::vector<int> m_survivors;  // its robot k is robot m_survivors[k]
+  DeepPtr<PlannerPolicy> m_replan;
+  View m_sub_view;
+  std::vector<env::Action> m_sub_out;
 };
 
 }  // namespace fieldcov::baselines

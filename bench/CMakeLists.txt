@@ -29,3 +29,8 @@ target_link_libraries(bench_scale PRIVATE fieldcov_app_lib benchmark::benchmark)
 add_executable(physics_soak physics_soak.cpp)
 target_link_libraries(physics_soak PRIVATE fieldcov_env)
 target_compile_definitions(physics_soak PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Issue 15: the communication model's and study metrics' cost per joint step with 64 robots.
+add_executable(bench_realism bench_realism.cpp)
+target_link_libraries(bench_realism PRIVATE fieldcov_env benchmark::benchmark)
+target_compile_definitions(bench_realism PRIVATE FIELDCOV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -135,6 +135,24 @@ const KeySpec& schema() {
                {"starts_unit", Kind::Value, {}},  // "cell" (default) or "metre"
                // random placement: Chebyshev distance in cells, 1..64
                {"min_separation", Kind::Value, {}},
+               // Drive models and mixed fleets (RobotsSpec, RobotGroup): "holonomic" (default)
+               // | "differential"; wheel keys in metres, m/s, m/s^2
+               {"drive", Kind::Value, {}},
+               {"wheel_base", Kind::Value, {}},
+               {"max_wheel_speed", Kind::Value, {}},
+               {"max_wheel_accel", Kind::Value, {}},
+               {"group",
+                Kind::TableArray,
+                {
+                    {"count", Kind::Value, {}},
+                    {"drive", Kind::Value, {}},
+                    {"radius", Kind::Value, {}},
+                    {"max_speed", Kind::Value, {}},
+                    {"max_accel", Kind::Value, {}},
+                    {"wheel_base", Kind::Value, {}},
+                    {"max_wheel_speed", Kind::Value, {}},
+                    {"max_wheel_accel", Kind::Value, {}},
+                }},
            }},
           {"sensing",
            Kind::Table,
@@ -169,6 +187,50 @@ const KeySpec& schema() {
                {"dt", Kind::Value, {}},
                {"velocity_iterations", Kind::Value, {}},
                {"position_iterations", Kind::Value, {}},
+           }},
+          // [noise]: NoiseSpec (probabilities in [0, 1]; drive & noise)
+          {"noise",
+           Kind::Table,
+           {
+               {"actuation",
+                Kind::Table,
+                {
+                    {"velocity", Kind::Value, {}},  // relative standard deviation
+                    {"slip", Kind::Value, {}},      // probability per physics step / move
+                }},
+               {"sensing",
+                Kind::Table,
+                {
+                    {"missed_obstacle", Kind::Value, {}},
+                    {"phantom_obstacle", Kind::Value, {}},
+                    {"stale_coverage", Kind::Value, {}},
+                }},
+               {"localisation",
+                Kind::Table,
+                {
+                    {"drift", Kind::Value, {}},            // m per sqrt(m) travelled
+                    {"correction_rate", Kind::Value, {}},  // 1/s
+                }},
+           }},
+          // [failures], [communication], [metrics]: FailureSpec, CommunicationSpec, MetricsSpec
+          {"failures",
+           Kind::Table,
+           {
+               {"robots", Kind::Value, {}},  // [1-based robot numbers]
+               {"at", Kind::Value, {}},      // [joint steps], one per entry of robots
+               {"rate", Kind::Value, {}},    // per robot per joint step
+               {"seed", Kind::Value, {}},
+           }},
+          {"communication",
+           Kind::Table,
+           {
+               {"range", Kind::Value, {}},  // cells (grid) or metres (physics); inf: shared
+               {"line_of_sight", Kind::Value, {}},
+           }},
+          {"metrics",
+           Kind::Table,
+           {
+               {"detail", Kind::Value, {}},
            }},
       }};
   return root;
@@ -1181,6 +1243,181 @@ void read_physics(const Reader& r, const toml::table& root, PhysicsSpec& physics
   r.read_int(t, "position_iterations", "physics", physics.position_iterations, 1);
 }
 
+// ---- Drive models, mixed fleets and [noise] (drive & noise) ----
+
+// robots.drive, the wheel keys and [[robots.group]]; after read_robots (robots.count read, or
+// set here from the groups' counts when nothing else fixes it).
+void read_drive(const Reader& r, const toml::table& root, const FieldSpec& field,
+                RobotsSpec& robots) {
+  const toml::table* t = r.table(root, "robots", "robots");
+  if (t == nullptr) return;
+  if (const int i = r.read_choice(t, "drive", "robots", kDriveNames); i >= 0) {
+    robots.drive = static_cast<Drive>(i);
+  }
+  r.read(t, "wheel_base", "robots", robots.wheel_base, 0.0, true);
+  r.read(t, "max_wheel_speed", "robots", robots.max_wheel_speed, 0.0, true);
+  r.read(t, "max_wheel_accel", "robots", robots.max_wheel_accel, 0.0, true);
+
+  const toml::node* groups = t->get("group");
+  if (groups == nullptr) return;
+  const auto* array = groups->as_array();
+  if (array == nullptr || array->empty()) {
+    r.fail(*groups, "robots.group", "one or more [[robots.group]] tables", found_text(*groups));
+  }
+  if (array->size() > static_cast<std::size_t>(limits::kMaxRobots)) {
+    r.fail(*groups, "robots.group", "at most " + std::to_string(limits::kMaxRobots) + " groups",
+           std::to_string(array->size()));
+  }
+  std::int64_t total = 0;
+  double largest = 0.0;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& entry = *array->get(i);
+    const std::string key = "robots.group[" + std::to_string(i) + "]";
+    const toml::table* g = entry.as_table();
+    if (g == nullptr) r.fail(entry, key, "a table", found_text(entry));
+    RobotGroup group;
+    group.where = r.ctx.where(entry);
+    group.drive = robots.drive;
+    group.radius = robots.radius;
+    group.max_speed = robots.max_speed;
+    group.max_accel = robots.max_accel;
+    group.wheel_base = robots.wheel_base;
+    group.max_wheel_speed = robots.max_wheel_speed;
+    group.max_wheel_accel = robots.max_wheel_accel;
+    if (g->get("count") == nullptr) r.fail(entry, key + ".count", "a robot count", "none");
+    r.read_int(g, "count", key, group.count, 1, limits::kMaxRobots);
+    if (const int d = r.read_choice(g, "drive", key, kDriveNames); d >= 0) {
+      group.drive = static_cast<Drive>(d);
+    }
+    r.read(g, "radius", key, group.radius, 0.0, true);
+    r.read(g, "max_speed", key, group.max_speed, 0.0, true);
+    r.read(g, "max_accel", key, group.max_accel, 0.0, true);
+    r.read(g, "wheel_base", key, group.wheel_base, 0.0, true);
+    r.read(g, "max_wheel_speed", key, group.max_wheel_speed, 0.0, true);
+    r.read(g, "max_wheel_accel", key, group.max_wheel_accel, 0.0, true);
+    if (2.0 * group.radius > field.cell_size) {
+      const toml::node* radius = g->get("radius");
+      r.fail(radius != nullptr ? *radius : entry, key + ".radius",
+             "a robot no larger than a cell: at most field.cell_size / 2 (" +
+                 format_number(field.cell_size / 2.0) + " m)",
+             "radius " + format_number(group.radius) + " m");
+    }
+    total += group.count;
+    largest = std::max(largest, group.radius);
+    robots.groups.push_back(group);
+  }
+  // The counts add up to robots.count when something fixes the count (robots.count itself,
+  // robots.starts or the map's start digits); otherwise they set it.
+  const bool count_fixed = t->get("count") != nullptr || robots.placement != Placement::Random;
+  if (count_fixed && total != robots.count) {
+    r.fail(*groups, "robots.group",
+           "group counts adding up to robots.count (" + std::to_string(robots.count) + ")",
+           std::to_string(total));
+  }
+  if (!count_fixed) {
+    if (total > limits::kMaxRobots) {
+      r.fail(*groups, "robots.group",
+             "group counts adding up to at most " + std::to_string(limits::kMaxRobots),
+             std::to_string(total));
+    }
+    robots.count = static_cast<int>(total);
+    robots.count_where = r.ctx.where(*groups);
+  }
+  robots.radius = largest;
+}
+
+void read_noise(const Reader& r, const toml::table& root, NoiseSpec& noise) {
+  const toml::table* t = r.table(root, "noise", "noise");
+  if (t == nullptr) return;
+  const toml::table* a = r.table(*t, "actuation", "noise.actuation");
+  r.read(a, "velocity", "noise.actuation", noise.actuation.velocity, 0.0, false, 1.0, false);
+  r.read(a, "slip", "noise.actuation", noise.actuation.slip, 0.0, false, 1.0, true);
+  const toml::table* sn = r.table(*t, "sensing", "noise.sensing");
+  r.read(sn, "missed_obstacle", "noise.sensing", noise.sensing.missed_obstacle, 0.0, false, 1.0,
+         false);
+  r.read(sn, "phantom_obstacle", "noise.sensing", noise.sensing.phantom_obstacle, 0.0, false, 1.0,
+         false);
+  r.read(sn, "stale_coverage", "noise.sensing", noise.sensing.stale_coverage, 0.0, false, 1.0,
+         false);
+  const toml::table* l = r.table(*t, "localisation", "noise.localisation");
+  r.read(l, "drift", "noise.localisation", noise.localisation.drift, 0.0, false, 10.0, false);
+  r.read(l, "correction_rate", "noise.localisation", noise.localisation.correction_rate, 0.0, false,
+         1000.0, false);
+}
+
+// ---- [failures], [communication], [metrics] ----
+
+void read_failures(const Reader& r, const toml::table& root, Scenario& s) {
+  FailureSpec& f = s.failures;
+  f.seed = s.seed;
+  const toml::table* t = r.table(root, "failures", "failures");
+  if (t == nullptr) return;
+  // Two parallel arrays of integers: robots (1..robots.count) and at (joint steps >= 0).
+  auto int_array = [&](std::string_view name, std::int64_t lo, std::int64_t hi,
+                       const std::string& what, auto& out) -> const toml::node* {
+    const toml::node* node = t->get(name);
+    if (node == nullptr) return nullptr;
+    const std::string key = join_key("failures", name);
+    const auto* array = node->as_array();
+    if (array == nullptr) r.fail(*node, key, "an array of " + what, found_text(*node));
+    if (array->size() > static_cast<std::size_t>(limits::kMaxRobots)) {
+      r.fail(*node, key, "at most " + std::to_string(limits::kMaxRobots) + " entries",
+             std::to_string(array->size()));
+    }
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::node& item = *array->get(i);
+      const std::string ikey = key + "[" + std::to_string(i) + "]";
+      const std::int64_t v = r.integer(item, ikey);
+      if (v < lo || v > hi) {
+        r.fail(item, ikey, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
+               value_text(item));
+      }
+      out.push_back(static_cast<typename std::decay_t<decltype(out)>::value_type>(v));
+    }
+    return node;
+  };
+  const toml::node* robots = int_array("robots", 1, s.robots.count, "robot numbers", f.robots);
+  const toml::node* at = int_array("at", 0, std::numeric_limits<std::int64_t>::max() / 2,
+                                   "joint steps", f.at);
+  for (std::size_t i = 0; i < f.robots.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (f.robots[k] == f.robots[i]) {
+        r.fail(*robots->as_array()->get(i), "failures.robots[" + std::to_string(i) + "]",
+               "each robot at most once", std::to_string(f.robots[i]));
+      }
+    }
+  }
+  if (f.robots.size() != f.at.size()) {
+    const toml::node& where = at != nullptr ? *at : *robots;
+    r.fail(where, at != nullptr ? "failures.at" : "failures.robots",
+           "as many entries in failures.at as in failures.robots (" +
+               std::to_string(f.robots.size()) + ")",
+           std::to_string(f.at.size()));
+  }
+  r.read(t, "rate", "failures", f.rate, 0.0, false, 1.0, true);
+  r.read_int(t, "seed", "failures", f.seed, 0);
+}
+
+void read_communication(const Reader& r, const toml::table& root, CommunicationSpec& c) {
+  const toml::table* t = r.table(root, "communication", "communication");
+  if (t == nullptr) return;
+  if (const toml::node* node = t->get("range")) {
+    // inf (TOML's infinity) is the default, a shared map; otherwise a finite number >= 0.
+    const auto* v = node->as_floating_point();
+    if (v != nullptr && std::isinf(v->get()) && v->get() > 0) {
+      c.range = v->get();
+    } else {
+      r.read(t, "range", "communication", c.range, 0.0, false);
+    }
+  }
+  r.read(t, "line_of_sight", "communication", c.line_of_sight);
+}
+
+void read_metrics(const Reader& r, const toml::table& root, MetricsSpec& m) {
+  const toml::table* t = r.table(root, "metrics", "metrics");
+  r.read(t, "detail", "metrics", m.detail);
+}
+
 Scenario validate(const Context& ctx, const toml::table& root) {
   const Reader r{ctx};
   Scenario s;
@@ -1192,6 +1429,7 @@ Scenario validate(const Context& ctx, const toml::table& root) {
   s.layout_seed = s.seed;
   read_field(r, root, s.field);
   read_robots(r, root, s.field, s.robots);
+  read_drive(r, root, s.field, s.robots);
   if (s.field.random) {
     // Generated obstacles keep off every cell a robot may start on.
     RandomLayoutSpec& random = *s.field.random;
@@ -1212,6 +1450,10 @@ Scenario validate(const Context& ctx, const toml::table& root) {
   read_reward(r, root, s.reward);
   read_learner(r, root, s.learner);
   read_physics(r, root, s.physics);
+  read_failures(r, root, s);
+  read_communication(r, root, s.communication);
+  read_metrics(r, root, s.metrics);
+  read_noise(r, root, s.noise);
   return s;
 }
 
@@ -1369,6 +1611,36 @@ Scenario load_scenario_string(const std::string& toml_text, const std::string& s
   for (const Override& o : overrides) apply_override(ctx, root, o);
   check_unknown_keys(ctx, root);
   return validate(ctx, root);
+}
+
+RobotModel RobotsSpec::model(int robot) const {
+  auto resolve = [](Drive drive, double radius, double max_speed, double max_accel,
+                    double wheel_base, double max_wheel_speed, double max_wheel_accel) {
+    RobotModel m;
+    m.drive = drive;
+    m.radius = radius;
+    m.max_speed = max_speed;
+    m.max_accel = max_accel;
+    m.wheel_base = wheel_base > 0.0 ? wheel_base : 2.0 * radius;
+    m.max_wheel_speed = max_wheel_speed > 0.0 ? max_wheel_speed : max_speed;
+    m.max_wheel_accel = max_wheel_accel > 0.0 ? max_wheel_accel : max_accel;
+    return m;
+  };
+  if (groups.empty()) {
+    return resolve(drive, radius, max_speed, max_accel, wheel_base, max_wheel_speed,
+                   max_wheel_accel);
+  }
+  const RobotGroup* g = &groups.back();
+  int first = 0;
+  for (const RobotGroup& group : groups) {
+    if (robot < first + group.count) {
+      g = &group;
+      break;
+    }
+    first += group.count;
+  }
+  return resolve(g->drive, g->radius, g->max_speed, g->max_accel, g->wheel_base, g->max_wheel_speed,
+                 g->max_wheel_accel);
 }
 
 const std::vector<std::string>& known_keys() {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -175,6 +176,43 @@ struct StartSpec {
   SourceLocation where;   ///< of the entry, for errors found against the raster
 };
 
+/// `robots.drive`: how a robot moves in the physics world (the grid world moves every robot one
+/// cell per joint step whatever its drive).
+enum class Drive : std::uint8_t {
+  Holonomic,     ///< "holonomic": a disc pushed in any direction (the default)
+  Differential,  ///< "differential": two wheels and a heading; turns in place, then drives
+};
+
+/// The `robots.drive` names, in Drive order.
+inline constexpr std::array<std::string_view, 2> kDriveNames{"holonomic", "differential"};
+
+/// One robot's body and drive, resolved (RobotsSpec::model): lengths in metres, speeds in m/s,
+/// accelerations in m/s^2.
+struct RobotModel {
+  Drive drive = Drive::Holonomic;
+  double radius = 0.3;
+  double max_speed = 1.0;        ///< holonomic: speed limit; differential: forward speed limit
+  double max_accel = 2.0;        ///< holonomic: acceleration limit
+  double wheel_base = 0.6;       ///< differential: distance between the wheels
+  double max_wheel_speed = 1.0;  ///< differential: speed limit of each wheel
+  double max_wheel_accel = 2.0;  ///< differential: acceleration limit of each wheel
+  bool operator==(const RobotModel&) const = default;
+};
+
+/// One `[[robots.group]]` entry: `count` robots of one model. Keys a group leaves out take the
+/// value of the same key in [robots].
+struct RobotGroup {
+  int count = 1;
+  Drive drive = Drive::Holonomic;
+  double radius = 0.3;
+  double max_speed = 1.0;
+  double max_accel = 2.0;
+  double wheel_base = 0.0;       ///< 0: 2 * radius
+  double max_wheel_speed = 0.0;  ///< 0: max_speed
+  double max_wheel_accel = 0.0;  ///< 0: max_accel
+  SourceLocation where;          ///< of the entry
+};
+
 /// Robot team.
 struct RobotsSpec {
   int count = 1;        ///< robots in the team; defaults to the number of start digits in the map
@@ -192,6 +230,22 @@ struct RobotsSpec {
   SourceLocation count_where;       ///< of robots.count (line 0 when defaulted)
   SourceLocation placement_where;   ///< of robots.placement or robots.starts
   SourceLocation separation_where;  ///< of robots.min_separation
+
+  // Drive models and mixed fleets (physics world; drive & noise).
+  Drive drive = Drive::Holonomic;  ///< robots.drive
+  double wheel_base = 0.0;         ///< metres between the wheels; 0: 2 * radius
+  double max_wheel_speed = 0.0;    ///< m/s per wheel; 0: max_speed
+  double max_wheel_accel = 0.0;    ///< m/s^2 per wheel; 0: max_accel
+  /// [[robots.group]]: robot k (from 0) belongs to the first group whose running count exceeds
+  /// k; the counts add up to robots.count. Empty: every robot is the [robots] model. With
+  /// groups, `radius` is the largest group radius (the raster is built for the largest robot).
+  std::vector<RobotGroup> groups;
+
+  /// The body and drive of robot `robot` (from 0), derived values filled in. A robot beyond the
+  /// groups' total (a run with more robots than robots.count) takes the last group's model.
+  RobotModel model(int robot) const;
+  /// True when every robot is the holonomic disc of [robots] (no drive or group key set).
+  bool uniform_holonomic() const { return drive == Drive::Holonomic && groups.empty(); }
 };
 
 enum class SensingShape : std::uint8_t { Square, Disc };
@@ -252,6 +306,82 @@ struct PhysicsSpec {
   int position_iterations = 3;
 };
 
+// ---- [noise] (issue 15: drive & noise)
+
+/// `[noise.actuation]`: what the actuators do beyond what they are told.
+struct ActuationNoise {
+  /// Standard deviation of the velocity error relative to the commanded velocity (Gaussian, per
+  /// robot and physics step): holonomic, along and across the command; differential, per wheel.
+  double velocity = 0.0;
+  /// Probability of slip: per robot and physics step the actuator's force is lost (physics
+  /// world); per robot and move the move does not happen and the robot stays (grid world).
+  double slip = 0.0;
+  bool any() const { return velocity > 0.0 || slip > 0.0; }
+};
+
+/// `[noise.sensing]`: each window cell a robot senses is misread with these probabilities (one
+/// draw per robot, window cell and joint step).
+struct SensingNoise {
+  double missed_obstacle = 0.0;   ///< an obstacle or out-of-field cell reads as uncovered
+  double phantom_obstacle = 0.0;  ///< a free cell reads as an obstacle
+  double stale_coverage = 0.0;    ///< a covered cell reads as uncovered
+  bool any() const {
+    return missed_obstacle > 0.0 || phantom_obstacle > 0.0 || stale_coverage > 0.0;
+  }
+};
+
+/// `[noise.localisation]` (physics world): the robot's estimate of its position drifts from the
+/// truth as it moves and is corrected (set to the truth) at a rate. The robot acts and observes
+/// from the estimate (the discretizer maps the estimate); coverage counts the truth.
+struct LocalisationNoise {
+  /// m per sqrt(m): after travelling L metres the error's standard deviation per axis is
+  /// drift * sqrt(L) (a random walk in the distance travelled).
+  double drift = 0.0;
+  double correction_rate = 0.0;  ///< 1/s: corrections per simulated second (Poisson); 0: never
+  bool any() const { return drift > 0.0; }
+};
+
+/// `[noise]`: one interface for actuation, sensing and localisation noise. Each kind draws from
+/// its own core::Rng stream ("noise.actuation", "noise.sensing", "noise.localisation"), so
+/// turning one on does not change the draws of another. All zero (the default): no draw at all.
+struct NoiseSpec {
+  ActuationNoise actuation;
+  SensingNoise sensing;
+  LocalisationNoise localisation;
+  bool any() const { return actuation.any() || sensing.any() || localisation.any(); }
+};
+
+// ---- [failures], [communication], [metrics] (issue 15: failures, communication, study metrics)
+
+/// `[failures]`: robots that stop for good and become obstacles where they stand. Given robots
+/// fail after given joint steps (`robots[k]` after joint step `at[k]`), and every robot fails
+/// after each joint step with probability `rate` (drawn once per robot per episode from its own
+/// stream, "failures", seeded from `seed`), the last surviving robot excepted. Off by default.
+struct FailureSpec {
+  std::vector<int> robots;       ///< failures.robots: 1-based robot numbers
+  std::vector<std::int64_t> at;  ///< failures.at: the joint step after which each fails (0: at once)
+  double rate = 0.0;             ///< failures.rate: per robot per joint step, in [0, 1)
+  std::uint64_t seed = 0;        ///< failures.seed: the stream's seed (default: the scenario's)
+  bool enabled() const { return !robots.empty() || rate > 0.0; }
+};
+
+/// `[communication]`: each robot keeps its own coverage (and map) knowledge, merged with every
+/// robot within `range` (cells in the grid world, metres in the physics world; centre to centre)
+/// after each joint step, through walls unless `line_of_sight`. Infinite range (the default) is
+/// the team's one shared map of today.
+struct CommunicationSpec {
+  double range = std::numeric_limits<double>::infinity();  ///< communication.range
+  bool line_of_sight = false;                              ///< communication.line_of_sight
+  bool limited() const { return range < std::numeric_limits<double>::infinity(); }
+};
+
+/// `[metrics]`: the per-step metrics of studies (coverage against time, redundant coverage, path
+/// length and idle time per robot, refused or failed moves by cause, messages). Off by default:
+/// the grid world's fast step keeps none of them.
+struct MetricsSpec {
+  bool detail = false;  ///< metrics.detail
+};
+
 /// A loaded, validated scenario.
 struct Scenario {
   std::string name;
@@ -267,6 +397,10 @@ struct Scenario {
   RewardSpec reward;
   LearnerSpec learner;
   PhysicsSpec physics;
+  FailureSpec failures;            ///< [failures] (off by default)
+  CommunicationSpec communication;  ///< [communication] (infinite range by default)
+  MetricsSpec metrics;             ///< [metrics] (off by default)
+  NoiseSpec noise;                 ///< [noise] (off by default)
 };
 
 /// One `--set KEY=VALUE` override, applied by dotted path before validation.

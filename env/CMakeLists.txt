@@ -1,3 +1,3 @@
 fieldcov_module(env
-  SOURCES actions.cpp task.cpp grid_world.cpp physics_world.cpp
+  SOURCES actions.cpp task.cpp grid_world.cpp physics_world.cpp realism.cpp physics_realism.cpp
   DEPS fieldcov_discretizer fieldcov_physics)

@@ -3,7 +3,9 @@
 // loop shares (the learner's, the baselines', the recorder's).
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
+#include "env/realism.h"
 #include "env/world.h"
 
 namespace fieldcov::env {
@@ -29,7 +31,32 @@ struct EpisodeStats {
   // cycle_after joint steps, its state recurring every cycle_period steps (0: no cycle found).
   std::int64_t cycle_after = 0;
   std::int64_t cycle_period = 0;
+  // Study metrics (issue 15, env/realism.h): filled, and `detail` true, by a world whose
+  // detailed() is on ([failures], [communication] with a finite range, or [metrics] detail).
+  bool detail = false;
+  std::int64_t redundant_cells = 0;  ///< target cells covered more than once (visit count > 1)
+  std::vector<double> path;          ///< per robot: cells moved (grid) or metres (physics)
+  std::vector<std::int64_t> idle;    ///< per robot: joint steps alive without leaving its cell
+  MoveFailures move_failures;        ///< refused (grid) or failed (physics) moves by cause
+  std::int64_t messages = 0;         ///< communication messages sent
+  std::int64_t bytes = 0;            ///< communication bytes sent
+  int failed_robots = 0;             ///< robots failed ([failures])
+  int lost_cells = 0;                ///< uncovered target cells the survivors could not reach
+  std::vector<CoveragePoint> trace;  ///< covered cells after reset and every joint step
 };
+
+/// The path lengths of `e` summed over robots.
+inline double total_path(const EpisodeStats& e) {
+  double sum = 0.0;
+  for (double p : e.path) sum += p;
+  return sum;
+}
+/// The idle joint steps of `e` summed over robots.
+inline std::int64_t total_idle(const EpisodeStats& e) {
+  std::int64_t sum = 0;
+  for (std::int64_t i : e.idle) sum += i;
+  return sum;
+}
 
 /// Fills the end-of-episode fields of `stats` from `world` in `state`: steps, coverage, `done`,
 /// and the physics metrics of a MetricWorld (any episode loop's tail).
@@ -47,6 +74,33 @@ void finish_episode_stats(const World& world, const typename World::State& state
     stats.collisions = m.collisions;
     stats.energy_j = m.energy_j;
     stats.failed_primitives = m.failed_primitives;
+  }
+  if constexpr (requires {
+                  world.detailed();
+                  state.study;
+                  state.failures;
+                  state.lost;
+                }) {
+    if (world.detailed()) {
+      stats.detail = true;
+      const auto& map = world.map();
+      std::int64_t redundant = 0;
+      for (int r = 0; r < map.rows; ++r) {
+        for (int c = 0; c < map.cols; ++c) {
+          if (!world.target_mask()[static_cast<std::size_t>(map.index({c, r}))]) continue;
+          redundant += state.visits[static_cast<std::size_t>(world.to_padded({c, r}))] > 1;
+        }
+      }
+      stats.redundant_cells = redundant;
+      stats.path = state.study.path;
+      stats.idle = state.study.idle;
+      stats.move_failures = state.study.failures;
+      stats.messages = state.study.messages;
+      stats.bytes = state.study.bytes;
+      stats.failed_robots = state.failures;
+      stats.lost_cells = state.lost;
+      stats.trace = state.study.trace;
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 #include "env/grid_world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "env/task.h"
@@ -79,6 +80,13 @@ GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
   s.steps = 0;
   s.done = s.uncovered == 0;
   build_strips(s);
+
+  // Issue 15: failures, limited communication, study metrics (env/realism.h).
+  m_failure = FailureModel(scenario, m_robots);
+  m_comm = scenario.communication.limited();
+  m_range = scenario.communication.range;
+  m_line_of_sight = scenario.communication.line_of_sight;
+  m_slow = m_failure.enabled() || m_comm || scenario.metrics.detail;
 }
 
 void GridWorld::build_strips(GridState& state) const {
@@ -94,6 +102,186 @@ void GridWorld::build_strips(GridState& state) const {
   }
 }
 
-void GridWorld::reset(GridState& state) const { state = m_initial; }
+void GridWorld::reset(GridState& state) const {
+  if (m_slow) [[unlikely]] {
+    const std::uint64_t episode = state.episode;
+    state = m_initial;
+    reset_detail(state, episode);
+    return;
+  }
+  state = m_initial;
+}
+
+void GridWorld::reset_detail(GridState& s, std::uint64_t episode) const {
+  s.episode = episode + 1;
+  const auto n = static_cast<std::size_t>(m_robots);
+  s.study.path.assign(n, 0.0);
+  s.study.idle.assign(n, 0);
+  s.study.trace.clear();
+  s.failed.assign(n, 0);
+  s.failures = 0;
+  s.lost = 0;
+  if (m_failure.enabled()) {
+    m_failure.schedule(episode, s.fail_at);
+  } else {
+    s.fail_at.assign(n, kNeverFails);
+  }
+  if (m_comm) {
+    // Each robot knows its own start covered; the others' only once they are in range.
+    s.know.assign(n * s.visits.size(), 0);
+    for (std::size_t i = 0; i < n; ++i) s.know[i * s.visits.size() + s.pos[i]] = 1;
+    communicate(s);
+  }
+  apply_failures(s);
+  s.study.trace.push_back({s.steps, 0.0, covered(s)});
+}
+
+void GridWorld::apply_failures(GridState& s) const {
+  if (!m_failure.enabled()) return;
+  bool any = false;
+  for (int i = 0; i < m_robots; ++i) {
+    if (s.failed[i] || s.fail_at[i] != s.steps) continue;
+    // The robot stops for good; its cell becomes an obstacle (the strips follow the code).
+    s.failed[i] = 1;
+    ++s.failures;
+    const std::int32_t p = s.pos[i];
+    if (m_strips) {
+      constexpr int kChange =
+          static_cast<int>(CellType::Obstacle) - static_cast<int>(CellType::Robot);
+      add_lanes(s.strips.data() + GridState::kStripSlack - 2 * m_delta + p,
+                m_strip_change[kMaxChange + kChange]);
+    }
+    s.codes[p] = CellType::Obstacle;
+    any = true;
+  }
+  if (!any) return;
+  // The targets the survivors can still reach: over free cells, failed robots' cells blocked.
+  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(m_map.cols) * m_map.rows, 0);
+  std::vector<core::Cell> from;
+  for (int i = 0; i < m_robots; ++i) {
+    const core::Cell c = to_cell(s.pos[i]);
+    if (s.failed[i]) {
+      blocked[static_cast<std::size_t>(m_map.index(c))] = 1;
+    } else {
+      from.push_back(c);
+    }
+  }
+  const std::vector<std::uint8_t> reach =
+      reachable_targets(m_map, m_target, blocked, from, m_actions);
+  std::int32_t uncovered = 0, lost = 0;
+  for (int r = 0; r < m_map.rows; ++r) {
+    for (int c = 0; c < m_map.cols; ++c) {
+      const std::size_t k = static_cast<std::size_t>(m_map.index({c, r}));
+      if (!m_target[k] || s.visits[to_padded({c, r})] > 0) continue;
+      if (reach[k]) {
+        ++uncovered;
+      } else {
+        ++lost;
+      }
+    }
+  }
+  s.uncovered = uncovered;
+  s.lost = lost;
+  s.done = s.uncovered == 0;
+}
+
+void GridWorld::communicate(GridState& s) const {
+  const std::size_t cells = s.visits.size();
+  const int n = m_robots;
+  // Each robot knows what it covered itself: its cell (its window's coverage is not sensed).
+  for (int i = 0; i < n; ++i) s.know[static_cast<std::size_t>(i) * cells + s.pos[i]] = 1;
+  auto linked = [&](int i, int j) {
+    // A failed robot is dead: it neither sends nor relays.
+    if (!s.failed.empty() && (s.failed[i] || s.failed[j])) return false;
+    const core::Cell a = to_cell(s.pos[i]), b = to_cell(s.pos[j]);
+    const double dc = a.col - b.col, dr = a.row - b.row;
+    if (dc * dc + dr * dr > m_range * m_range) return false;
+    if (!m_line_of_sight) return true;
+    // A wall between them: any obstacle or outside cell on the supercover of the segment between
+    // their cell centres (sampled at quarter cells).
+    const int samples = 4 * static_cast<int>(std::ceil(std::max(std::abs(dc), std::abs(dr)))) + 1;
+    for (int k = 1; k < samples; ++k) {
+      const double t = static_cast<double>(k) / samples;
+      const int c = static_cast<int>(std::lround(a.col + t * (b.col - a.col)));
+      const int r = static_cast<int>(std::lround(a.row + t * (b.row - a.row)));
+      if (m_map.at(c, r) != CellClass::Free) return false;
+    }
+    return true;
+  };
+  std::vector<int> group;
+  std::int64_t links = 0;
+  link_groups(n, linked, group, links);
+  s.study.messages += 2 * links;
+  s.study.bytes += 16 * links;
+  std::vector<std::uint8_t> scratch;
+  merge_knowledge(n, cells, group, s.know, scratch, s.study.bytes);
+}
+
+bool GridWorld::step_detail(GridState& s, std::span<const Action> actions,
+                            std::span<double> rewards) const {
+  CellType* const codes = s.codes.data();
+  std::uint16_t* const strips =
+      m_strips ? s.strips.data() + GridState::kStripSlack - 2 * m_delta : nullptr;
+  const bool failures = !s.failed.empty();
+  // 1. Moves in robot order, as step(); a failed robot does not move.
+  for (int i = 0; i < m_robots; ++i) {
+    if (failures && s.failed[i]) continue;
+    const int a = static_cast<int>(actions[i]);
+    const std::int32_t from = s.pos[i];
+    const std::int32_t to = from + m_move[a];
+    const CellType entered = codes[to];
+    bool moves = entered <= CellType::Covered;
+    bool corner = false;
+    if (moves && a >= 4) {
+      const CellType side_col = codes[from + kActionDCol[a]];
+      const CellType side_row = codes[from + kActionDRow[a] * m_stride];
+      corner = side_col == CellType::Obstacle || side_col == CellType::OutOfBounds ||
+               side_row == CellType::Obstacle || side_row == CellType::OutOfBounds;
+      moves = !corner;
+    }
+    if (!moves) {
+      ++s.study.idle[i];
+      if (corner) {
+        ++s.study.failures.corner;
+      } else if (entered == CellType::Robot) {
+        ++s.study.failures.robot;
+      } else {
+        ++s.study.failures.blocked;
+      }
+      continue;
+    }
+    if (strips != nullptr) {
+      add_lanes(strips + from, m_strip_change[kLeave]);
+      add_lanes(strips + to, m_strip_change[kEnter - static_cast<int>(entered)]);
+    }
+    codes[from] = CellType::Covered;
+    codes[to] = CellType::Robot;
+    s.pos[i] = to;
+    s.study.path[i] += a >= 4 ? std::sqrt(2.0) : 1.0;
+  }
+  // 2. Rewards and coverage in robot order, as step(); a failed robot gets 0 and covers nothing.
+  const std::size_t cells = s.visits.size();
+  for (int i = 0; i < m_robots; ++i) {
+    if (failures && s.failed[i]) {
+      rewards[i] = 0.0;
+      continue;
+    }
+    const std::int32_t p = s.pos[i];
+    const std::int32_t v = s.visits[p];
+    const int fresh = v == 0;
+    rewards[i] = m_new_cell * fresh - m_revisit * v;
+    s.first_robot[p] = static_cast<std::uint16_t>(s.first_robot[p] + (i + 1) * fresh);
+    s.uncovered -= fresh;
+    s.visits[p] = v + 1;
+    if (m_comm) s.know[static_cast<std::size_t>(i) * cells + p] = 1;
+  }
+  ++s.steps;
+  s.done = s.uncovered == 0;
+  // 3. Failures due after this step, 4. communication, 5. the coverage curve.
+  apply_failures(s);
+  if (m_comm) communicate(s);
+  s.study.trace.push_back({s.steps, 0.0, covered(s)});
+  return s.done;
+}
 
 }  // namespace fieldcov::env

@@ -17,6 +17,7 @@
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
+#include "env/realism.h"
 #include "env/task.h"
 #include "env/world.h"
 
@@ -39,6 +40,17 @@ struct GridState {
   std::int64_t steps = 0;      ///< joint steps taken
   std::int32_t uncovered = 0;  ///< reachable free cells not yet covered
   bool done = false;
+
+  // Issue 15 (env/realism.h): empty or zero unless [failures], [communication] or [metrics] is on.
+  std::uint64_t episode = 0;          ///< resets of this state (kept by reset: failure draws)
+  std::vector<std::int64_t> fail_at;  ///< per robot: joint step after which it fails
+  std::vector<std::uint8_t> failed;   ///< per robot: 1 once failed (empty: failures off)
+  std::int32_t failures = 0;          ///< robots failed
+  std::int32_t lost = 0;              ///< uncovered target cells the survivors cannot reach
+  /// Communication: per robot, per padded cell (robot-major): 1 when it knows the cell covered
+  /// (empty: infinite range).
+  std::vector<std::uint8_t> know;
+  StudyMetrics study;  ///< study metrics (empty unless detail)
 
   bool operator==(const GridState&) const = default;
 };
@@ -69,13 +81,21 @@ class GridWorld : public CoverageTask {
   /// True when every target cell is covered.
   bool is_done(const GridState& state) const { return state.done; }
   /// Target cells covered so far.
-  int covered(const GridState& state) const { return m_target_cells - state.uncovered; }
+  int covered(const GridState& state) const {
+    return m_target_cells - state.uncovered - state.lost;
+  }
+  /// Whether any of failures, limited communication or detailed metrics is on: step() then
+  /// takes the full-featured path (step_detail), not the paper's fast one.
+  bool detailed() const { return m_slow; }
 
   /// The packed observation of robot `robot` in `state`. `Cells` > 0 fixes the number of key
   /// cells at compile time (it must equal discretizer::key_cells(delta())): windows of up to
   /// 5 x 5 are then read a row at a time from the state's strips, larger ones cell by cell.
   template <int W, int Cells = 0>
   [[gnu::always_inline]] discretizer::ObsKey<W> observe(const GridState& state, int robot) const {
+    if (m_comm) [[unlikely]] {
+      return observe_known<W>(state, robot);
+    }
     if constexpr (Cells == 8 || Cells == 24) {
       // Incremental: the window's rows are maintained strip values (see GridState::strips),
       // so a key is 2 delta + 1 loads and independent multiply-adds.
@@ -139,6 +159,34 @@ class GridWorld : public CoverageTask {
   int stride() const { return m_stride; }
 
  private:
+  /// step() with failures, communication and the study metrics (grid_world.cpp).
+  bool step_detail(GridState& state, std::span<const Action> actions,
+                   std::span<double> rewards) const;
+  /// reset()'s part for them: the failure schedule, knowledge, metrics.
+  void reset_detail(GridState& state, std::uint64_t episode) const;
+  /// Fails the robots due after the state's joint step; recomputes the reachable targets.
+  void apply_failures(GridState& state) const;
+  /// Merges the knowledge of robots within range; counts messages and bytes.
+  void communicate(GridState& state) const;
+  /// observe() from the robot's own coverage knowledge (limited communication).
+  template <int W>
+  discretizer::ObsKey<W> observe_known(const GridState& state, int robot) const {
+    std::array<discretizer::CellType, discretizer::key_cells(discretizer::kMaxDelta)> cells{};
+    const std::size_t n = m_window.size();
+    const std::int32_t p = state.pos[robot];
+    const std::uint8_t* know =
+        state.know.data() + static_cast<std::size_t>(robot) * state.visits.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int32_t q = p + m_window[k];
+      discretizer::CellType t = state.codes[q];
+      if (t == discretizer::CellType::Covered || t == discretizer::CellType::Uncovered) {
+        t = know[q] ? discretizer::CellType::Covered : discretizer::CellType::Uncovered;
+      }
+      cells[k] = t;
+    }
+    return discretizer::pack<W>(std::span<const discretizer::CellType>(cells.data(), n));
+  }
+
   static constexpr std::array<std::uint64_t, 25> kPow6 = [] {
     std::array<std::uint64_t, 25> p{};
     p[0] = 1;
@@ -175,12 +223,21 @@ class GridWorld : public CoverageTask {
                                 static_cast<int>(discretizer::CellType::Robot);
   static constexpr int kEnter = kMaxChange + static_cast<int>(discretizer::CellType::Robot);
   GridState m_initial;  ///< the state reset() copies
+  // Issue 15 (env/realism.h).
+  bool m_slow = false;     ///< failures, limited communication or detailed metrics
+  bool m_comm = false;     ///< limited communication range
+  FailureModel m_failure;  ///< the failure schedule
+  double m_range = 0.0;    ///< communication range, cells
+  bool m_line_of_sight = false;
 };
 
 inline bool GridWorld::step(GridState& state, std::span<const Action> actions,
                             std::span<double> rewards) const {
   FIELDCOV_ASSERT(static_cast<int>(actions.size()) == m_robots);
   FIELDCOV_ASSERT(static_cast<int>(rewards.size()) == m_robots);
+  if (m_slow) [[unlikely]] {
+    return step_detail(state, actions, rewards);
+  }
   // Locals: the byte stores to the codes would otherwise make the compiler reload every member.
   discretizer::CellType* const codes = state.codes.data();
   // strips + p: the first of the strips holding cell p (2 delta cells before it).

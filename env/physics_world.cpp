@@ -40,6 +40,10 @@ PhysicsCoverageWorld::PhysicsCoverageWorld(const core::Scenario& scenario,
   m_occlusion = scenario.sensing.occlusion;
   m_shared = scenario.sensing.memory == core::SensingMemory::Shared;
   m_all_seen = scenario.sensing.shape == core::SensingShape::Square && !m_occlusion;
+  m_sensing_noise = scenario.noise.sensing.any();
+  m_comm = scenario.communication.limited();
+  m_detail = scenario.failures.enabled() || m_comm || scenario.metrics.detail;
+  m_failure = FailureModel(scenario, m_robots);
   if (m_config.starts.empty()) {
     m_starts = discretizer::start_cells(scenario, m_robots);
   } else {
@@ -108,7 +112,11 @@ PhysicsCoverageWorld::PhysicsCoverageWorld(const core::Scenario& scenario,
 void PhysicsCoverageWorld::reset(PhysicsCoverageState& s) const {
   // A fresh Box2D world: no contact, warm-start or broad-phase history carries over, so every
   // episode starts from the same physical state.
-  s.physics = std::make_unique<physics::PhysicsWorld>(m_scenario, m_starts, m_config.physics);
+  physics::WorldConfig physics_config = m_config.physics;
+  physics_config.noise_seed = physics::noise_seed(m_scenario.seed, s.resets);
+  s.sensing_rng = core::Rng(physics_config.noise_seed, "noise.sensing");
+  ++s.resets;
+  s.physics = std::make_unique<physics::PhysicsWorld>(m_scenario, m_starts, physics_config);
   const std::size_t padded = m_static.size();
   s.visits.assign(padded, 0);
   s.first_robot.assign(padded, 0);
@@ -116,6 +124,8 @@ void PhysicsCoverageWorld::reset(PhysicsCoverageState& s) const {
   s.known.assign(padded, 0);
   s.seen.assign(static_cast<std::size_t>(m_robots) * m_window.size(), m_all_seen ? 1 : 0);
   s.cells = m_starts;
+  s.true_cells = m_starts;
+  s.misread.assign(m_sensing_noise ? static_cast<std::size_t>(m_robots) * m_window.size() : 0, 1.0);
   s.uncovered = m_target_cells;
   for (int i = 0; i < m_robots; ++i) {
     const std::int32_t p = to_padded(m_starts[i]);
@@ -128,6 +138,7 @@ void PhysicsCoverageWorld::reset(PhysicsCoverageState& s) const {
   s.done = s.uncovered == 0;
   s.metrics = {};
   s.last = {};
+  if (m_detail) reset_detail(s);
   sense(s);
 }
 
@@ -153,6 +164,7 @@ bool PhysicsCoverageWorld::step_impl(PhysicsCoverageState& s, std::span<const Ac
   for (int i = 0; i < m_robots; ++i) {
     const int a = static_cast<int>(actions[i]);
     move_buf[i] = {kActionDCol[a], kActionDRow[a]};
+    if (m_detail && !s.failed.empty() && s.failed[i]) move_buf[i] = {0, 0};  // failed: holds
   }
   const std::span<const physics::Move> moves(move_buf.data(), m_robots);
   if (on_physics_step) {
@@ -166,13 +178,21 @@ bool PhysicsCoverageWorld::step_impl(PhysicsCoverageState& s, std::span<const Ac
   // 2. Cover and score, in robot order (see the header for the rule).
   for (int i = 0; i < m_robots; ++i) {
     const physics::PrimitiveOutcome& out = s.last.robots[i];
+    if (m_detail && !s.failed.empty() && s.failed[i]) {
+      rewards[i] = 0.0;  // failed: no reward, covers nothing, stays an obstacle on its cell
+      continue;
+    }
     const std::uint16_t tag = static_cast<std::uint16_t>(i + 1);
     auto bump = [&](core::Cell c) {
       FIELDCOV_ASSERT(m_frame.contains(c));
       const std::int32_t p = to_padded(c);
       if (s.visits[p] == 0) {
         s.first_robot[p] = tag;
-        s.uncovered -= m_is_target[p];
+        if (s.reach.empty() || s.reach[p]) {
+          s.uncovered -= m_is_target[p];
+        } else {
+          s.lost -= m_is_target[p];  // cut off by failures, yet swept
+        }
       }
       ++s.visits[p];
     };
@@ -180,12 +200,13 @@ bool PhysicsCoverageWorld::step_impl(PhysicsCoverageState& s, std::span<const Ac
     const std::int32_t v = s.visits[end];
     rewards[i] = v == 0 ? m_new_cell : -m_revisit * v;
     for (const core::Cell& c : out.swept) {
-      if (!(c == out.start) && !(c == out.end)) bump(c);
+      if (!(c == out.origin) && !(c == out.end)) bump(c);
     }
     bump(out.end);
-    s.occupants[to_padded(s.cells[i])] -= 1;
+    s.occupants[to_padded(s.true_cells[i])] -= 1;
     s.occupants[end] += 1;
-    s.cells[i] = out.end;
+    s.true_cells[i] = out.end;
+    s.cells[i] = out.believed;  // the robot's own idea of its cell (= end without noise)
     if (!out.arrived) ++s.metrics.failed_primitives;
   }
 
@@ -193,8 +214,11 @@ bool PhysicsCoverageWorld::step_impl(PhysicsCoverageState& s, std::span<const Ac
   s.metrics.sim_time_s += s.last.sim_time_s;
   s.metrics.collisions += s.last.robot_robot_contacts + s.last.robot_static_contacts;
   s.metrics.energy_j += s.last.energy_j;
+  s.metrics.turn_time_s += s.last.turn_time_s;
+  s.metrics.turn_energy_j += s.last.turn_energy_j;
   ++s.steps;
   s.done = s.uncovered == 0;
+  if (m_detail) step_detail(s);
 
   // 4. Sense, for the observations the learner takes next.
   sense(s);
@@ -203,6 +227,10 @@ bool PhysicsCoverageWorld::step_impl(PhysicsCoverageState& s, std::span<const Ac
 
 void PhysicsCoverageWorld::sense(PhysicsCoverageState& s) const {
   const std::size_t k_cells = m_window.size();
+  if (m_sensing_noise) {
+    // One draw per robot and window cell, whatever the levels (so the stream's use is fixed).
+    for (double& u : s.misread) u = s.sensing_rng.uniform();
+  }
   if (m_all_seen) {
     // Every window cell is seen, so the memory is never read: nothing to do.
     return;
@@ -260,16 +288,48 @@ void PhysicsCoverageWorld::sense(PhysicsCoverageState& s) const {
 }
 
 CellType PhysicsCoverageWorld::true_type(const PhysicsCoverageState& s, std::int32_t p) const {
+  if (!s.wreck.empty() && s.wreck[p]) return CellType::Obstacle;  // a failed robot
   if (s.occupants[p] != 0) return CellType::Robot;
   const CellType st = m_static[p];
   if (st != CellType::Uncovered) return st;
   return s.visits[p] > 0 ? CellType::Covered : CellType::Uncovered;
 }
 
+CellType PhysicsCoverageWorld::misread(CellType t, double u) const {
+  const core::SensingNoise& n = m_scenario.noise.sensing;
+  switch (t) {
+    case CellType::Obstacle:
+    case CellType::OutOfBounds:
+      return u < n.missed_obstacle ? CellType::Uncovered : t;
+    case CellType::Uncovered:
+      return u < n.phantom_obstacle ? CellType::Obstacle : t;
+    case CellType::Covered:
+      return u < n.phantom_obstacle                      ? CellType::Obstacle
+             : u < n.phantom_obstacle + n.stale_coverage ? CellType::Uncovered
+                                                         : t;
+    default:
+      return t;  // Robot, Unknown
+  }
+}
+
 void PhysicsCoverageWorld::window(const PhysicsCoverageState& s, int robot,
                                   std::span<CellType> out) const {
   const std::size_t k_cells = m_window.size();
   FIELDCOV_ASSERT(out.size() == k_cells);
+  if (m_sensing_noise) {
+    window_exact(s, robot, out);
+    if (m_comm) apply_knowledge(s, robot, out);
+    const double* u = s.misread.data() + static_cast<std::size_t>(robot) * k_cells;
+    for (std::size_t k = 0; k < k_cells; ++k) out[k] = misread(out[k], u[k]);
+    return;
+  }
+  window_exact(s, robot, out);
+  if (m_comm) apply_knowledge(s, robot, out);
+}
+
+void PhysicsCoverageWorld::window_exact(const PhysicsCoverageState& s, int robot,
+                                        std::span<CellType> out) const {
+  const std::size_t k_cells = m_window.size();
   const std::int32_t centre = to_padded(s.cells[robot]);
   if (m_all_seen) {
     for (std::size_t k = 0; k < k_cells; ++k) out[k] = true_type(s, centre + m_window[k]);

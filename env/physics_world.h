@@ -35,6 +35,18 @@
 // before (or in this step): then it reads its static type, with Covered / Uncovered for free
 // cells (coverage is always shared); robots are not remembered. With shape "square" and no
 // occlusion every cell is seen and the observation equals GridWorld's for the same cells.
+//
+// Drive models, mixed fleets and noise (issue 15; physics/world.h has the drive and the actuation
+// and localisation noise). With localisation noise the robot's cell (cell_of, the window's centre,
+// where its next move starts) is the cell of its estimate, while coverage, rewards and the Robot
+// reading of other robots count true cells (PrimitiveOutcome::origin / end / swept). Sensing
+// noise ([noise.sensing], stream "noise.sensing"): at every sensing, one uniform u per robot and
+// window cell (key order, robot order); a cell that reads Obstacle or OutOfBounds reads Uncovered
+// when u < missed_obstacle; one that reads Uncovered or Covered reads Obstacle when
+// u < phantom_obstacle, else a Covered one reads Uncovered when u < phantom_obstacle +
+// stale_coverage. Unknown and Robot cells are never misread. The noise streams are seeded at each
+// reset from the scenario's seed and the number of resets of the state so far
+// (physics::noise_seed), so every episode of a run has its own noise and the same run the same.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -47,6 +59,7 @@
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
+#include "env/realism.h"
 #include "env/task.h"
 #include "env/world.h"
 #include "physics/world.h"
@@ -59,6 +72,8 @@ struct PhysicsMetrics {
   std::int64_t collisions = 0;         ///< robot-robot and robot-field contact begins
   double energy_j = 0.0;               ///< actuator work sum |F.v| dt, joules
   std::int64_t failed_primitives = 0;  ///< primitives that did not arrive (stalled, timed out)
+  double turn_time_s = 0.0;    ///< robot-seconds spent turning in place (differential drive)
+  double turn_energy_j = 0.0;  ///< turning's share of energy_j, joules (differential drive)
   bool operator==(const PhysicsMetrics&) const = default;
 };
 
@@ -78,6 +93,23 @@ struct PhysicsCoverageState {
   bool done = false;                       ///< every target cell covered
   PhysicsMetrics metrics;                  ///< since reset
   physics::StepReport last;                ///< what the last joint step did
+  // Drive & noise (issue 15).
+  std::vector<core::Cell> true_cells;  ///< per robot: true cell of its centre (= cells without
+                                       ///< localisation noise)
+  std::uint64_t resets = 0;            ///< reset() calls on this state (the noise streams' episode)
+  core::Rng sensing_rng{0, "noise.sensing"};  ///< [noise.sensing]'s stream
+  std::vector<double> misread;  ///< per robot, per window cell: this sensing's draw (sensing noise)
+  // Failures, communication, study metrics (issue 15, env/realism.h): empty or zero unless
+  // [failures], [communication] with a finite range or [metrics] detail is on.
+  std::vector<std::int64_t> fail_at;  ///< per robot: joint step after which it fails
+  std::vector<std::uint8_t> failed;   ///< per robot: 1 once failed (empty: failures off)
+  std::int32_t failures = 0;          ///< robots failed
+  std::int32_t lost = 0;              ///< uncovered target cells the survivors cannot reach
+  std::vector<std::uint8_t> wreck;    ///< per padded cell: a failed robot stands there
+  std::vector<std::uint8_t> reach;    ///< per padded cell: reachable by survivors (after a failure)
+  std::vector<std::uint8_t> know;     ///< per robot, per padded cell: known covered (finite range)
+  std::vector<core::Point> study_pos;  ///< per robot: position after the last joint step
+  StudyMetrics study;                  ///< study metrics
 };
 
 /// Options of a physics coverage world beyond the scenario.
@@ -123,7 +155,11 @@ class PhysicsCoverageWorld : public CoverageTask {
   /// True when every target cell is covered.
   bool is_done(const PhysicsCoverageState& state) const { return state.done; }
   /// Target cells covered so far.
-  int covered(const PhysicsCoverageState& state) const { return m_target_cells - state.uncovered; }
+  int covered(const PhysicsCoverageState& state) const {
+    return m_target_cells - state.uncovered - state.lost;
+  }
+  /// Whether failures, limited communication or detailed metrics are on (env/realism.h).
+  bool detailed() const { return m_detail; }
   /// Physics metrics of the episode so far (the learner's optional stats hook).
   const PhysicsMetrics& metrics(const PhysicsCoverageState& state) const { return state.metrics; }
 
@@ -157,6 +193,9 @@ class PhysicsCoverageWorld : public CoverageTask {
                  std::span<double> rewards, const PhysicsStepObserver* on_physics_step) const;
   /// Senses every robot's window and updates the shared memory.
   void sense(PhysicsCoverageState& state) const;
+  /// window() without sensing noise.
+  void window_exact(const PhysicsCoverageState& state, int robot,
+                    std::span<discretizer::CellType> out) const;
   /// The true type of a padded cell now.
   discretizer::CellType true_type(const PhysicsCoverageState& state, std::int32_t p) const;
 
@@ -168,6 +207,24 @@ class PhysicsCoverageWorld : public CoverageTask {
   bool m_all_seen = true;  ///< square without occlusion: every window cell is seen
   bool m_occlusion = false;
   bool m_shared = true;
+  bool m_sensing_noise = false;  ///< [noise.sensing] on
+  // Failures, communication, study metrics (issue 15, env/realism.h).
+  bool m_detail = false;   ///< any of them on
+  bool m_comm = false;     ///< finite communication range
+  FailureModel m_failure;  ///< the failure schedule
+  /// reset()'s part for them.
+  void reset_detail(PhysicsCoverageState& state) const;
+  /// After a joint step: metrics, failures due, communication, the coverage curve.
+  void step_detail(PhysicsCoverageState& state) const;
+  /// Fails the robots due after the state's joint step; recomputes the reachable targets.
+  void apply_failures(PhysicsCoverageState& state) const;
+  /// Merges the knowledge of robots within range (metres); counts messages and bytes.
+  void communicate(PhysicsCoverageState& state) const;
+  /// Covered / Uncovered window cells from the robot's own knowledge (finite range).
+  void apply_knowledge(const PhysicsCoverageState& state, int robot,
+                       std::span<discretizer::CellType> out) const;
+  /// Misreads a cell type with draw u (sensing noise, see the header).
+  discretizer::CellType misread(discretizer::CellType t, double u) const;
   std::vector<core::Cell> m_offsets;     ///< (dcol, drow) of each key cell, key order
   std::vector<std::int32_t> m_window;    ///< padded offset of each key cell
   std::vector<std::uint8_t> m_in_shape;  ///< per key cell: inside the sensing shape

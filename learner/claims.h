@@ -23,6 +23,12 @@
 // claims no uncovered cell points at the nearest uncovered one (its BFS stops there); 0: nothing
 // uncovered is reachable. tests/learner/claims_test.cpp compares all of it, step by step, with
 // the one-BFS-per-robot implementation this replaced.
+//
+// Failures ([failures], env/realism.h): set_failed() takes robots out of the split. A failed
+// robot's cell stops being a target cell, its front is never started (it claims nothing, its
+// digit is 0), the balancing mean is over the survivors, the cells no survivor reaches count for
+// the first survivor, and the incremental claims split again at once: the failed robot's share
+// goes to the others.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -79,6 +85,25 @@ class ClaimSplit {
     m_path.assign(n, {});
     m_path_pos.assign(n, 0);
     m_path_generation.assign(n, 0);
+    m_failed.clear();
+    m_alive = robots;
+  }
+
+  /// Robots marked failed since build().
+  int failed_count() const { return m_robots - m_alive; }
+  /// Marks the robots of `failed` (per robot, 1: failed; empty: none) failed, standing on padded
+  /// cells `robots`; a change forces the next update() to split again.
+  void set_failed(std::span<const std::uint8_t> failed, std::span<const std::int32_t> robots) {
+    if (failed.empty()) return;
+    if (m_failed.empty()) m_failed.assign(static_cast<std::size_t>(m_robots), 0);
+    for (int j = 0; j < m_robots; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      if (!failed[ju] || m_failed[ju]) continue;
+      m_failed[ju] = 1;
+      --m_alive;
+      m_target[static_cast<std::size_t>(robots[ju])] = 0;
+      m_split_step = -1;
+    }
   }
 
   /// Claims and digits for robots standing on padded cells `robots`, with per padded cell visit
@@ -91,20 +116,22 @@ class ClaimSplit {
     std::fill(m_weight.begin(), m_weight.end(), 0.0);
     std::int64_t uncovered = 0;
     for (const std::int32_t p : m_cells) uncovered += visits[static_cast<std::size_t>(p)] == 0;
-    if (n >= 2 && uncovered > 0) {
-      const double mean = static_cast<double>(uncovered) / n;
+    if (m_alive >= 2 && uncovered > 0) {
+      const double mean = static_cast<double>(uncovered) / m_alive;
       for (int round = 0; round < kBalanceRounds; ++round) {
         split(robots, visits, uncovered);
         for (int j = 0; j < n; ++j) {
           const auto ju = static_cast<std::size_t>(j);
+          if (failed(j)) continue;
           m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
         }
       }
     }
     split(robots, visits, uncovered);
     for (int i = 0; i < n; ++i) {
-      m_digit[static_cast<std::size_t>(i)] = keep_paths ? search_path(robots, visits, i)
-                                                        : digit(robots, visits, i);
+      m_digit[static_cast<std::size_t>(i)] = failed(i)    ? 0
+                                             : keep_paths ? search_path(robots, visits, i)
+                                                          : digit(robots, visits, i);
     }
   }
 
@@ -129,10 +156,11 @@ class ClaimSplit {
       std::int64_t uncovered = 0;
       for (const std::int32_t p : m_cells) uncovered += visits[static_cast<std::size_t>(p)] == 0;
       split(robots, visits, uncovered);
-      if (n >= 2 && uncovered > 0) {
-        const double mean = static_cast<double>(uncovered) / n;
+      if (m_alive >= 2 && uncovered > 0) {
+        const double mean = static_cast<double>(uncovered) / m_alive;
         for (int j = 0; j < n; ++j) {
           const auto ju = static_cast<std::size_t>(j);
+          if (failed(j)) continue;
           m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
         }
       }
@@ -149,7 +177,7 @@ class ClaimSplit {
       }
     }
     for (int i = 0; i < n; ++i) {
-      m_digit[static_cast<std::size_t>(i)] = follow(robots, visits, i);
+      m_digit[static_cast<std::size_t>(i)] = failed(i) ? 0 : follow(robots, visits, i);
     }
   }
 
@@ -165,6 +193,8 @@ class ClaimSplit {
   const std::vector<double>& weights() const { return m_weight; }
 
  private:
+  bool failed(int j) const { return !m_failed.empty() && m_failed[static_cast<std::size_t>(j)]; }
+
   using Front = std::pair<double, int>;  // (w_j + level, j): the order fronts advance in
 
   // A new stamp for `marks` (entries equal to it are valid), clearing them when it wraps.
@@ -197,9 +227,13 @@ class ClaimSplit {
     std::priority_queue<Front, std::vector<Front>, std::greater<Front>> fronts;
     for (int j = 0; j < n; ++j) {
       const auto ju = static_cast<std::size_t>(j);
-      m_front[ju].assign(1, robots[ju]);
       m_level[ju] = 0;
       m_claimed[ju] = 0;
+      if (failed(j)) {
+        m_front[ju].clear();  // a failed robot claims nothing
+        continue;
+      }
+      m_front[ju].assign(1, robots[ju]);
       fronts.emplace(m_weight[ju], j);
     }
     std::int64_t reached = 0;
@@ -244,7 +278,9 @@ class ClaimSplit {
       }
     }
     for (int j = 0; j < n; ++j) m_reached[static_cast<std::size_t>(j)] = m_claimed[j];
-    m_claimed[0] += static_cast<int>(uncovered - reached);
+    int first = 0;  // the first survivor gets the cells no robot reaches
+    while (first + 1 < n && failed(first)) ++first;
+    m_claimed[static_cast<std::size_t>(first)] += static_cast<int>(uncovered - reached);
   }
 
   // The digit of robot i from a search (see the top of this file); `cell` (when not null) gets
@@ -385,6 +421,8 @@ class ClaimSplit {
   std::vector<std::vector<std::int32_t>> m_path;
   std::vector<std::size_t> m_path_pos;
   std::vector<std::uint32_t> m_path_generation;
+  std::vector<std::uint8_t> m_failed;  ///< per robot: failed (empty: none)
+  int m_alive = 0;                     ///< robots not failed
 };
 
 }  // namespace fieldcov::learner

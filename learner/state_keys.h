@@ -276,6 +276,36 @@ class ClaimedDirectionKeys {
     for (int i = 0; i < n; ++i) {
       m_robot_cells[static_cast<std::size_t>(i)] = world.to_padded(world.cell_of(state, i));
     }
+    if constexpr (requires { state.failed; }) {
+      // Failures (env/realism.h): the failed robots' shares go to the others.
+      // A new episode (step 0, or fewer failures than marked) starts from the whole team.
+      if (m_split.failed_count() > 0 &&
+          (state.steps == 0 || state.failures < m_split.failed_count())) {
+        build(world);
+        for (int i = 0; i < n; ++i) {
+          m_robot_cells[static_cast<std::size_t>(i)] = world.to_padded(world.cell_of(state, i));
+        }
+      }
+      if (!state.failed.empty()) m_split.set_failed(state.failed, m_robot_cells);
+    }
+    if constexpr (requires { state.know; }) {
+      // Limited communication (env/realism.h): each robot's digit comes from a split of what it
+      // knows covered (one split per robot; the incremental claims' reuse does not apply).
+      if (!state.know.empty()) {
+        const std::size_t cells = state.visits.size();
+        m_known_digits.resize(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) {
+          const std::span<const std::uint8_t> know(
+              state.know.data() + static_cast<std::size_t>(i) * cells, cells);
+          m_split.compute(m_robot_cells, know);
+          m_known_digits[static_cast<std::size_t>(i)] =
+              m_split.digits()[static_cast<std::size_t>(i)];
+        }
+        m_use_known = true;
+        return;
+      }
+    }
+    m_use_known = false;
     if constexpr (Incremental) {
       m_split.update(m_robot_cells, state.visits, state.steps);
     } else {
@@ -287,13 +317,13 @@ class ClaimedDirectionKeys {
   discretizer::ObsKey<W> key(const World& world, const typename World::State& state,
                              int robot) const {
     discretizer::ObsKey<W> k = world.template observe<W, Cells>(state, robot);
-    k.w[window_words(m_delta)] =
-        static_cast<std::uint64_t>(m_split.digits()[static_cast<std::size_t>(robot)]);
+    k.w[window_words(m_delta)] = static_cast<std::uint64_t>(
+        (m_use_known ? m_known_digits : m_split.digits())[static_cast<std::size_t>(robot)]);
     return k;
   }
 
   /// Each robot's digit after the last prepare().
-  const std::vector<int>& digits() const { return m_split.digits(); }
+  const std::vector<int>& digits() const { return m_use_known ? m_known_digits : m_split.digits(); }
   /// Joint steps between the incremental claims' splits (ClaimSplit::period()).
   int period() const { return m_split.period(); }
   /// Each robot's claim weight w_i after the last prepare().
@@ -307,7 +337,9 @@ class ClaimedDirectionKeys {
   int m_delta;
   ClaimSplit m_split;                       ///< the claims and digits (learner/claims.h)
   std::vector<std::int32_t> m_robot_cells;  ///< per robot: its padded cell
-  int m_layout = 0;  ///< layout the target cells are of (worlds with layout_index())
+  int m_layout = 0;                 ///< layout the target cells are of (worlds with layout_index())
+  std::vector<int> m_known_digits;  ///< limited communication: each robot's own digit
+  bool m_use_known = false;         ///< the last prepare() used them
 };
 
 /// The claimed direction with incremental claims (see ClaimedDirectionKeys).
