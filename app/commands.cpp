@@ -287,18 +287,45 @@ std::int64_t video_cap(const World& world, std::int64_t cap) {
   }
 }
 
+// Whether two folder names are the same folder ("" is none).
+bool same_folder(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty()) return false;
+  std::error_code ec;
+  return std::filesystem::weakly_canonical(a, ec) == std::filesystem::weakly_canonical(b, ec);
+}
+
 // eval's episodes, the first one recorded when --video or --frames asks.
 template <env::CoverageWorld World>
 struct EvalEpisodes {
   std::vector<learner::EpisodeStats> episodes;
   int frames = 0;  ///< frames recorded of episode 1
   PixelSize frame_size;
+  int resumed_after = 0;  ///< episodes an interrupted run had done (--resume), else 0
+  int stop_signal = 0;    ///< SIGINT / SIGTERM stopped the run after `episodes`, else 0
+};
+
+// eval --out's checkpoints: between episodes, the episodes done and the evaluation stream
+// (learner/checkpoint.h's format, with an empty table: the policy is the --policy file).
+template <env::CoverageWorld World>
+struct EvalCheckpoints {
+  EvalCheckpoints(core::RunDir& dir, const RunOptions& o, const EvalOptions& e, const World& w)
+      : text(eval_run_text(o, e.policy, e.epsilon, e.max_steps,
+                           learner::field_raster(w.map()).hash)),
+        checkpointer(dir, text,
+                     o.checkpoint_every ? parse_checkpoint_every(*o.checkpoint_every)
+                                        : CheckpointEvery{},
+                     no_table) {}
+  const learner::AnyQTable no_table = learner::make_qtable(1, 4);
+  std::string text;
+  Checkpointer checkpointer;
+  StopSignals signals;
 };
 
 template <env::CoverageWorld World>
 EvalEpisodes<World> run_eval_episodes(const RunOptions& o, const EvalOptions& e,
                                       const core::Scenario& scenario, EvalPolicy& p,
-                                      const EvalWorlds<World>& worlds, const EvalSize& n) {
+                                      const EvalWorlds<World>& worlds, const EvalSize& n,
+                                      core::RunDir* dir) {
   auto episode = [&](const World& w, core::Rng& rng) {
     if (p.table && e.epsilon > 0.0) return learner::evaluate_on(w, *p.table, rng, e.epsilon, n.cap);
     if (p.table) return learner::greedy_on(w, *p.table, n.cap);
@@ -309,6 +336,28 @@ EvalEpisodes<World> run_eval_episodes(const RunOptions& o, const EvalOptions& e,
   EvalEpisodes<World> out;
   if (recording) out.frame_size = check_record_options(e.record, &worlds.of(1).map());
   core::Rng rng(o.seed, "evaluation");
+  learner::TrainResult so_far;  // the episodes done, as a checkpoint holds them
+  std::optional<EvalCheckpoints<World>> checkpoints;
+  if (dir != nullptr) {
+    checkpoints.emplace(*dir, o, e, worlds.of(1));
+    std::optional<learner::Checkpoint> from;
+    if (o.resume) from = checkpoint_to_resume(dir->dir(), checkpoints->text);
+    if (from) {
+      if (static_cast<int>(from->progress.episodes.size()) > n.episodes ||
+          !rng.set_state(from->progress.rng)) {
+        throw core::InputError::message({dir->path(kCheckpointFile), 0, 0}, "checkpoint",
+                                        "does not fit this evaluation");
+      }
+      so_far.episodes = std::move(from->progress.episodes);
+      out.resumed_after = static_cast<int>(so_far.episodes.size());
+      if (!o.quiet)
+        std::fprintf(stderr, "fieldcov: resuming %s after episode %d of %d\n",
+                     dir->dir().c_str(), out.resumed_after, n.episodes);
+    } else if (o.resume && !o.quiet) {
+      std::fprintf(stderr, "fieldcov: %s holds no checkpoint: evaluating from episode 1\n",
+                   dir->dir().c_str());
+    }
+  }
   RecordOptions record = e.record;
   if (is_physics<World>() && recording && record.speed == 0) {
     // The automatic playback speed needs the episode's length: run it once unrecorded (it is
@@ -318,10 +367,10 @@ EvalEpisodes<World> run_eval_episodes(const RunOptions& o, const EvalOptions& e,
   }
   Progress progress(n.episodes, !o.quiet && Progress::stderr_is_terminal(), "eval");
   // Joint steps inside long episodes (only with a bar: no bar, no hook).
-  int done = 0;
+  int done = out.resumed_after;
   const learner::StepHook inside = [&](std::int64_t steps) { progress.update_inside(done, steps); };
   const learner::ScopedStepHook hook(progress.enabled() ? &inside : nullptr);
-  for (int k = 1; k <= n.episodes; ++k) {
+  for (int k = out.resumed_after + 1; k <= n.episodes; ++k) {
     done = k - 1;
     learner::EpisodeStats s =
         recording && k == 1
@@ -331,10 +380,17 @@ EvalEpisodes<World> run_eval_episodes(const RunOptions& o, const EvalOptions& e,
                              out.frame_size, &out.frames)
             : episode(worlds.of(k), rng);
     s.episode = k;
-    out.episodes.push_back(s);
+    so_far.episodes.push_back(s);
     progress.update(k, "steps " + std::to_string(s.steps));
+    // A checkpoint when one is due or a signal came; a signal stops the run here.
+    if (checkpoints && k < n.episodes &&
+        checkpoints->checkpointer.at_boundary({k, e.epsilon, rng, so_far, 0.0})) {
+      out.stop_signal = checkpoints->checkpointer.signal();
+      break;
+    }
   }
   progress.finish();
+  out.episodes = std::move(so_far.episodes);
   return out;
 }
 
@@ -374,15 +430,40 @@ int eval_in(const RunOptions& o, const EvalOptions& e, const core::Scenario& sce
   check_epsilon(e, policy);
   check_table_fits(o, e, policy, worlds.of(1));
   const EvalSize n = eval_size(o, e, scenario, worlds);
+  if (o.resume && (!e.record.video.empty() || !e.record.frames.empty())) {
+    throw core::InputError::message({"--resume", 0, 0}, "--resume",
+                                    "not with --video or --frames (they record episode 1)");
+  }
   std::optional<core::RunDir> run_dir;
   if (!o.out.empty())
     run_dir.emplace(o.out, core::process_command_line("eval"),
-                    core::OpenMode{.overwrite = o.overwrite});
-  const EvalEpisodes<World> run = run_eval_episodes(o, e, scenario, policy, worlds, n);
+                    core::OpenMode{.overwrite = o.overwrite, .resume = o.resume});
+  // --frames DIR is a run folder of its own (unless it is --out's): a second recording into it
+  // is refused unless --overwrite, which removes the earlier frames first, so frames of two
+  // episodes never mix.
+  std::optional<core::RunDir> frames_dir;
+  if (!e.record.frames.empty() && !same_folder(e.record.frames, o.out))
+    frames_dir.emplace(e.record.frames, core::process_command_line("eval"),
+                       core::OpenMode{.overwrite = o.overwrite});
+  const EvalEpisodes<World> run =
+      run_eval_episodes(o, e, scenario, policy, worlds, n, run_dir ? &*run_dir : nullptr);
+  if (run.stop_signal != 0) {
+    run_dir->finish(core::RunStatus::Interrupted);
+    std::fprintf(stderr,
+                 "fieldcov: eval stopped by %s after episode %zu of %d; checkpoint in %s/%s "
+                 "(continue with the same command and --resume %s)\n",
+                 run.stop_signal == SIGTERM ? "SIGTERM" : "SIGINT", run.episodes.size(),
+                 n.episodes, o.out.c_str(), kCheckpointFile, o.out.c_str());
+    return stopped_exit_status(run.stop_signal);
+  }
   const EvalSummary summary = eval_summary(o, e, scenario, policy, worlds, n, run.episodes);
-  if (run_dir) write_eval_files(o.out, run.episodes, summary);
+  if (run_dir) {
+    write_eval_files(o.out, run.episodes, summary);
+    remove_checkpoint(*run_dir);
+  }
   std::fputs(eval_report(summary, o.out).c_str(), stdout);
   std::fputs(recording_report(e.record, run.frames, run.frame_size).c_str(), stdout);
+  if (frames_dir) frames_dir->finish(core::RunStatus::Complete);
   if (run_dir) run_dir->finish(core::RunStatus::Complete);
   return 0;
 }

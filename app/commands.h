@@ -22,10 +22,10 @@ struct RunOptions {
   std::vector<std::string> sets;  ///< --set KEY=VALUE
   std::string out;                ///< --out DIR ("" = default run directory)
   bool overwrite = false;         ///< --overwrite: replace the run the --out folder holds
-  /// train --resume DIR (`out` is DIR then): continue the interrupted run in DIR from its
-  /// checkpoint (app/resume.h).
+  /// train / eval --resume DIR (`out` is DIR then): continue the interrupted run in DIR from
+  /// its checkpoint (app/resume.h).
   bool resume = false;
-  /// train --checkpoint-every N | Ns (app/resume.h); default every 60 s of training.
+  /// train / eval --checkpoint-every N | Ns (app/resume.h); default every 60 s.
   std::optional<std::string> checkpoint_every;
   bool quiet = false;             ///< --quiet: no progress bar
   std::string learner = "paper";  ///< --learner paper|tuned (train)

@@ -60,6 +60,8 @@ CLI::Option* add_overwrite(CLI::App* cmd, bool& overwrite) {
 struct Commands {
   RunOptions train, eval, render, validate, replay;
   std::string train_resume;  ///< train --resume DIR
+  std::string paper_resume;  ///< paper --resume DIR
+  std::string eval_resume;   ///< eval --resume DIR
   bool no_figures = false;
   fieldcov::app::EvalOptions eval_e;
   std::string render_out;
@@ -145,8 +147,18 @@ CLI::App* add_eval(CLI::App& app, Commands& c) {
   eval->add_option("--max-steps", e.max_steps,
                    "step cap per episode (default learner.max_steps; physics world: at most 20 "
                    "per cell to cover)");
-  eval->add_option("--out", o.out, "write episodes.csv and summary.json here");
-  add_overwrite(eval, o.overwrite);
+  auto* out = eval->add_option("--out", o.out, "write episodes.csv and summary.json here");
+  auto* overwrite = add_overwrite(eval, o.overwrite);
+  eval->add_option("--checkpoint-every", o.checkpoint_every,
+                   "with --out: write DIR/checkpoint.bin every N episodes or every Ns seconds "
+                   "(default 60s; removed when the run completes)")
+      ->type_name("N|Ns");
+  eval->add_option("--resume", c.eval_resume,
+                   "continue the interrupted (Ctrl-C, SIGTERM, killed) evaluation in DIR from its "
+                   "checkpoint, with the scenario, policy and flags it was started with")
+      ->type_name("DIR")
+      ->excludes(out)
+      ->excludes(overwrite);
   add_record_options(eval, e.record);
   return eval;
 }
@@ -179,8 +191,15 @@ CLI::App* add_paper(CLI::App& app, Commands& c) {
   auto* paper = app.add_subcommand(
       "paper", "the paper's Table I/II experiments beside the authors' numbers, with figures");
   paper->add_option("--seeds", o.seeds, "exploration seeds per run (default 5)");
-  paper->add_option("--out", o.out, "output folder (default paper/)");
-  add_overwrite(paper, o.overwrite);
+  auto* out = paper->add_option("--out", o.out, "output folder (default paper/)");
+  auto* overwrite = add_overwrite(paper, o.overwrite);
+  paper
+      ->add_option("--resume", c.paper_resume,
+                   "continue the interrupted (Ctrl-C, SIGTERM, killed) paper run in DIR, with the "
+                   "training runs it finished, given the options it was started with")
+      ->type_name("DIR")
+      ->excludes(out)
+      ->excludes(overwrite);
   paper->add_option("--world", o.world, "grid (default) or physics")
       ->check(CLI::IsMember({"grid", "physics"}));
   paper->add_option("--jobs", o.jobs, "worker threads (results do not depend on it)");
@@ -215,11 +234,23 @@ int run(const CLI::App& app, Commands& c) {
       }
       return a::cmd_train(c.train);
     }
-    if (app.got_subcommand("eval")) return a::cmd_eval(c.eval, c.eval_e);
+    if (app.got_subcommand("eval")) {
+      if (!c.eval_resume.empty()) {
+        c.eval.out = c.eval_resume;
+        c.eval.resume = true;
+      }
+      return a::cmd_eval(c.eval, c.eval_e);
+    }
     if (app.got_subcommand("render")) return a::cmd_render(c.render, c.render_out, c.render_size);
     if (app.got_subcommand("validate")) return a::cmd_validate(c.validate);
     if (app.got_subcommand("replay")) return a::cmd_replay(c.replay, c.actions_csv, c.trace_out);
-    if (app.got_subcommand("paper")) return a::cmd_paper(c.paper);
+    if (app.got_subcommand("paper")) {
+      if (!c.paper_resume.empty()) {
+        c.paper.out = c.paper_resume;
+        c.paper.resume = true;
+      }
+      return a::cmd_paper(c.paper);
+    }
     if (app.got_subcommand("sweep")) return c.sweep.run();
     if (app.got_subcommand("bench")) {
       if (c.bench_scale) return a::scale::cmd_bench_scale(c.quick, c.bench_out);

@@ -3,16 +3,20 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
 
 #include "app/format.h"
+#include "app/paper_trial.h"
 #include "app/progress.h"
 #include "app/recording.h"
+#include "app/resume.h"
 #include "app/train_figures.h"
 #include "baselines/baseline.h"
 #include "core/io.h"
@@ -46,17 +50,7 @@ constexpr int kRunCount = static_cast<int>(std::size(kRuns));
 constexpr int kTable1[] = {0, 1, 2, 3, 4};
 constexpr int kTable2[] = {5, 2, 6};
 
-struct TrialResult {
-  std::vector<std::int64_t> steps;  // per training episode
-  std::int64_t smax = 0, smin = 0;
-  double avg_after = 0.0;
-  bool greedy_done = false;
-  std::int64_t greedy_steps = 0;
-  double greedy_coverage = 0.0;
-  std::size_t q_states = 0;
-  double seconds = 0.0;
-  std::optional<learner::AnyQTable> table;  // kept for seed 1 (the coverage maps)
-};
+using TrialResult = PaperTrial;
 
 struct Baselines {
   double random_mean = 0.0;  // over the seeds, completed episodes
@@ -91,16 +85,21 @@ core::Scenario run_scenario(const core::Scenario& base, const RunSpec& r) {
   return s;
 }
 
+// One trial; nullopt when a stop signal (SIGINT, SIGTERM) ended it between two episodes.
 template <env::CoverageWorld World>
-TrialResult run_trial(const core::Scenario& base, const RunSpec& spec, int seed) {
+std::optional<TrialResult> run_trial(const core::Scenario& base, const RunSpec& spec, int seed) {
   const core::Scenario s = run_scenario(base, spec);
   const World world(s);
   // The paper's learner, on the scenario's learner.state (the paper's window by default).
-  const learner::TrainOptions options = learner::make_train_options(
+  learner::TrainOptions options = learner::make_train_options(
       s.learner, learner::LearnerName::Paper, {}, static_cast<std::uint64_t>(seed),
       learner::default_eval_cap(world, s.learner));
+  options.control.at_boundary = [](const learner::TrainPoint&) {
+    return StopSignals::received() != 0;
+  };
   learner::AnyQTable table = learner::make_qtable(world.delta(), world.actions());
   const learner::TrainResult r = learner::train_on(world, options, table);
+  if (r.interrupted) return std::nullopt;
   TrialResult t;
   for (const auto& e : r.episodes) t.steps.push_back(e.steps);
   const learner::TableOneFigures f = learner::table_one_figures(r.episodes);
@@ -182,25 +181,86 @@ render::Figure curves(const std::string& title, const std::vector<int>& runs,
   return f;
 }
 
+// Where the trials of one paper run are kept between sessions (app/paper_trial.h).
+struct TrialFiles {
+  core::RunDir& dir;
+  std::string scenario_digest;
+  std::string world;
+  int episodes = 0;
+
+  std::string description(const RunSpec& r, int seed) const {
+    return paper_trial_description(scenario_digest, world, r.robots, r.delta, seed, episodes);
+  }
+  // The finished trial of an earlier session, or nullopt (a warning when a file is unusable).
+  std::optional<TrialResult> read(const RunSpec& r, int seed) const {
+    std::string why;
+    std::optional<TrialResult> t =
+        read_paper_trial(dir.path(paper_trial_name(r.robots, r.delta, seed)),
+                         dir.path(paper_trial_table_name(r.robots, r.delta, seed)),
+                         description(r, seed), &why);
+    if (!why.empty()) {
+      std::fprintf(stderr, "fieldcov: warning: %s: %s; the trial is computed again\n",
+                   dir.path(paper_trial_name(r.robots, r.delta, seed)).c_str(), why.c_str());
+    }
+    return t;
+  }
+  void write(const RunSpec& r, int seed, const TrialResult& t) const {
+    std::string table;
+    const std::string json = paper_trial_json(description(r, seed), t, &table);
+    if (t.table) dir.write(paper_trial_table_name(r.robots, r.delta, seed), table);
+    dir.write(paper_trial_name(r.robots, r.delta, seed), json);  // last: it names the table
+  }
+  // The run completed: its results are written, the trial files go.
+  void remove_all(int seeds) const {
+    std::error_code ec;
+    for (const RunSpec& r : kRuns) {
+      for (int seed = 1; seed <= seeds; ++seed) {
+        std::filesystem::remove(dir.path(paper_trial_name(r.robots, r.delta, seed)), ec);
+        std::filesystem::remove(dir.path(paper_trial_table_name(r.robots, r.delta, seed)), ec);
+      }
+    }
+  }
+};
+
 // Every run's trials (one per seed) and baselines, and the wall time they took.
 struct PaperResults {
   std::vector<std::vector<TrialResult>> trials;  // per run, per seed
   std::vector<Baselines> baselines;              // per run
   double seconds = 0.0;
+  int reused = 0;       // trials taken from an earlier session's files
+  int stop_signal = 0;  // SIGINT / SIGTERM stopped the run (trials missing), else 0
 };
 
 // Runs every (run, seed) trial, then one baseline item per run, on `o.jobs` threads; each item
-// writes only its own slot, so the results do not depend on the number of threads.
+// writes only its own slot, so the results do not depend on the number of threads. A trial
+// found finished in `files` is taken from there; every trial computed is written there as soon
+// as it ends. After a stop signal no new item starts, and the trials in flight stop at their
+// next episode boundary and are dropped (at most --jobs trials are lost).
 template <env::CoverageWorld World>
-PaperResults run_all(const PaperOptions& o, const core::Scenario& base) {
+PaperResults run_all(const PaperOptions& o, const core::Scenario& base, const TrialFiles& files) {
   const int seeds = o.seeds;
   const int total = kRunCount * seeds;
   PaperResults out;
   out.trials.assign(kRunCount, std::vector<TrialResult>(seeds));
   out.baselines.resize(kRunCount);
+  std::vector<char> have(static_cast<std::size_t>(total), 0);
+  if (o.resume) {
+    for (int i = 0; i < total; ++i) {
+      std::optional<TrialResult> t = files.read(kRuns[i / seeds], i % seeds + 1);
+      if (!t) continue;
+      out.trials[i / seeds][i % seeds] = std::move(*t);
+      have[static_cast<std::size_t>(i)] = 1;
+      ++out.reused;
+    }
+    if (!o.quiet && out.reused > 0) {
+      std::fprintf(stderr, "fieldcov: resuming %s: %d of %d training runs are done\n",
+                   files.dir.dir().c_str(), out.reused, total);
+    }
+  }
   Progress progress(total + kRunCount, !o.quiet && Progress::stderr_is_terminal(), "paper");
   std::mutex lock;
-  std::atomic<int> next{0}, done{0};
+  std::atomic<int> next{0};
+  std::atomic<int> done{out.reused};
   const auto t0 = std::chrono::steady_clock::now();
   auto worker = [&] {
     // Joint steps inside long trials (large fields, the physics world): this thread's episode.
@@ -210,8 +270,13 @@ PaperResults run_all(const PaperOptions& o, const core::Scenario& base) {
     };
     const learner::ScopedStepHook hook(progress.enabled() ? &inside : nullptr);
     for (int i = next++; i < total + kRunCount; i = next++) {
+      if (i < total && have[static_cast<std::size_t>(i)]) continue;
+      if (StopSignals::received() != 0) break;
       if (i < total) {
-        out.trials[i / seeds][i % seeds] = run_trial<World>(base, kRuns[i / seeds], i % seeds + 1);
+        std::optional<TrialResult> t = run_trial<World>(base, kRuns[i / seeds], i % seeds + 1);
+        if (!t) break;  // stopped by a signal
+        files.write(kRuns[i / seeds], i % seeds + 1, *t);
+        out.trials[i / seeds][i % seeds] = std::move(*t);
       } else {
         out.baselines[i - total] = run_baselines<World>(base, kRuns[i - total], seeds);
       }
@@ -220,11 +285,13 @@ PaperResults run_all(const PaperOptions& o, const core::Scenario& base) {
       progress.update(d, std::to_string(d) + " of " + std::to_string(total + kRunCount));
     }
   };
+  const StopSignals signals;
   std::vector<std::thread> pool;
   for (int j = 1; j < o.jobs; ++j) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
   progress.finish();
+  out.stop_signal = StopSignals::received();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
@@ -353,8 +420,24 @@ void write_figures(const PaperOptions& o, const core::Scenario& base, PaperResul
 
 // fieldcov paper in one world: run, write runs.csv and tables.md, print, draw the figures.
 template <env::CoverageWorld World>
-int paper_in(const PaperOptions& o, const core::Scenario& base) {
-  PaperResults results = run_all<World>(o, base);
+int paper_in(const PaperOptions& o, const core::Scenario& base, core::RunDir& run) {
+  const TrialFiles files{run,
+                         core::digest_hex(core::read_file_bounded(o.scenario, std::uint64_t{64} << 20,
+                                                                  "scenario")),
+                         o.world, base.learner.episodes};
+  PaperResults results = run_all<World>(o, base, files);
+  if (results.stop_signal != 0) {
+    run.finish(core::RunStatus::Interrupted);
+    int finished = 0;
+    for (const auto& seeds : results.trials)
+      for (const TrialResult& t : seeds) finished += t.steps.empty() ? 0 : 1;
+    std::fprintf(stderr,
+                 "fieldcov: paper stopped by %s with %d of %d training runs done (kept in %s/); "
+                 "continue with the same command and --resume %s\n",
+                 results.stop_signal == SIGTERM ? "SIGTERM" : "SIGINT", finished,
+                 kRunCount * o.seeds, o.out.c_str(), o.out.c_str());
+    return stopped_exit_status(results.stop_signal);
+  }
   core::write_file_atomic(o.out + "/runs.csv", runs_csv(results));
   const std::string md = tables_md(o, base, results);
   core::write_file_atomic(o.out + "/tables.md", md);
@@ -366,9 +449,11 @@ int paper_in(const PaperOptions& o, const core::Scenario& base) {
                  e.what());
     return 1;
   }
+  files.remove_all(o.seeds);
   std::printf("\n%d training runs and %d baseline sets in %.1f s on %d thread%s; results in %s/\n",
               kRunCount * o.seeds, kRunCount, results.seconds, o.jobs, o.jobs == 1 ? "" : "s",
               o.out.c_str());
+  if (results.reused > 0) std::printf("%d training runs were taken from the interrupted run\n", results.reused);
   return 0;
 }
 
@@ -391,9 +476,11 @@ int cmd_paper(const PaperOptions& o) {
     throw core::InputError({"--world", 0, 0}, "world", "grid or physics", "'" + o.world + "'");
   check_writable_dir(o.out, "--out");
   const core::Scenario base = core::load_scenario(o.scenario);
-  core::RunDir run(o.out, core::process_command_line("paper"), {.overwrite = o.overwrite});
-  const int status = o.world == "physics" ? paper_in<env::PhysicsCoverageWorld>(o, base)
-                                          : paper_in<env::GridWorld>(o, base);
+  core::RunDir run(o.out, core::process_command_line("paper"),
+                   {.overwrite = o.overwrite, .resume = o.resume});
+  const int status = o.world == "physics" ? paper_in<env::PhysicsCoverageWorld>(o, base, run)
+                                          : paper_in<env::GridWorld>(o, base, run);
+  if (status >= 128) return status;  // stopped: run.json says interrupted
   run.finish(core::RunStatus::Complete);
   return status;
 }

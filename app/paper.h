@@ -33,11 +33,15 @@ struct PaperOptions {
   std::string out = "paper";  ///< output folder
   bool quiet = false;         ///< no progress bar
   bool overwrite = false;     ///< --overwrite: replace the run the folder holds
+  /// --resume DIR (out = DIR): continue the interrupted run there, taking its finished trials
+  bool resume = false;
 };
 
 /// Runs the experiments and writes DIR/tables.md, DIR/runs.csv, fig3-robots.png/.svg,
 /// fig5-delta.png/.svg, fig4-coverage-N<n>.png and fig6-coverage-d<d>.png. Returns the exit
-/// status; bad options throw core::InputError.
+/// status; bad options throw core::InputError. Each training run is kept in the folder as it
+/// ends (app/paper_trial.h) until the whole run is complete; SIGINT / SIGTERM stop it with an
+/// interrupted run.json and exit 130 / 143, and `resume` continues it from the trials kept.
 int cmd_paper(const PaperOptions& options);
 
 }  // namespace fieldcov::app

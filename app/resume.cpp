@@ -98,6 +98,19 @@ std::string train_run_text(const RunOptions& o, std::uint64_t field_hash) {
          opt(o.layouts) + "\n" + "set " + (sets.empty() ? "-" : sets) + "\n";
 }
 
+std::string eval_run_text(const RunOptions& o, const std::string& policy, double epsilon,
+                          const std::optional<std::int64_t>& max_steps, std::uint64_t field_hash) {
+  const bool builtin = policy == "random" || policy == "frontier" || policy == "planner";
+  const std::string policy_text =
+      builtin ? policy
+              : "digest " + core::digest_hex(core::read_file_bounded(
+                                policy, std::uint64_t{4} << 30, "policy"));
+  auto opt = [](const auto& v) { return v ? std::to_string(*v) : std::string("-"); };
+  return "fieldcov eval\n" + train_run_text(o, field_hash) + "policy " + policy_text + "\n" +
+         "epsilon " + fmt_printf("%.17g", epsilon) + "\n" + "max steps " + opt(max_steps) + "\n" +
+         "layout seed " + opt(o.layout_seed) + "\n";
+}
+
 std::optional<learner::Checkpoint> checkpoint_to_resume(const std::string& dir,
                                                         const std::string& run_text) {
   const std::string path = (std::filesystem::path(dir) / kCheckpointFile).string();

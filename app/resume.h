@@ -57,6 +57,12 @@ CheckpointEvery parse_checkpoint_every(const std::string& text);
 /// The description of a training run that its checkpoint is tied to (lines "key value").
 std::string train_run_text(const RunOptions& o, std::uint64_t field_hash);
 
+/// The description of an evaluation run (eval --out) that its checkpoint is tied to: the
+/// version, the scenario file's and the policy's digests, the field's raster and the flags that
+/// shape the episodes.
+std::string eval_run_text(const RunOptions& o, const std::string& policy, double epsilon,
+                          const std::optional<std::int64_t>& max_steps, std::uint64_t field_hash);
+
 /// The checkpoint to resume from in `dir`, checked against `run_text`: nullopt when the folder
 /// holds none (the run starts from episode 1). Throws InputError (exit 2) when the checkpoint
 /// is damaged or was written for another run, naming what differs.

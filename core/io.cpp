@@ -52,9 +52,31 @@ void set_written_hook(std::function<void(const std::string& path)> hook) {
   g_written_hook = std::move(hook);
 }
 
-void write_file_atomic(const std::string& path, const std::string& bytes) {
+std::string temporary_path_for(const std::string& path) {
   namespace fs = std::filesystem;
   static std::atomic<std::uint64_t> counter{0};
+  const fs::path target(path);
+  std::string tmp_name(1, '.');
+  tmp_name.append(target.filename().string());
+  tmp_name.append(kTmpMark);
+  tmp_name.append(std::to_string(::getpid()));
+  tmp_name.push_back('-');
+  tmp_name.append(std::to_string(counter.fetch_add(1)));
+  tmp_name.append(".tmp");
+  return (target.parent_path() / tmp_name).string();
+}
+
+void file_written(const std::string& path) {
+  std::function<void(const std::string&)> hook;
+  {
+    const std::lock_guard lock(g_hook_mutex);
+    hook = g_written_hook;
+  }
+  if (hook) hook(path);  // outside the lock: the hook may write files itself
+}
+
+void write_file_atomic(const std::string& path, const std::string& bytes) {
+  namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) {
     std::error_code ec;
@@ -63,14 +85,7 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
       throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " +
                                ec.message());
   }
-  std::string tmp_name(1, '.');
-  tmp_name.append(target.filename().string());
-  tmp_name.append(kTmpMark);
-  tmp_name.append(std::to_string(::getpid()));
-  tmp_name.push_back('-');
-  tmp_name.append(std::to_string(counter.fetch_add(1)));
-  tmp_name.append(".tmp");
-  const fs::path tmp = target.parent_path() / tmp_name;
+  const fs::path tmp = temporary_path_for(path);
   std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -89,12 +104,7 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
     fs::remove(tmp, ignored);
     throw std::runtime_error("cannot rename " + tmp.string() + " to " + path + ": " + ec.message());
   }
-  std::function<void(const std::string&)> hook;
-  {
-    const std::lock_guard lock(g_hook_mutex);
-    hook = g_written_hook;
-  }
-  if (hook) hook(path);
+  file_written(path);
 }
 
 std::uint64_t input_file_size(const std::string& path, const std::string& what) {

@@ -14,6 +14,15 @@ namespace fieldcov::core {
 /// An open core::RunDir (core/run_dir.h) whose folder holds `path` records the file.
 void write_file_atomic(const std::string& path, const std::string& bytes);
 
+/// A temporary name for writing `path` that no other writer uses (this process's id and a
+/// counter): `.<name>.fieldcov-<pid>-<n>.tmp` in the same folder. For writers that cannot go
+/// through write_file_atomic (ffmpeg writes the video itself); rename it to `path` when done
+/// and call file_written(path).
+std::string temporary_path_for(const std::string& path);
+
+/// Tells an open core::RunDir that `path` was written (write_file_atomic does it itself).
+void file_written(const std::string& path);
+
 /// Whether `name` (a file name, no folder) is a temporary file of write_file_atomic.
 bool is_atomic_temporary(const std::string& name);
 

@@ -4,7 +4,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <deque>
 #include <string>
 
 #include "core/field_kinds.h"
@@ -115,23 +114,29 @@ class LayoutGrid {
       if (ring[k]) targets.push_back(index(c.col + kDc[k], c.row + kDr[k]));
     }
     if (m_budget <= 0) return false;
-    m_seen.assign(m_cells.size(), 0);
-    m_seen[i] = 1;
-    std::deque<int> queue{targets.front()};
-    m_seen[targets.front()] = 1;
+    // A new stamp marks this search's cells, so no search clears the whole field first (on a
+    // large field that clearing, not the search, was most of a layout's time).
+    if (m_seen.size() != m_cells.size()) m_seen.assign(m_cells.size(), 0);
+    if (++m_stamp == 0) {
+      std::fill(m_seen.begin(), m_seen.end(), 0u);
+      m_stamp = 1;
+    }
+    m_seen[i] = m_stamp;
+    m_queue.clear();
+    m_queue.push_back(targets.front());
+    m_seen[targets.front()] = m_stamp;
     std::size_t found = 1;
-    while (!queue.empty() && found < targets.size()) {
+    for (std::size_t head = 0; head < m_queue.size() && found < targets.size(); ++head) {
       if (--m_budget <= 0) return false;
-      const Cell q = cell(queue.front());
-      queue.pop_front();
+      const Cell q = cell(m_queue[head]);
       for (int k = 0; k < 8; k += 2) {
         const int nc = q.col + kDc[k];
         const int nr = q.row + kDr[k];
-        if (!free(nc, nr) || m_seen[index(nc, nr)]) continue;
+        if (!free(nc, nr) || m_seen[index(nc, nr)] == m_stamp) continue;
         const int n = index(nc, nr);
-        m_seen[n] = 1;
+        m_seen[n] = m_stamp;
         if (std::find(targets.begin(), targets.end(), n) != targets.end()) ++found;
-        queue.push_back(n);
+        m_queue.push_back(n);
       }
     }
     return found == targets.size();
@@ -145,7 +150,9 @@ class LayoutGrid {
   int m_rows;
   const RandomLayoutSpec& m_spec;
   std::vector<std::uint8_t> m_keep;
-  std::vector<std::uint8_t> m_seen;
+  std::vector<std::uint32_t> m_seen;  ///< == m_stamp: seen by the current search
+  std::uint32_t m_stamp = 0;
+  std::vector<int> m_queue;
   std::int64_t m_budget = kSearchBudget;
 };
 

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/io.h"
 #include "render/gl_context.h"
 
 namespace fieldcov::render {
@@ -80,8 +81,10 @@ VideoWriter::VideoWriter(const std::string& path, const VideoConfig& config)
     std::error_code ec;
     std::filesystem::create_directories(target.parent_path(), ec);
   }
-  m_tmp = path + ".tmp.mp4";
-  m_log = path + ".ffmpeg.log";
+  // Names no other writer uses (two recordings of one file never share a temporary file);
+  // the folder's next run removes them if this one is killed (core/run_dir.h).
+  m_tmp = core::temporary_path_for(path);
+  m_log = core::temporary_path_for(path + ".ffmpeg.log");
   char fps[32];
   std::snprintf(fps, sizeof(fps), "%.6g", config.fps);
   const std::string cmd =
@@ -139,6 +142,7 @@ void VideoWriter::close() {
   std::filesystem::rename(m_tmp, m_path, ec);
   if (ec)
     throw RenderError("video: cannot rename " + m_tmp + " to " + m_path + ": " + ec.message());
+  core::file_written(m_path);
 }
 
 }  // namespace fieldcov::render
