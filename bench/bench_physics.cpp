@@ -3,6 +3,8 @@
 // schedule, and uniformly random moves) and on an open 64 x 64 m metric field with 32 robots:
 // the scenes of app/bench_scenes.h, which `fieldcov bench` measures too.
 //
+// Drive models (issue 15): holonomic against differential drive on the paper field.
+//
 // At size (issue 13): random moves of 32, 64 and 128 robots on an open 128 x 128 m field, and of
 // 64 robots on a 256 x 256 cell map with 10% random obstacles, each with the share of the time
 // outside b2World::Step (from Box2D's own per-step profile, physics::step_seconds_this_thread());
@@ -196,6 +198,47 @@ void BM_PhysicsBuildMap(benchmark::State& st) {
   st.counters["heap_bytes"] = bytes;
 }
 BENCHMARK(BM_PhysicsBuildMap)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Drive models (issue 15): uniformly random joint steps of 3 robots on the paper field, 100 per
+// episode, arg 0 holonomic (today's robots), arg 1 differential drive (turn, then drive), arg 2
+// differential with every kind of noise on. The target: differential at no less than half the
+// holonomic joint steps per second. Its counters add turn_share, the share of robot-seconds spent
+// turning in place.
+void BM_PhysicsDrivePaperField(benchmark::State& st) {
+  fieldcov::core::Scenario s = paper_run(3);
+  if (st.range(0) >= 1) s.robots.drive = fieldcov::core::Drive::Differential;
+  if (st.range(0) == 2) {
+    s.noise.actuation = {0.1, 0.02};
+    s.noise.sensing = {0.02, 0.02, 0.05};
+    s.noise.localisation = {0.05, 0.2};
+  }
+  const PhysicsCoverageWorld world(s);
+  fieldcov::core::Rng rng(1, "exploration");
+  std::int64_t steps = 0;
+  double sim = 0.0;
+  double turning = 0.0;
+  for (auto _ : st) {
+    fieldcov::env::PhysicsCoverageState state;
+    world.reset(state);
+    std::vector<fieldcov::env::Action> actions(3);
+    std::vector<double> rewards(3);
+    for (int k = 0; k < 100 && !world.is_done(state); ++k) {
+      for (auto& a : actions) a = static_cast<fieldcov::env::Action>(rng.below(4));
+      world.step(state, actions, rewards);
+    }
+    steps += state.steps;
+    sim += state.metrics.sim_time_s;
+    turning += state.metrics.turn_time_s;
+  }
+  set_counters(st, steps, sim);
+  st.counters["turn_share"] = sim > 0.0 ? turning / (3.0 * sim) : 0.0;
+}
+BENCHMARK(BM_PhysicsDrivePaperField)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
 

@@ -9,7 +9,10 @@
 //     than kOverlapTolerance of its radius. Box2D keeps resting contacts a few millimetres deep
 //     (linear slop); the deepest overlap seen is reported beside the count.
 // All three counts must be zero. bench/physics_soak.cpp runs the full soak (docs/soak.md);
-// tests/env/physics_soak_test.cpp runs a reduced one.
+// tests/env/physics_soak_test.cpp runs a reduced one. Each robot is checked with its own radius
+// (mixed fleets); a differential robot's heading must be finite too. The variants (Variant) run
+// today's holonomic robots, differential robots with every kind of noise, and a mixed fleet of
+// holonomic and smaller differential robots with noise.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -91,19 +94,22 @@ inline bool finite(const core::Point& p) { return std::isfinite(p.x()) && std::i
 /// Checks every robot of `world` (built from `field`) once and adds to the counts.
 inline void check_robots(const physics::PhysicsWorld& world, const core::FieldSpec& field,
                          Counts& counts) {
-  const double radius = world.radius();
   const physics::StaticGeometry& geometry = world.geometry();
   const discretizer::GridFrame& frame = world.frame();
   std::vector<core::Point> positions;
+  std::vector<double> radii;
   positions.reserve(static_cast<std::size_t>(world.robots()));
   for (int i = 0; i < world.robots(); ++i) {
     const core::Point p = world.position(i);
+    const double radius = world.radius(i);
     ++counts.checks;
-    if (!detail::finite(p) || !detail::finite(world.velocity(i))) {
+    if (!detail::finite(p) || !detail::finite(world.velocity(i)) ||
+        !std::isfinite(world.heading(i)) || !detail::finite(world.estimate(i))) {
       ++counts.lost;
       continue;
     }
     positions.push_back(p);
+    radii.push_back(radius);
     bool outside = false;
     bool inside = false;
     if (field.has_map()) {
@@ -155,23 +161,61 @@ inline void check_robots(const physics::PhysicsWorld& world, const core::FieldSp
   for (std::size_t i = 0; i < positions.size(); ++i) {
     for (std::size_t j = i + 1; j < positions.size(); ++j) {
       const double d = (positions[i] - positions[j]).norm();
-      if (d < 2.0 * radius) {
-        counts.max_robot_overlap = std::max(counts.max_robot_overlap, (2.0 * radius - d) / radius);
+      const double reach = radii[i] + radii[j];
+      if (d < reach) {
+        const double smaller = std::min(radii[i], radii[j]);
+        counts.max_robot_overlap = std::max(counts.max_robot_overlap, (reach - d) / smaller);
       }
     }
   }
 }
 
+/// The robots of a soak run: today's holonomic discs; differential robots with every kind of
+/// noise; a mixed fleet (half holonomic, half differential at 0.7 of the radius) with noise.
+enum class Variant : std::uint8_t { Holonomic, DifferentialNoisy, MixedNoisy };
+
+/// The name of a variant in the soak's table.
+inline const char* variant_name(Variant v) {
+  switch (v) {
+    case Variant::Holonomic:
+      return "holonomic";
+    case Variant::DifferentialNoisy:
+      return "differential + noise";
+    case Variant::MixedNoisy:
+      return "mixed + noise";
+  }
+  return "";
+}
+
 /// `robots` robots placed at random (seeded by `seed`) on `base`'s field: the scenario a soak
 /// run uses. Throws core::InputError when the field cannot hold them.
 inline core::Scenario with_team(const std::string& text, const std::string& name, int robots,
-                                std::uint64_t seed) {
-  const std::vector<core::Override> overrides{
+                                std::uint64_t seed, Variant variant = Variant::Holonomic) {
+  std::vector<core::Override> overrides{
       {"robots.count", std::to_string(robots), "soak"},
       {"robots.placement", "\"random\"", "soak"},
       {"robots.min_separation", "1", "soak"},
       {"seed", std::to_string(seed), "soak"},
   };
+  if (variant == Variant::Holonomic) return core::load_scenario_string(text, name, overrides);
+  for (const char* set :
+       {"noise.actuation.velocity=0.1", "noise.actuation.slip=0.05",
+        "noise.sensing.missed_obstacle=0.05", "noise.sensing.phantom_obstacle=0.05",
+        "noise.sensing.stale_coverage=0.05", "noise.localisation.drift=0.1",
+        "noise.localisation.correction_rate=0.5"}) {
+    overrides.push_back(core::parse_override(set));
+  }
+  if (variant == Variant::DifferentialNoisy) {
+    overrides.push_back({"robots.drive", "\"differential\"", "soak"});
+    return core::load_scenario_string(text, name, overrides);
+  }
+  const double radius = core::load_scenario_string(text, name, overrides).robots.radius;
+  const int holonomic = robots / 2;
+  std::string groups = "[";
+  if (holonomic > 0) groups += "{count=" + std::to_string(holonomic) + "},";
+  groups += "{count=" + std::to_string(robots - holonomic) +
+            ",drive=\"differential\",radius=" + std::to_string(0.7 * radius) + "}]";
+  overrides.push_back({"robots.group", groups, "soak"});
   return core::load_scenario_string(text, name, overrides);
 }
 

@@ -15,11 +15,35 @@
 // refused move in the grid world. The joint step ends when every robot has arrived or finished
 // driving back (or that too stalled or timed out), so it always ends. Robots that are done hold
 // their place while the others still move; contacts stay physical throughout.
+//
+// Drive models (core::RobotsSpec::model, per robot). A holonomic robot is a disc pushed towards
+// its goal by the approach law (physics/controller.h). A differential robot has a heading
+// (starting at 0: facing +x) and two wheels wheel_base apart with speed and acceleration limits;
+// each phase first turns in place until its nearer end (front, or back: a goal behind the robot
+// is reached driving backwards, so no turn exceeds a quarter turn) points at the goal (within
+// kTurnDone), then drives with the unicycle law v = s cos(a), w = k a' (a the bearing error, a'
+// the error of the nearer end, s the approach law's speed), turning in place again when pushed
+// more than kTurnAgain off course far from the goal. Wheel commands are clamped to
+// max_wheel_speed and changed by at most max_wheel_accel dt per step; Box2D gets the force that
+// brings the body to the wheels' velocity along the heading (no sideways slip). Arrival, stall
+// (a turn progresses when the bearing error shrinks), time-out (with the turn's time added) and
+// return are the holonomic rules. Turning time (steps spent turning in place, times dt) and
+// turning energy (the disc's rotational work, I |dw| |w|, I = m r^2 / 2) are counted.
+//
+// Noise (core::NoiseSpec), each kind from its own stream seeded from WorldConfig::noise_seed:
+// actuation ("noise.actuation": velocity error and slip per robot and physics step) and
+// localisation ("noise.localisation": the estimate's drift and its corrections). With
+// localisation noise a robot's estimate is its true position plus an offset; the controller,
+// arrival, stall and the cells of a primitive (start, target, `believed`) use the estimate, the
+// swept cells and `end` the truth. An estimate whose cell is not a free raster cell is corrected
+// at once (a robot knows it is not inside a wall). No noise: no draw, and every result is that
+// of the noise-free world bit for bit.
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
 
+#include "core/rng.h"
 #include "core/scenario.h"
 #include "discretizer/cspace.h"
 #include "discretizer/grid_map.h"
@@ -43,6 +67,32 @@ struct WorldConfig {
   double stall_window = 0.5;     ///< s: stalled when the distance to the target shrank less ...
   double stall_progress = 0.01;  ///< cells: ... than this within stall_window
   GeometryOptions geometry;      ///< test-only wrong geometry; leave default
+  /// Seed of the noise streams (noise_seed(scenario seed, episode)); unused without noise.
+  std::uint64_t noise_seed = 0;
+};
+
+/// Differential drive: a turn in place ends when the bearing error is below this (radians) ...
+inline constexpr double kTurnDone = 0.05;
+/// ... and starts again while driving when the error exceeds this, farther than kTurnNear cells
+/// from the goal.
+inline constexpr double kTurnAgain = 0.6;
+inline constexpr double kTurnNear = 0.25;
+/// A turn makes progress when the bearing error shrinks by this much (radians; the stall rule).
+inline constexpr double kTurnProgress = 0.02;
+
+/// The seed of episode `episode`'s noise streams in a run of seed `seed` (each kind then takes
+/// core::Rng(noise_seed(...), "noise.<kind>")).
+std::uint64_t noise_seed(std::uint64_t seed, std::uint64_t episode);
+
+/// A standard normal draw from `rng` (Box-Muller on two uniforms; the standard's distributions
+/// are not specified bit for bit).
+class Gaussian {
+ public:
+  double operator()(core::Rng& rng);
+
+ private:
+  double m_spare = 0.0;
+  bool m_has_spare = false;
 };
 
 /// A move of one robot in cells (column right, row down), as in env's action tables.
@@ -55,6 +105,8 @@ struct Move {
 struct RobotPose {
   core::Point position{0.0, 0.0};  ///< metres
   core::Point velocity{0.0, 0.0};  ///< m/s
+  double heading = 0.0;            ///< radians from +x (differential drive; 0 for holonomic)
+  core::Point estimate{0.0, 0.0};  ///< the robot's estimate of `position` (localisation noise)
   bool operator==(const RobotPose&) const = default;
 };
 
@@ -65,6 +117,8 @@ struct PhysicsState {
   double energy_j = 0.0;                   ///< actuator energy sum |F.v| dt, joules
   std::int64_t robot_robot_contacts = 0;   ///< contact begins between two robots
   std::int64_t robot_static_contacts = 0;  ///< contact begins between a robot and the field
+  double turn_time_s = 0.0;    ///< robot-seconds spent turning in place (differential drive)
+  double turn_energy_j = 0.0;  ///< rotational work of turning, joules (part of energy_j)
   bool operator==(const PhysicsState&) const = default;
 };
 
@@ -73,6 +127,8 @@ struct PrimitiveOutcome {
   core::Cell start;          ///< cell the primitive started from
   core::Cell target;         ///< cell it drove towards
   core::Cell end;            ///< cell of the robot's centre at the end of the joint step
+  core::Cell origin;         ///< true cell of the centre at the start (= start without noise)
+  core::Cell believed;       ///< cell of the robot's estimate at the end (= end without noise)
   bool arrived = false;      ///< reached the target cell's centre
   bool stalled = false;      ///< stopped making progress (then drove back)
   bool timed_out = false;    ///< a phase ran out of time
@@ -86,6 +142,8 @@ struct StepReport {
   int robot_robot_contacts = 0;          ///< contact begins during the step
   int robot_static_contacts = 0;         ///< contact begins during the step
   double energy_j = 0.0;                 ///< actuator energy during the step, joules
+  double turn_time_s = 0.0;              ///< robot-seconds spent turning in place
+  double turn_energy_j = 0.0;            ///< turning's share of energy_j, joules
   std::int64_t physics_steps = 0;        ///< fixed steps the joint step took
   double sim_time_s = 0.0;               ///< seconds: physics_steps * dt
 };
@@ -117,8 +175,15 @@ class PhysicsWorld {
   const discretizer::GridMap& raster() const;
   /// The static geometry given to Box2D.
   const StaticGeometry& geometry() const;
-  double radius() const;  ///< metres
-  double dt() const;      ///< seconds per physics step
+  double radius() const;                           ///< metres: the largest robot's radius
+  double dt() const;                               ///< seconds per physics step
+  double radius(int robot) const;                  ///< metres
+  const core::RobotModel& model(int robot) const;  ///< the robot's body and drive
+  double heading(int robot) const;                 ///< radians from +x (0 for holonomic)
+  /// The robot's estimate of its position (metres; position() without localisation noise).
+  core::Point estimate(int robot) const;
+  /// Cell of the robot's estimate (cell_of() without localisation noise).
+  core::Cell believed_cell(int robot) const;
 
   core::Point position(int robot) const;  ///< metres
   core::Point velocity(int robot) const;  ///< m/s
@@ -129,8 +194,11 @@ class PhysicsWorld {
   /// A copy of everything results depend on.
   PhysicsState state() const;
 
-  /// Puts a robot at rest at p (metres): for resets only, never inside a joint step.
+  /// Puts a robot at rest at p (metres), its estimate exact and its wheels still: for resets
+  /// only, never inside a joint step.
   void place(int robot, const core::Point& p);
+  /// Sets a differential robot's heading (radians from +x), at rest: for resets and tests only.
+  void set_heading(int robot, double heading);
 
   /// Starts one primitive per robot (moves.size() == robots()).
   void begin_step(std::span<const Move> moves);

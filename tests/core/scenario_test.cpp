@@ -340,7 +340,9 @@ TEST(Scenario, KnownKeysAreDottedAndComplete) {
                         "physics.position_iterations"}) {
     EXPECT_EQ(unique.count(k), 1u) << k;
   }
-  EXPECT_EQ(keys.size(), 60u);
+  // 60 before issue 15; its drive & noise keys (robots.drive, 3 wheel keys, 8 robots.group keys,
+  // 7 noise keys) and its failures, communication and metrics keys (7).
+  EXPECT_EQ(keys.size(), 60u + 19u + 7u);
   // Every key outside an array of tables can be set; none is reported unknown.
   for (const std::string& key : keys) {
     if (key.starts_with("field.")) continue;  // a field override would change the field's form
