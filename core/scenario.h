@@ -313,8 +313,8 @@ struct ActuationNoise {
   /// Standard deviation of the velocity error relative to the commanded velocity (Gaussian, per
   /// robot and physics step): holonomic, along and across the command; differential, per wheel.
   double velocity = 0.0;
-  /// Probability of slip: per robot and physics step the actuator's force is lost (physics
-  /// world); per robot and move the move does not happen and the robot stays (grid world).
+  /// Probability of slip: per robot and physics step the actuator's force is lost (the grid
+  /// world does not apply [noise] yet).
   double slip = 0.0;
   bool any() const { return velocity > 0.0 || slip > 0.0; }
 };
