@@ -19,6 +19,15 @@
 // writer died (OpenMode::resume accepts it as interrupted). A RunDir destroyed without finish()
 // (an exception) writes status "interrupted" if it wrote files, and leaves the folder as it
 // found it (its earlier run.json back) if it wrote none.
+//
+// Shards (OpenMode::shard, `sweep --shard K/N`): several processes write one folder at once,
+// each its own files. A shard takes the folder's lock shared (so shards run side by side, and a
+// plain writer, which takes it exclusive, is refused while any shard runs and the other way
+// round) and the lock of its own name exclusive (DIR/shards/<name>.lock: a second process of
+// the same shard is refused). It never removes files (temporaries included: another shard may be
+// writing them), accepts a folder holding a sweep's run or shards, and writes its manifest to
+// DIR/shards/<name>.json instead of run.json, listing the files it wrote. A plain writer that
+// finds shard manifests and no run.json takes them as an interrupted run of their command.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -47,6 +56,9 @@ struct OpenMode {
   /// train --resume, and every sweep (a rerun into its folder resumes).
   bool resume = false;
   bool resume_complete = false;  ///< with resume: accept a complete run of the same command too
+  /// Non-empty: open as this shard (e.g. "2-of-4"; letters, digits, '-' only), see above.
+  /// Implies resume; refused with overwrite.
+  std::string shard = {};
 };
 
 /// run.json's status.
@@ -65,10 +77,23 @@ struct RunManifest {
   std::string version, started, ended;
   std::string status;                    ///< "running", "interrupted" or "complete"
   std::map<std::string, RunFile> files;  ///< by name relative to the folder ('/'-separated)
+  std::map<std::string, std::string> info;  ///< what the writer added (RunDir::set_info)
 };
 
 /// Reads DIR/run.json; nullopt when there is none. Throws InputError when it is not one.
 std::optional<RunManifest> read_run_manifest(const std::string& dir);
+
+/// Reads DIR/shards/<name>.json of every shard that wrote one, by shard name. Throws
+/// InputError when one is not a manifest.
+std::map<std::string, RunManifest> read_shard_manifests(const std::string& dir);
+
+/// The shards running into `dir` now (their lock is held), by name, with their holder's text
+/// ("pid N: command line").
+std::map<std::string, std::string> running_shards(const std::string& dir);
+
+/// The holder's text ("pid N: command line") when a plain writer (not a shard) holds `dir`'s
+/// lock now; nullopt when none does.
+std::optional<std::string> folder_writer(const std::string& dir);
 
 /// The file names of the run folder `dir` (relative, '/'-separated, sorted) that fieldcov writes
 /// (episodes.csv, qtable.bin, trials/<hash>.json, figures, ...), run.json and the lock aside.
@@ -93,6 +118,10 @@ class RunDir {
   void write(const std::string& name, const std::string& bytes);
   /// The earlier run's manifest when OpenMode::resume kept it.
   const std::optional<RunManifest>& resumed() const { return m_resumed; }
+  /// Adds `key`: `value` to the manifest's "info" (e.g. the sweep file a sweep ran).
+  void set_info(const std::string& key, const std::string& value);
+  /// The manifest's name in the folder: "run.json", or "shards/<name>.json" for a shard.
+  const std::string& manifest_name() const { return m_manifest; }
   /// Writes run.json with `status` and every file of the run; the lock is released with the
   /// RunDir. Throws std::runtime_error when run.json cannot be written.
   void finish(RunStatus status);
@@ -109,7 +138,11 @@ class RunDir {
   std::string m_dir_abs;  ///< absolute, normal form: the prefix note_written matches
   CommandLine m_command;
   std::string m_started;
+  std::string m_shard;
+  std::string m_manifest = "run.json";
+  std::map<std::string, std::string> m_info;
   int m_lock_fd = -1;
+  int m_shard_lock_fd = -1;
   bool m_finished = false;
   bool m_wrote_running = false;
   std::optional<RunManifest> m_resumed;

@@ -15,11 +15,9 @@
 
 #include "core/error.h"
 #include "core/io.h"
-#include "core/movingai.h"
 #include "core/run_dir.h"
 #include "core/scenario.h"
-#include "env/grid_world.h"
-#include "env/physics_world.h"
+#include "study/sweep_engine.h"
 #include "study/sweep_file.h"
 #include "study/table.h"
 #include "study/trial.h"
@@ -76,129 +74,52 @@ class Bar {
   Clock::time_point m_last;
 };
 
-std::string trial_path(const std::string& dir, const TrialSpec& t) {
-  return (fs::path(dir) / "trials" / (t.hash + ".json")).string();
-}
-
-// The trial file's result if it holds this trial. A file that does not (edited, truncated,
-// another description) is computed again, with a warning.
-std::optional<TrialResult> read_existing(const std::string& path, const TrialSpec& t) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return std::nullopt;
-  std::string problem;
-  try {
-    const nlohmann::json j =
-        nlohmann::json::parse(core::read_file_bounded(path, core::limits::kMaxFileBytes, "trial"));
-    problem = trial_file_mismatch(j, t);
-    if (problem.empty()) {
-      if (std::optional<TrialResult> r = read_trial_json(j, t)) return r;
-      problem = "its result is incomplete";
-    }
-  } catch (const nlohmann::json::exception&) {
-    problem = "it is not JSON (truncated?)";
-  } catch (const core::InputError& e) {
-    problem = e.what();
-  }
-  std::fprintf(stderr, "fieldcov: warning: %s: %s; the trial is computed again\n", path.c_str(),
-               problem.c_str());
-  return std::nullopt;
-}
-
-std::string status_of(const TrialSpec& t, const TrialResult& r) {
-  const auto steps = r.steps();
-  return "trial " + std::to_string(t.index) + " (config " + std::to_string(t.config) + ", seed " +
-         std::to_string(t.seed) +
-         "): " + (steps ? "steps " + fmt_number(*steps) : std::string("did not finish"));
-}
-
 }  // namespace
 
-SweepReport sweep(const SweepOptions& o) {
+SweepReport sweep(const SweepOptions& o) { return sweep_with(o, thread_executor(o.jobs)); }
+
+SweepReport sweep_with(const SweepOptions& o, const Executor& executor) {
   if (o.jobs < 1) {
     throw core::InputError({"--jobs", 0, 0}, "jobs", "at least 1 worker thread",
                            std::to_string(o.jobs));
   }
+  if (o.shard && o.overwrite) {
+    throw core::InputError::message({"--overwrite", 0, 0}, "overwrite",
+                                    "not with --shard: a shard cannot replace the folder's run "
+                                    "(the other shards' files are in it)");
+  }
   const auto t0 = Clock::now();
-  const SweepSpec spec = parse_sweep(o.path);
-  const std::vector<Configuration> configs = configurations(spec);
-
-  // Every configuration's scenario is loaded, and its world built once, before any trial runs:
-  // bad keys and values fail here, naming the sweep file's line.
-  const std::string scenario_text = core::read_input_file(spec.scenario_path, "scenario");
-  std::vector<core::Scenario> scenarios;
-  std::vector<std::string> digests;
-  scenarios.reserve(configs.size());
-  for (const Configuration& c : configs) {
-    core::Scenario s = core::load_scenario(spec.scenario_path, c.overrides);
-    if (c.world == WorldKind::Physics) {
-      const env::PhysicsCoverageWorld check(s);
-    } else {
-      const env::GridWorld check(s);
-    }
-    std::string digested = scenario_text;
-    if (!s.field.map_file.empty()) {
-      digested += "\n# map file\n" + core::read_input_file(s.field.map_file, "map");
-    }
-    digests.push_back(digest(digested));
-    scenarios.push_back(std::move(s));
-  }
-
-  std::vector<TrialSpec> trials;
-  for (const Configuration& c : configs) {
-    for (std::uint64_t seed : spec.seeds) {
-      TrialSpec t;
-      t.index = static_cast<int>(trials.size());
-      t.config = c.index;
-      t.seed = seed;
-      t.description = trial_description(spec, c, seed, digests[static_cast<std::size_t>(c.index)],
-                                        scenarios[static_cast<std::size_t>(c.index)]);
-      t.hash = digest(t.description.dump());
-      trials.push_back(std::move(t));
-    }
-  }
+  const SweepPlan plan = plan_sweep(o.path);
 
   SweepReport report;
   // The default folder is named by the file's stem (even when `name` is set).
   report.out_dir = o.out.empty() ? (fs::path("sweeps") / fs::path(o.path).stem()).string() : o.out;
-  report.trials = static_cast<std::int64_t>(trials.size());
+  report.trials = static_cast<std::int64_t>(plan.trials.size());
   // A rerun into the folder resumes (unless --overwrite): the trial files are checked one by one.
-  core::RunDir run(report.out_dir, core::process_command_line("sweep"),
-                   {.overwrite = o.overwrite, .resume = !o.overwrite, .resume_complete = true});
-
-  // Finished trials of an earlier run.
-  std::vector<std::optional<TrialResult>> results(trials.size());
-  std::vector<const TrialSpec*> pending;
-  std::set<std::string> hashes;
-  for (const TrialSpec& t : trials) {
-    hashes.insert(t.hash);
-    results[static_cast<std::size_t>(t.index)] = read_existing(trial_path(report.out_dir, t), t);
-    if (results[static_cast<std::size_t>(t.index)]) {
-      ++report.reused;
-    } else {
-      pending.push_back(&t);
-    }
-  }
+  core::OpenMode mode{.overwrite = o.overwrite, .resume = !o.overwrite, .resume_complete = true};
+  if (o.shard) mode.shard = shard_name(*o.shard);
+  core::RunDir run(report.out_dir, core::process_command_line("sweep"), mode);
   {
     std::error_code ec;
-    const fs::path dir = fs::path(report.out_dir) / "trials";
-    if (fs::is_directory(dir, ec)) {
-      for (const auto& entry : fs::directory_iterator(dir, ec)) {
-        const fs::path& p = entry.path();
-        if (p.extension() == ".json" && hashes.count(p.stem().string()) == 0) ++report.stale;
-      }
-    }
+    const fs::path file = fs::absolute(o.path, ec);
+    run.set_info("sweep_file", (ec ? fs::path(o.path) : file).lexically_normal().string());
   }
+  if (o.shard) run.set_info("shard", shard_text(*o.shard));
+
+  FolderScan scan = scan_folder(report.out_dir, plan, o.shard);
+  report.reused = scan.reused;
+  report.stale = scan.stale;
+  if (o.shard) {
+    report.shard_trials = 0;
+    for (const TrialSpec& t : plan.trials) report.shard_trials += in_shard(t, *o.shard) ? 1 : 0;
+  }
+  std::vector<const TrialSpec*> pending = scan.pending;
   if (o.max_trials && static_cast<std::int64_t>(pending.size()) > *o.max_trials) {
     pending.resize(static_cast<std::size_t>(std::max<std::int64_t>(0, *o.max_trials)));
   }
 
-  // The workers: each takes the next pending trial until none is left or one failed.
   Bar bar(o.progress && !o.on_progress);
   const auto total = static_cast<std::int64_t>(pending.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::exception_ptr error;
   std::int64_t done = 0;
   auto report_progress = [&](const std::string& status) {
     if (o.on_progress) {
@@ -208,73 +129,83 @@ SweepReport sweep(const SweepOptions& o) {
     }
   };
   if (total > 0) report_progress("");
-  auto work = [&] {
-    while (!stop.load()) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= pending.size()) return;
-      const TrialSpec& t = *pending[i];
-      try {
-        const Configuration& c = configs[static_cast<std::size_t>(t.config)];
-        const TrialResult r = run_trial(scenarios[static_cast<std::size_t>(t.config)], c, t.seed,
-                                        spec.eval_episodes, spec.eval_max_steps);
-        const std::string text = trial_json(t, r).dump(2) + "\n";
-        core::write_file_atomic(trial_path(report.out_dir, t), text);
-        // The results are read back from the file's text, so a computed trial and a resumed
-        // one give the same bytes in results.csv.
-        std::optional<TrialResult> back = read_trial_json(nlohmann::json::parse(text), t);
-        FIELDCOV_ASSERT(back.has_value());
-        results[static_cast<std::size_t>(t.index)] = std::move(back);
-        const std::lock_guard lock(mutex);
-        ++done;
-        report_progress(status_of(t, r));
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        if (!error) error = std::current_exception();
-        stop = true;
-      }
-    }
+  TrialSink sink;
+  sink.store = [&](const TrialSpec& t, const ComputedTrial& c) {
+    TrialResult r = store_trial(report.out_dir, t, c);
+    ++done;
+    report_progress(trial_status(t, r));
+    scan.results[static_cast<std::size_t>(t.index)] = std::move(r);
   };
-  {
-    std::vector<std::jthread> workers;
-    const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(o.jobs), pending.size());
-    for (std::size_t k = 0; k < n; ++k) workers.emplace_back(work);
+  sink.fail = [&](const TrialSpec& t, const std::string& message) {
+    store_failure(report.out_dir, t, message);
+  };
+  std::exception_ptr error;
+  try {
+    if (!pending.empty()) executor(plan, pending, sink);
+  } catch (...) {
+    error = std::current_exception();
   }
   bar.finish();
   if (error) std::rethrow_exception(error);
   report.computed = done;
 
-  report.complete =
-      std::all_of(results.begin(), results.end(), [](const auto& r) { return r.has_value(); });
-  if (report.complete) {
-    std::vector<TrialRecord> records;
-    records.reserve(trials.size());
-    for (const TrialSpec& t : trials) {
-      records.push_back({t.index, t.config, t.seed, *results[static_cast<std::size_t>(t.index)]});
+  if (o.shard) {
+    // A shard writes its own trials only; `sweep merge` (or a plain rerun) writes the rest.
+    report.complete = true;
+    for (const TrialSpec& t : plan.trials) {
+      if (in_shard(t, *o.shard) && !scan.results[static_cast<std::size_t>(t.index)]) {
+        report.complete = false;
+      }
     }
-    const fs::path dir(report.out_dir);
-    core::write_file_atomic((dir / "results.csv").string(), results_csv(spec, configs, records));
-    core::write_file_atomic((dir / "timings.csv").string(), timings_csv(records));
-    core::write_file_atomic((dir / "table.md").string(), table_markdown(spec, configs, records));
+    report.all_trials_done = std::all_of(scan.results.begin(), scan.results.end(),
+                                         [](const auto& r) { return r.has_value(); });
+  } else {
+    report.complete = std::all_of(scan.results.begin(), scan.results.end(),
+                                  [](const auto& r) { return r.has_value(); });
+    report.all_trials_done = report.complete;
+    if (report.complete) write_outputs(report.out_dir, plan, scan.results);
   }
   run.finish(report.complete ? core::RunStatus::Complete : core::RunStatus::Interrupted);
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return report;
 }
 
-int run_sweep(const SweepOptions& o) {
-  const SweepReport r = sweep(o);
+int run_sweep(const SweepOptions& o) { return print_sweep_report(o, sweep(o)); }
+
+int print_sweep_report(const SweepOptions& o, const SweepReport& r) {
   if (!o.quiet) {
-    if (r.complete) {
+    if (r.complete && !o.shard) {
       std::fputs(core::read_file(r.out_dir + "/table.md", "table").c_str(), stdout);
       std::printf("\n");
     }
-    std::printf("sweep: %lld trials (%lld computed, %lld reused) in %.1f s with %d job%s; ",
-                static_cast<long long>(r.trials), static_cast<long long>(r.computed),
-                static_cast<long long>(r.reused), r.seconds, o.jobs, o.jobs == 1 ? "" : "s");
-    if (r.complete) {
-      std::printf("results in %s/ (results.csv, table.md, timings.csv)\n", r.out_dir.c_str());
+    std::string workers = std::to_string(o.jobs) + (o.jobs == 1 ? " job" : " jobs");
+    if (r.ranks > 0) {
+      workers = std::to_string(r.ranks) + " MPI rank" + (r.ranks == 1 ? "" : "s") + " x " + workers;
+    }
+    if (o.shard) {
+      std::printf("sweep shard %s: %lld of %lld trials (%lld computed, %lld reused) in %.1f s with "
+                  "%s; ",
+                  shard_text(*o.shard).c_str(), static_cast<long long>(r.shard_trials),
+                  static_cast<long long>(r.trials), static_cast<long long>(r.computed),
+                  static_cast<long long>(r.reused), r.seconds, workers.c_str());
+      if (!r.complete) {
+        std::printf("trials so far in %s/trials/\n", r.out_dir.c_str());
+      } else if (r.all_trials_done) {
+        std::printf("every shard is done: `fieldcov sweep merge %s` writes results.csv\n",
+                    r.out_dir.c_str());
+      } else {
+        std::printf("done; when every shard is, `fieldcov sweep merge %s` writes results.csv\n",
+                    r.out_dir.c_str());
+      }
     } else {
-      std::printf("trials so far in %s/trials/\n", r.out_dir.c_str());
+      std::printf("sweep: %lld trials (%lld computed, %lld reused) in %.1f s with %s; ",
+                  static_cast<long long>(r.trials), static_cast<long long>(r.computed),
+                  static_cast<long long>(r.reused), r.seconds, workers.c_str());
+      if (r.complete) {
+        std::printf("results in %s/ (results.csv, table.md, timings.csv)\n", r.out_dir.c_str());
+      } else {
+        std::printf("trials so far in %s/trials/\n", r.out_dir.c_str());
+      }
     }
     if (r.stale > 0) {
       std::printf(
@@ -284,10 +215,12 @@ int run_sweep(const SweepOptions& o) {
     }
   }
   if (!r.complete) {
+    const std::int64_t of = o.shard ? r.shard_trials : r.trials;
     std::fprintf(stderr,
-                 "fieldcov: sweep stopped with %lld of %lld trials finished; run it again to "
+                 "fieldcov: sweep%s stopped with %lld of %lld trials finished; run it again to "
                  "resume\n",
-                 static_cast<long long>(r.reused + r.computed), static_cast<long long>(r.trials));
+                 o.shard ? (" shard " + shard_text(*o.shard)).c_str() : "",
+                 static_cast<long long>(r.reused + r.computed), static_cast<long long>(of));
     return 1;
   }
   return 0;

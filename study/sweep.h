@@ -17,10 +17,25 @@
 // current sweep only. A changed sweep file therefore reuses exactly the trials it shares with
 // the old one and computes the rest; trial files of the old sweep that the new one does not
 // have are left alone, never read into the results (the summary line counts them).
+//
+// Beyond one machine (docs/cluster.md):
+//   --shard K/N | slurm  runs only the trials of shard K (study/shard.h: the trial's hash modulo
+//                        N) into a folder shared with the other shards, and writes no combined
+//                        output; its manifest is shards/K-of-N.json (core/run_dir.h: shards lock
+//                        the folder shared, each its own name exclusive)
+//   sweep merge DIR      (study/status.h) writes results.csv, timings.csv and table.md once every
+//                        trial is there; a rerun without --shard does the same, computing what
+//                        is missing
+//   mpirun -np P         (study/mpi_sweep.h) rank 0 hands out trials on demand and writes every
+//                        file; the other ranks compute
+//   [output] keep        trials/<hash>/qtable.bin, episodes.csv, learning-curve.svg / .png
+//   trials/<hash>.failed the error of a trial that threw (computed again on a rerun)
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+
+#include "study/shard.h"
 
 namespace fieldcov::study {
 
@@ -43,6 +58,8 @@ struct SweepOptions {
   ProgressCallback on_progress;
   /// Stop after computing this many trials (tests: an interrupted sweep); nullopt: no limit.
   std::optional<std::int64_t> max_trials;
+  /// --shard: run only this shard's trials (no combined outputs; study/shard.h).
+  std::optional<Shard> shard;
 };
 
 /// What a sweep did.
@@ -52,7 +69,12 @@ struct SweepReport {
   std::int64_t computed = 0;  ///< computed in this run
   std::int64_t reused = 0;    ///< found finished in the output folder
   std::int64_t stale = 0;     ///< trial files in the folder that belong to no trial of this sweep
-  bool complete = false;      ///< every trial finished; results.csv and table.md written
+  /// Every trial finished and results.csv and table.md written; for a shard: every trial of the
+  /// shard finished (nothing combined is written).
+  bool complete = false;
+  bool all_trials_done = false;   ///< every trial of the sweep has its file now
+  std::int64_t shard_trials = 0;  ///< with a shard: its trials
+  int ranks = 0;                  ///< MPI ranks that ran it (0: no MPI)
   double seconds = 0.0;       ///< wall time of this run
 };
 
@@ -64,5 +86,8 @@ SweepReport sweep(const SweepOptions& options);
 /// Runs a sweep and prints a summary (unless quiet). Returns the exit status: 0 when complete,
 /// 1 when stopped early (max_trials). Throws as sweep() does.
 int run_sweep(const SweepOptions& options);
+
+/// The summary run_sweep prints for `report`, and its exit status.
+int print_sweep_report(const SweepOptions& options, const SweepReport& report);
 
 }  // namespace fieldcov::study

@@ -21,9 +21,11 @@ namespace fieldcov::study {
 
 namespace {
 
-constexpr std::array<std::string_view, 7> kTopKeys = {"scenario", "seeds", "name", "description",
-                                                      "vary",     "set",   "eval"};
+constexpr std::array<std::string_view, 8> kTopKeys = {
+    "scenario", "seeds", "name", "description", "vary", "set", "eval", "output"};
 constexpr std::array<std::string_view, 2> kEvalKeys = {"episodes", "max_steps"};
+constexpr std::array<std::string_view, 1> kOutputKeys = {"keep"};
+constexpr std::array<std::string_view, 2> kKeepNames = {"qtable", "curves"};
 constexpr std::array<std::string_view, 2> kWorlds = {"grid", "physics"};
 constexpr std::array<std::string_view, 4> kPolicies = {"qlearning", "random", "frontier",
                                                        "planner"};
@@ -350,6 +352,37 @@ SweepSpec parse_sweep_string(const std::string& text, const std::string& path) {
       } else {
         throw core::InputError::message(r.where(k), "eval." + key,
                                         unknown_key(key, kEvalKeys, "eval", "[eval]"));
+      }
+    }
+  }
+
+  // output
+  if (const toml::node* node = root.get("output")) {
+    const auto* table = node->as_table();
+    if (table == nullptr)
+      throw core::InputError(r.where(*node), "output", "a table ([output])", found_text(*node));
+    for (const auto& [k, v] : *table) {
+      const std::string key(k.str());
+      if (key != "keep") {
+        throw core::InputError::message(r.where(k), "output." + key,
+                                        unknown_key(key, kOutputKeys, "output", "[output]"));
+      }
+      const auto* list = v.as_array();
+      if (list == nullptr) {
+        throw core::InputError(r.where(v), "output.keep",
+                               "a list of artifacts to keep per trial, e.g. keep = [\"qtable\", "
+                               "\"curves\"]",
+                               found_text(v));
+      }
+      for (const toml::node& element : *list) {
+        const std::size_t which = core::diag::choice(element, r.where(element), "output.keep",
+                                                     kKeepNames);
+        bool& flag = which == 0 ? spec.keep_qtable : spec.keep_curves;
+        if (flag) {
+          throw core::InputError::message(r.where(element), "output.keep",
+                                          "duplicate value " + toml_text(element));
+        }
+        flag = true;
       }
     }
   }

@@ -18,6 +18,10 @@
 //   [eval]
 //   episodes = 1      # evaluation episodes per trial (greedy after training / baseline runs)
 //   max_steps = 2000  # step cap of an evaluation episode (default: as `fieldcov eval`)
+//   [output]
+//   keep = ["qtable", "curves"]  # per-trial artifacts under trials/<hash>/ (default: none):
+//                                # qtable.bin (qlearning); episodes.csv and learning-curve.svg,
+//                                # .png (the curve: qlearning only)
 //
 // A configuration is one value of every varied key; configurations are numbered in the cross
 // product's order, the first varied key (in file order) changing slowest. A trial is one
@@ -81,6 +85,10 @@ struct SweepSpec {
   std::vector<KeyValue> set;         ///< in file order
   int eval_episodes = 1;
   std::optional<std::int64_t> eval_max_steps;  ///< nullopt: the CLI's default cap
+  /// [output] keep: the per-trial artifacts to write (not part of a trial's description: the
+  /// results do not depend on them; a resumed trial without them is computed again).
+  bool keep_qtable = false;  ///< "qtable": trials/<hash>/qtable.bin
+  bool keep_curves = false;  ///< "curves": trials/<hash>/episodes.csv, learning-curve.svg/.png
 };
 
 /// One configuration: one value of every varied key.

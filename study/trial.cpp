@@ -1,6 +1,7 @@
 #include "study/trial.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 
@@ -14,6 +15,10 @@
 #include "learner/qtable.h"
 #include "learner/options.h"
 #include "learner/runner.h"
+#include "render/figure.h"
+#include "render/font.h"
+#include "render/image.h"
+#include "render/raster_canvas.h"
 
 namespace fieldcov::study {
 
@@ -38,10 +43,59 @@ learner::LearnerOptions trial_learner(const core::Scenario& scenario, const Conf
   return learner::learner_options(scenario.learner, config.learner, set_keys(config));
 }
 
+std::string number_text(double v) {
+  char buffer[40];
+  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, r.ptr);
+}
+
+// The learning curve of a trial's training: steps per episode, moving average, parity bound (as
+// `fieldcov train` draws it).
+render::Figure learning_curve(const std::vector<env::EpisodeStats>& episodes, std::int64_t parity,
+                              const std::string& title) {
+  render::Figure f;
+  f.title = title;
+  f.x_label = "Episode";
+  f.y_label = "Joint steps to full coverage";
+  f.log_y = true;
+  render::Series raw, avg, bound;
+  raw.label = "per episode";
+  raw.color = {140, 170, 214, 255};
+  raw.width = 1.0;
+  const std::size_t n = episodes.size();
+  const std::size_t window = std::clamp<std::size_t>(n / 20, 1, 50);
+  avg.label = "moving average (" + std::to_string(window) + " episodes)";
+  avg.color = {16, 64, 140, 255};
+  avg.width = 2.4;
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double steps = static_cast<double>(episodes[i].steps);
+    raw.x.push_back(episodes[i].episode);
+    raw.y.push_back(steps);
+    sum += steps;
+    if (i >= window) sum -= static_cast<double>(episodes[i - window].steps);
+    if (i + 1 >= window) {
+      avg.x.push_back(episodes[i].episode);
+      avg.y.push_back(sum / static_cast<double>(window));
+    }
+  }
+  bound.label = "parity lower bound (" + std::to_string(parity) + ")";
+  bound.color = {200, 40, 40, 255};
+  bound.width = 1.8;
+  bound.dash = 9;
+  bound.x = {n > 0 ? raw.x.front() : 0.0, n > 0 ? raw.x.back() : 1.0};
+  bound.y = {static_cast<double>(parity), static_cast<double>(parity)};
+  f.series = {raw, avg, bound};
+  return f;
+}
+
 template <env::CoverageWorld World>
 TrialResult run_in(const World& world, const core::Scenario& scenario, const Configuration& config,
                    std::uint64_t seed, int eval_episodes,
-                   std::optional<std::int64_t> eval_max_steps) {
+                   std::optional<std::int64_t> eval_max_steps, const KeepOptions& keep,
+                   std::vector<TrialArtifact>* artifacts) {
+  const bool want = artifacts != nullptr && keep.any();
+  std::vector<env::EpisodeStats> shown;  // episodes.csv's episodes
   TrialResult r;
   r.free_cells = world.target_cells();
   r.bound_counting = world.bounds().counting;
@@ -70,23 +124,47 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
       r.episodes.push_back(to_episode(t.greedy));
       for (int k = 1; k < eval_episodes; ++k)
         r.episodes.push_back(to_episode(learner::greedy_on(world, table, cap)));
-      break;
+      if (want) {
+        if (keep.qtable) artifacts->push_back({"qtable.bin", learner::serialize_qtable(table)});
+        if (keep.curves) {
+          artifacts->push_back({"episodes.csv", episodes_csv(t.episodes)});
+          const render::Figure curve = learning_curve(
+              t.episodes, world.bounds().parity,
+              scenario.name + ": " + std::to_string(world.robots()) + " robots, delta " +
+                  std::to_string(world.delta()) + ", " + world_name(config.world) + ", seed " +
+                  std::to_string(seed));
+          // Drawn on the CPU, as `fieldcov train` draws it (throws RenderError without the font).
+          render::Font font;
+          artifacts->push_back({"learning-curve.svg", render::figure_svg(curve, &font)});
+          artifacts->push_back(
+              {"learning-curve.png", render::encode_png(render::raster_figure(curve, font),
+                                                        render::PngCompression::Fast)});
+        }
+      }
+      return r;
     }
     case PolicyKind::Random: {
       core::Rng rng(seed, "evaluation");
-      for (int k = 0; k < eval_episodes; ++k)
-        r.episodes.push_back(to_episode(learner::random_on(world, rng, cap)));
+      for (int k = 0; k < eval_episodes; ++k) {
+        shown.push_back(learner::random_on(world, rng, cap));
+        shown.back().episode = k + 1;
+        r.episodes.push_back(to_episode(shown.back()));
+      }
       break;
     }
     case PolicyKind::Frontier:
     case PolicyKind::Planner: {
       const auto kind = config.policy == PolicyKind::Frontier ? baselines::BaselineKind::Frontier
                                                               : baselines::BaselineKind::Planner;
-      for (int k = 0; k < eval_episodes; ++k)
-        r.episodes.push_back(to_episode(baselines::baseline_episode(world, kind, cap)));
+      for (int k = 0; k < eval_episodes; ++k) {
+        shown.push_back(baselines::baseline_episode(world, kind, cap));
+        shown.back().episode = k + 1;
+        r.episodes.push_back(to_episode(shown.back()));
+      }
       break;
     }
   }
+  if (want && keep.curves) artifacts->push_back({"episodes.csv", episodes_csv(shown)});
   return r;
 }
 
@@ -134,6 +212,38 @@ std::optional<double> TrialResult::sim_time_s() const {
 
 std::string digest(const std::string& bytes) { return core::digest_hex(bytes); }
 
+std::vector<std::string> artifact_names(const KeepOptions& keep, const Configuration& config) {
+  std::vector<std::string> out;
+  const bool q = config.policy == PolicyKind::QLearning;
+  if (keep.qtable && q) out.push_back("qtable.bin");
+  if (keep.curves) {
+    out.push_back("episodes.csv");
+    if (q) {
+      out.push_back("learning-curve.svg");
+      out.push_back("learning-curve.png");
+    }
+  }
+  return out;
+}
+
+std::string episodes_csv(const std::vector<env::EpisodeStats>& episodes) {
+  std::string out =
+      "episode,steps,reward,epsilon,covered,free,q_states,sim_time_s,collisions,energy_j\n";
+  for (const auto& e : episodes) {
+    out += std::to_string(e.episode) + "," + std::to_string(e.steps) + "," +
+           number_text(e.reward) + "," + number_text(e.epsilon) + "," +
+           std::to_string(e.covered) + "," + std::to_string(e.target) + "," +
+           std::to_string(e.q_states) + ",";
+    if (e.physics) {
+      out += number_text(e.sim_time_s) + "," + std::to_string(e.collisions) + "," +
+             number_text(e.energy_j) + "\n";
+    } else {
+      out += ",,\n";
+    }
+  }
+  return out;
+}
+
 ordered_json trial_description(const SweepSpec& spec, const Configuration& config,
                                std::uint64_t seed, const std::string& scenario_digest,
                                const core::Scenario& scenario) {
@@ -165,15 +275,16 @@ ordered_json trial_description(const SweepSpec& spec, const Configuration& confi
 
 TrialResult run_trial(const core::Scenario& scenario, const Configuration& config,
                       std::uint64_t seed, int eval_episodes,
-                      std::optional<std::int64_t> eval_max_steps) {
+                      std::optional<std::int64_t> eval_max_steps, const KeepOptions& keep,
+                      std::vector<TrialArtifact>* artifacts) {
   const auto t0 = std::chrono::steady_clock::now();
   TrialResult r;
   if (config.world == WorldKind::Physics) {
     const env::PhysicsCoverageWorld world(scenario);
-    r = run_in(world, scenario, config, seed, eval_episodes, eval_max_steps);
+    r = run_in(world, scenario, config, seed, eval_episodes, eval_max_steps, keep, artifacts);
   } else {
     const env::GridWorld world(scenario);
-    r = run_in(world, scenario, config, seed, eval_episodes, eval_max_steps);
+    r = run_in(world, scenario, config, seed, eval_episodes, eval_max_steps, keep, artifacts);
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

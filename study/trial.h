@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scenario.h"
+#include "env/episode.h"
 #include "study/sweep_file.h"
 
 namespace fieldcov::study {
@@ -88,11 +89,38 @@ nlohmann::ordered_json trial_description(const SweepSpec& spec, const Configurat
 /// 16 hex digits of FNV-1a 64 of `bytes`, finished by core::mix64.
 std::string digest(const std::string& bytes);
 
+/// A file a trial keeps under trials/<hash>/ ([output] keep).
+struct TrialArtifact {
+  std::string name;   ///< file name: qtable.bin, episodes.csv, learning-curve.svg, .png
+  std::string bytes;  ///< its contents
+  bool operator==(const TrialArtifact&) const = default;
+};
+
+/// Which artifacts a trial keeps.
+struct KeepOptions {
+  bool qtable = false;  ///< qtable.bin (qlearning trials)
+  bool curves = false;  ///< episodes.csv (every trial) and learning-curve.svg, .png (qlearning)
+  bool any() const { return qtable || curves; }
+};
+
+/// The names of the artifacts a trial of `config` keeps with `keep`, in the order run_trial
+/// gives them.
+std::vector<std::string> artifact_names(const KeepOptions& keep, const Configuration& config);
+
+/// episodes.csv of a trial's episodes: the columns `fieldcov train` and `eval` write (episode,
+/// steps, reward, epsilon, covered, free, q_states, sim_time_s, collisions, energy_j).
+std::string episodes_csv(const std::vector<env::EpisodeStats>& episodes);
+
 /// Runs a trial of `config` with `seed` on `scenario` (loaded with the configuration's
-/// overrides). `eval_episodes` >= 1; `eval_max_steps` nullopt: the CLI's default cap.
+/// overrides). `eval_episodes` >= 1; `eval_max_steps` nullopt: the CLI's default cap. With
+/// `keep` and `artifacts`, the kept files are appended to `artifacts` (artifact_names' order):
+/// a qlearning trial's training episodes (a baseline's or random trial's evaluation episodes)
+/// and its table, exactly as `fieldcov train` / `eval` with the same scenario and seed write
+/// them. The result does not depend on `keep`.
 TrialResult run_trial(const core::Scenario& scenario, const Configuration& config,
                       std::uint64_t seed, int eval_episodes,
-                      std::optional<std::int64_t> eval_max_steps);
+                      std::optional<std::int64_t> eval_max_steps, const KeepOptions& keep = {},
+                      std::vector<TrialArtifact>* artifacts = nullptr);
 
 /// The trial file: {"format", "hash", "description", "result", "timing", "checksum"}; the
 /// checksum is digest() of the rest of the file (its JSON, keys sorted, compact), so an edited
