@@ -1,4 +1,4 @@
-// A sweep under `mpirun --oversubscribe -np 3` killed halfway (SIGKILL to mpirun and every rank,
+// A sweep under `mpirun --oversubscribe -np 3` killed halfway (SIGKILL to every rank and mpirun,
 // as when a node is lost or a wall-time limit ends the job) and rerun into the same folder under
 // MPI finishes with the results.csv of `--jobs 1`, reusing the trials finished before the kill;
 // the kept artifacts sent by the workers are a local sweep's; bad input is answered once.
@@ -43,15 +43,15 @@ TEST(MpiSweepSlow, KilledHalfwayAndRerunFinishesIdentical) {
       dir, quote(testing::kBinary) + " sweep " + quote(file) + " --jobs 1 --quiet --out one");
   ASSERT_EQ(one.status, 0) << one.err;
 
-  // mpirun in a session of its own; SIGKILL to the whole process group once 4 trial files are
-  // there. The command's status is the killed mpirun's (128 + 9).
+  // SIGKILL to mpirun's ranks (its children) and to mpirun once 4 trial files are there. The
+  // command's status is the killed mpirun's (128 + 9).
   const std::string cut = quote(dir / "cut");
   const std::string cmd =
-      "cd " + quote(dir.path()) + " && (setsid sh -c " +
-      quote("exec " + testing::mpirun_command(3, "sweep " + quote(file) + " --quiet --out " + cut)) +
+      "cd " + quote(dir.path()) + " && (" +
+      testing::mpirun_command(3, "sweep " + quote(file) + " --quiet --out " + cut) +
       " >/dev/null 2>&1 & pid=$!; while kill -0 $pid 2>/dev/null; do n=$(ls " + cut +
-      "/trials/*.json 2>/dev/null | wc -l); if [ \"$n\" -ge 4 ]; then kill -9 -- -$pid; break; "
-      "fi; sleep 0.02; done; wait $pid) 2>/dev/null";
+      "/trials/*.json 2>/dev/null | wc -l); if [ \"$n\" -ge 4 ]; then pkill -9 -P $pid; "
+      "kill -9 $pid; break; fi; sleep 0.02; done; wait $pid) 2>/dev/null";
   const int raw = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(raw)) << raw;
   EXPECT_EQ(WEXITSTATUS(raw), 128 + SIGKILL) << "the sweep finished before the kill";
