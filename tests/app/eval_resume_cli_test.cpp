@@ -40,7 +40,10 @@ std::vector<std::string> eval_args(int episodes) {
 std::string joined(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
   std::string s;
-  for (const std::string& a : args) s += (s.empty() ? "" : " ") + quote(a);
+  for (const std::string& a : args) {
+    if (!s.empty()) s += ' ';
+    s += quote(a);
+  }
   return s;
 }
 

@@ -76,7 +76,10 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 std::string joined(const std::vector<std::string>& args) {
   std::string s;
-  for (const std::string& a : args) s += (s.empty() ? "" : " ") + quote(a);
+  for (const std::string& a : args) {
+    if (!s.empty()) s += ' ';
+    s += quote(a);
+  }
   return s;
 }
 
