@@ -122,7 +122,9 @@ void GridWorld::reset_detail(GridState& s, std::uint64_t episode) const {
   s.failures = 0;
   s.lost = 0;
   if (m_failure.enabled()) {
-    m_failure.schedule(episode, s.fail_at);
+    // The same failure times in every episode (a replay of any episode from a fresh state, as
+    // train's figures make, must give the same run); failures.seed draws others.
+    m_failure.schedule(0, s.fail_at);
   } else {
     s.fail_at.assign(n, kNeverFails);
   }

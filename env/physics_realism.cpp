@@ -25,7 +25,7 @@ void PhysicsCoverageWorld::reset_detail(PhysicsCoverageState& s) const {
   s.reach.clear();
   if (m_failure.enabled()) {
     // The episode's number: resets of this state before this one (the noise streams' count).
-    m_failure.schedule(s.resets - 1, s.fail_at);
+    m_failure.schedule(0, s.fail_at);  // the same in every episode (see GridWorld::reset_detail)
   } else {
     s.fail_at.assign(n, kNeverFails);
   }

@@ -6,8 +6,9 @@
 // Failures ([failures], core::FailureSpec). At reset, each robot gets the joint step after which
 // it fails: the given one (failures.robots / failures.at), else, with failures.rate p > 0, a
 // geometric draw (the first joint step k >= 1 at which a coin of probability p comes up, one
-// uniform per robot from the stream "failures" seeded from failures.seed and the episode's
-// number, so every episode of a run has its own failures and the same run has the same ones).
+// uniform per robot from the stream "failures" seeded from failures.seed; the worlds draw the
+// schedule of episode 0 at every reset, so every episode of a run, and a replay of it from a fresh
+// state, has the same failure times: failures.seed draws others).
 // Failures apply in time order, robot order at a tie; a drawn failure that would stop the last
 // surviving robot is dropped (a given one never is). A failed robot stops for good: it takes no
 // more actions, gets reward 0, and its cell is an obstacle to the others (in the grid world its
