@@ -532,7 +532,14 @@ void RunDir::check_and_clear(OpenMode mode) {
     throw InputError::message({m_dir, 0, 0}, "",
                               "the folder holds " + what + ": nothing to resume" + hint);
   }
-  throw InputError::message({m_dir, 0, 0}, "", "the folder holds " + what + hint);
+  // train, eval and paper continue an interrupted run of theirs with --resume DIR.
+  const bool resumable = interrupted && same &&
+                         (old->command == "train" || old->command == "eval" ||
+                          old->command == "paper");
+  const std::string resume_hint =
+      resumable ? "; continue it with the same command and --resume " + m_dir + "," : "";
+  throw InputError::message({m_dir, 0, 0}, "", "the folder holds " + what + resume_hint +
+                                                   (resumable ? hint.substr(1) : hint));
 }
 
 RunDir::~RunDir() {

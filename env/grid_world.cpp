@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/error.h"
 #include "env/task.h"
 
 namespace fieldcov::env {
@@ -13,6 +14,12 @@ using discretizer::CellType;
 
 GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
     : CoverageTask(discretizer::rasterize(scenario)) {
+  // [noise] is the physics world's only for now: refused here rather than silently ignored.
+  if (scenario.noise.any()) {
+    throw core::InputError({scenario.source, 0, 0}, "noise",
+                           "no [noise] in the grid world (it applies in --world physics only)",
+                           "a [noise] level above 0");
+  }
   set_team(resolve_team(scenario, config.robots, config.delta));
   m_starts = discretizer::start_cells(scenario, m_robots);
   find_targets_of_starts();

@@ -32,9 +32,9 @@ using testing::TestDir;
 
 // Random-policy episodes draw from the evaluation stream, so a resume that lost or repeated a
 // draw would show in every later episode.
-std::vector<std::string> eval_args(int episodes) {
+std::vector<std::string> eval_args(int episodes, int seed = 3) {
   return {"eval", kPaper, "--policy", "random", "--episodes", std::to_string(episodes),
-          "--seed", "3", "--quiet"};
+          "--seed", std::to_string(seed), "--quiet"};
 }
 
 std::string joined(std::vector<std::string> args, const std::vector<std::string>& more) {
@@ -72,7 +72,7 @@ TEST(EvalResumeCli, SigintStopsBetweenEpisodesWithACheckpointAndExit130) {
   EXPECT_TRUE(m["files"].contains("checkpoint.bin")) << m.dump(2);
   EXPECT_FALSE(fs::exists(dir / "run" / "episodes.csv"));
   // Another seed is another evaluation: refused, naming the difference.
-  expect_bad_input(run(dir, joined(eval_args(10000000), {"--seed", "4", "--resume", "run"}), dir),
+  expect_bad_input(run(dir, joined(eval_args(10000000, 4), {"--resume", "run"}), dir),
                    {"checkpoint.bin", "seed"});
   expect_bad_input(
       run(dir, joined(eval_args(10000000), {"--resume", "run", "--video", "v.mp4"}), dir),
