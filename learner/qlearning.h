@@ -453,6 +453,11 @@ requires KeyMaker<Keys, World> TrainResult train_with(const World& world, QTable
     }
     earlier_seconds = from.train_seconds;
     first = static_cast<int>(from.episodes.size()) + 1;
+    // A state that counts its resets (the physics world's noise streams are seeded by that
+    // count) continues at the resumed episode, as the uninterrupted run's state would.
+    if constexpr (requires { state.resets; }) {
+      state.resets = static_cast<std::uint64_t>(first - 1);
+    }
   }
   const auto t0 = std::chrono::steady_clock::now();
   std::chrono::steady_clock::duration paused{};  // in at_boundary (checkpoints): not training
