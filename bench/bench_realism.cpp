@@ -6,6 +6,9 @@
 //   BM_GridStep/1  [metrics] detail: the full-featured step, shared map
 //   BM_GridStep/2  communication.range = 8 cells: per-robot knowledge, links, merges
 //   BM_GridStep/3  the same with line_of_sight
+//   BM_GridStep/4, /5  cases 2 and 3 with today's merge of every cell (GridWorldConfig::
+//                  full_merge), the reference the merge of what changed replaced
+//   BM_GridNoise/0 sensing noise (missed, phantom, stale 0.05 each), /1 slip 0.1, /2 both
 //   BM_PhysicsStep/0..3  the same cases in the physics world (range 8 m with cell_size 1 m)
 // e.g. build/bench/bench_realism --benchmark_filter=BM_GridStep
 #include <benchmark/benchmark.h>
@@ -27,7 +30,7 @@ core::Scenario office(int variant) {
   std::vector<core::Override> o = {{"robots.count", "64", ""}};
   if (variant == 1) o.push_back({"metrics.detail", "true", ""});
   if (variant >= 2) o.push_back({"communication.range", "8.0", ""});
-  if (variant == 3) o.push_back({"communication.line_of_sight", "true", ""});
+  if (variant == 3 || variant == 5) o.push_back({"communication.line_of_sight", "true", ""});
   return core::load_scenario(std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/large/office-128.toml",
                              o);
 }
@@ -56,10 +59,27 @@ void steps(benchmark::State& st, const World& world, std::int64_t episode_steps)
 }
 
 void BM_GridStep(benchmark::State& st) {
-  const env::GridWorld world(office(static_cast<int>(st.range(0))));
+  env::GridWorldConfig config;
+  config.full_merge = st.range(0) >= 4;
+  const env::GridWorld world(office(static_cast<int>(st.range(0))), config);
   steps(st, world, 2000);
 }
-BENCHMARK(BM_GridStep)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GridStep)->DenseRange(0, 5)->Unit(benchmark::kMicrosecond);
+
+void BM_GridNoise(benchmark::State& st) {
+  std::vector<core::Override> o = {{"robots.count", "64", ""}};
+  if (st.range(0) != 1) {
+    for (const char* key : {"noise.sensing.missed_obstacle", "noise.sensing.phantom_obstacle",
+                            "noise.sensing.stale_coverage"}) {
+      o.push_back({key, "0.05", ""});
+    }
+  }
+  if (st.range(0) >= 1) o.push_back({"noise.actuation.slip", "0.1", ""});
+  const env::GridWorld world(core::load_scenario(
+      std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/large/office-128.toml", o));
+  steps(st, world, 2000);
+}
+BENCHMARK(BM_GridNoise)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 void BM_PhysicsStep(benchmark::State& st) {
   const env::PhysicsCoverageWorld world(office(static_cast<int>(st.range(0))));

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "env/task.h"
+#include "physics/world.h"
 
 namespace fieldcov::env {
 
@@ -14,11 +15,12 @@ using discretizer::CellType;
 
 GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
     : CoverageTask(discretizer::rasterize(scenario)) {
-  // [noise] is the physics world's only for now: refused here rather than silently ignored.
-  if (scenario.noise.any()) {
-    throw core::InputError({scenario.source, 0, 0}, "noise",
-                           "no [noise] in the grid world (it applies in --world physics only)",
-                           "a [noise] level above 0");
+  // Localisation noise has no grid-world meaning yet: refused rather than silently ignored.
+  if (scenario.noise.localisation.any()) {
+    throw core::InputError(
+        {scenario.source, 0, 0}, "noise.localisation.drift",
+        "0 in the grid world (localisation noise applies in --world physics only)",
+        std::to_string(scenario.noise.localisation.drift));
   }
   set_team(resolve_team(scenario, config.robots, config.delta));
   m_starts = discretizer::start_cells(scenario, m_robots);
@@ -93,7 +95,16 @@ GridWorld::GridWorld(const core::Scenario& scenario, GridWorldConfig config)
   m_comm = scenario.communication.limited();
   m_range = scenario.communication.range;
   m_line_of_sight = scenario.communication.line_of_sight;
-  m_slow = m_failure.enabled() || m_comm || scenario.metrics.detail;
+  m_full_merge = config.full_merge;
+  m_detail = m_failure.enabled() || m_comm || scenario.metrics.detail;
+  // Noise (noise.actuation.velocity has no grid meaning: no effect).
+  m_sensing = scenario.noise.sensing;
+  m_sensing_noise = m_sensing.any();
+  m_slip = scenario.noise.actuation.slip;
+  m_noisy = m_sensing_noise || m_slip > 0.0;
+  m_seed = scenario.seed;
+  m_window_detail = m_comm || m_sensing_noise;
+  m_slow = m_detail || m_noisy;
 }
 
 void GridWorld::build_strips(GridState& state) const {
@@ -111,16 +122,21 @@ void GridWorld::build_strips(GridState& state) const {
 
 void GridWorld::reset(GridState& state) const {
   if (m_slow) [[unlikely]] {
-    const std::uint64_t episode = state.episode;
+    const std::uint64_t resets = state.resets;
     state = m_initial;
-    reset_detail(state, episode);
+    reset_detail(state, resets);
     return;
   }
   state = m_initial;
 }
 
-void GridWorld::reset_detail(GridState& s, std::uint64_t episode) const {
-  s.episode = episode + 1;
+void GridWorld::reset_detail(GridState& s, std::uint64_t resets) const {
+  s.resets = resets + 1;
+  if (m_noisy) {
+    // Seeded as the physics world's streams: the scenario's seed and the resets before this one.
+    const std::uint64_t seed = physics::noise_seed(m_seed, resets);
+    s.noise_rng = {core::Rng(seed, "noise.sensing"), core::Rng(seed, "noise.actuation")};
+  }
   const auto n = static_cast<std::size_t>(m_robots);
   s.study.path.assign(n, 0.0);
   s.study.idle.assign(n, 0);
@@ -138,11 +154,22 @@ void GridWorld::reset_detail(GridState& s, std::uint64_t episode) const {
   if (m_comm) {
     // Each robot knows its own start covered; the others' only once they are in range.
     s.know.assign(n * s.visits.size(), 0);
-    for (std::size_t i = 0; i < n; ++i) s.know[i * s.visits.size() + s.pos[i]] = 1;
+    s.know_log.reset(m_robots);
+    for (int i = 0; i < m_robots; ++i) learn_own(s.know, s.visits.size(), s.know_log, i, s.pos[i]);
     communicate(s);
   }
   apply_failures(s);
   s.study.trace.push_back({s.steps, 0.0, covered(s)});
+  if (m_sensing_noise) {
+    s.misread.assign(n * m_window.size(), 1.0);
+    sense(s);
+  }
+}
+
+void GridWorld::sense(GridState& s) const {
+  // One draw per robot and window cell, whatever the levels (so the stream's use is fixed).
+  core::Rng& rng = s.noise_rng[GridState::kSensing];
+  for (double& u : s.misread) u = rng.uniform();
 }
 
 void GridWorld::apply_failures(GridState& s) const {
@@ -165,32 +192,11 @@ void GridWorld::apply_failures(GridState& s) const {
   }
   if (!any) return;
   // The targets the survivors can still reach: over free cells, failed robots' cells blocked.
-  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(m_map.cols) * m_map.rows, 0);
-  std::vector<core::Cell> from;
-  for (int i = 0; i < m_robots; ++i) {
-    const core::Cell c = to_cell(s.pos[i]);
-    if (s.failed[i]) {
-      blocked[static_cast<std::size_t>(m_map.index(c))] = 1;
-    } else {
-      from.push_back(c);
-    }
-  }
-  const std::vector<std::uint8_t> reach =
-      reachable_targets(m_map, m_target, blocked, from, m_actions);
-  std::int32_t uncovered = 0, lost = 0;
-  for (int r = 0; r < m_map.rows; ++r) {
-    for (int c = 0; c < m_map.cols; ++c) {
-      const std::size_t k = static_cast<std::size_t>(m_map.index({c, r}));
-      if (!m_target[k] || s.visits[to_padded({c, r})] > 0) continue;
-      if (reach[k]) {
-        ++uncovered;
-      } else {
-        ++lost;
-      }
-    }
-  }
-  s.uncovered = uncovered;
-  s.lost = lost;
+  std::vector<core::Cell> cells(static_cast<std::size_t>(m_robots));
+  for (int i = 0; i < m_robots; ++i) cells[static_cast<std::size_t>(i)] = to_cell(s.pos[i]);
+  const Recount left = recount_after_failure({s.visits, m_stride}, cells, s.failed);
+  s.uncovered = left.uncovered;
+  s.lost = left.lost;
   s.done = s.uncovered == 0;
 }
 
@@ -198,10 +204,8 @@ void GridWorld::communicate(GridState& s) const {
   const std::size_t cells = s.visits.size();
   const int n = m_robots;
   // Each robot knows what it covered itself: its cell (its window's coverage is not sensed).
-  for (int i = 0; i < n; ++i) s.know[static_cast<std::size_t>(i) * cells + s.pos[i]] = 1;
-  auto linked = [&](int i, int j) {
-    // A failed robot is dead: it neither sends nor relays.
-    if (!s.failed.empty() && (s.failed[i] || s.failed[j])) return false;
+  for (int i = 0; i < n; ++i) learn_own(s.know, cells, s.know_log, i, s.pos[i]);
+  auto in_range = [&](int i, int j) {
     const core::Cell a = to_cell(s.pos[i]), b = to_cell(s.pos[j]);
     const double dc = a.col - b.col, dr = a.row - b.row;
     if (dc * dc + dr * dr > m_range * m_range) return false;
@@ -218,12 +222,14 @@ void GridWorld::communicate(GridState& s) const {
     return true;
   };
   std::vector<int> group;
-  std::int64_t links = 0;
-  link_groups(n, linked, group, links);
-  s.study.messages += 2 * links;
-  s.study.bytes += 16 * links;
-  std::vector<std::uint8_t> scratch;
-  merge_knowledge(n, cells, group, s.know, scratch, s.study.bytes);
+  link_team(s.failed, in_range, group, s.study);
+  if (m_full_merge) {
+    std::vector<std::uint8_t> scratch;
+    merge_knowledge(n, cells, group, s.know, scratch, s.study.bytes);
+    return;
+  }
+  std::vector<std::uint32_t> top;
+  merge_knowledge_logged(n, cells, group, s.know, s.know_log, top, s.study.bytes);
 }
 
 bool GridWorld::step_detail(GridState& s, std::span<const Action> actions,
@@ -235,6 +241,10 @@ bool GridWorld::step_detail(GridState& s, std::span<const Action> actions,
   // 1. Moves in robot order, as step(); a failed robot does not move.
   for (int i = 0; i < m_robots; ++i) {
     if (failures && s.failed[i]) continue;
+    if (m_slip > 0.0 && s.noise_rng[GridState::kActuation].uniform() < m_slip) {
+      ++s.study.idle[i];  // slipped: the move does not happen
+      continue;
+    }
     const int a = static_cast<int>(actions[i]);
     const std::int32_t from = s.pos[i];
     const std::int32_t to = from + m_move[a];
@@ -282,7 +292,7 @@ bool GridWorld::step_detail(GridState& s, std::span<const Action> actions,
     s.first_robot[p] = static_cast<std::uint16_t>(s.first_robot[p] + (i + 1) * fresh);
     s.uncovered -= fresh;
     s.visits[p] = v + 1;
-    if (m_comm) s.know[static_cast<std::size_t>(i) * cells + p] = 1;
+    if (m_comm) learn_own(s.know, cells, s.know_log, i, p);
   }
   ++s.steps;
   s.done = s.uncovered == 0;
@@ -290,6 +300,7 @@ bool GridWorld::step_detail(GridState& s, std::span<const Action> actions,
   apply_failures(s);
   if (m_comm) communicate(s);
   s.study.trace.push_back({s.steps, 0.0, covered(s)});
+  if (m_sensing_noise) sense(s);
   return s.done;
 }
 

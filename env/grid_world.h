@@ -6,6 +6,18 @@
 // GridWorld is the fixed spec (built once from a Scenario); GridState is all that changes.
 // The cell arrays are padded by delta cells of OutOfBounds on every side, so an observation
 // window never needs a bounds check.
+//
+// Noise (issue 15, core::NoiseSpec; docs/scenario-format.md [noise]). Sensing noise
+// ([noise.sensing], stream "noise.sensing"): at every sensing (reset, and after every joint step)
+// one uniform per robot and window cell (robot order, key order) decides its misread, as in the
+// physics world (env/sensing_noise.h); observe() returns the misread window, while moves, rewards
+// and coverage follow the true cells. Slip (noise.actuation.slip, stream "noise.actuation"): per
+// surviving robot and joint step, one uniform in robot order; below slip, the robot's move does not
+// happen (it stays, is scored on its own cell, and counts as idle, not as a refused move).
+// noise.actuation.velocity has no grid meaning (no effect); localisation noise is refused. The
+// streams are seeded at each reset from the scenario's seed and the state's resets so far
+// (physics::noise_seed, as the physics world), so a resumed training run, which continues the
+// count, draws as the uninterrupted one.
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -13,11 +25,14 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "core/scenario.h"
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
 #include "env/actions.h"
+#include "env/knowledge.h"
 #include "env/realism.h"
+#include "env/sensing_noise.h"
 #include "env/task.h"
 #include "env/world.h"
 
@@ -41,8 +56,9 @@ struct GridState {
   std::int32_t uncovered = 0;  ///< reachable free cells not yet covered
   bool done = false;
 
-  // Issue 15 (env/realism.h): empty or zero unless [failures], [communication] or [metrics] is on.
-  std::uint64_t episode = 0;          ///< resets of this state (kept by reset: failure draws)
+  // Issue 15 (env/realism.h): empty or zero unless [failures], [communication], [metrics] or
+  // [noise] is on.
+  std::uint64_t resets = 0;           ///< resets of this state (kept by reset: the noise streams)
   std::vector<std::int64_t> fail_at;  ///< per robot: joint step after which it fails
   std::vector<std::uint8_t> failed;   ///< per robot: 1 once failed (empty: failures off)
   std::int32_t failures = 0;          ///< robots failed
@@ -50,7 +66,14 @@ struct GridState {
   /// Communication: per robot, per padded cell (robot-major): 1 when it knows the cell covered
   /// (empty: infinite range).
   std::vector<std::uint8_t> know;
-  StudyMetrics study;  ///< study metrics (empty unless detail)
+  KnowledgeLog know_log;  ///< what each robot learned itself, for merges of what changed
+  StudyMetrics study;     ///< study metrics (empty unless detail)
+  /// The noise streams, empty without noise (out of line: a stream's state is 2.5 KB, and every
+  /// reset copies the state): [kSensing] "noise.sensing", [kActuation] "noise.actuation".
+  std::vector<core::Rng> noise_rng;
+  static constexpr std::size_t kSensing = 0;
+  static constexpr std::size_t kActuation = 1;
+  std::vector<double> misread;  ///< per robot, per window cell: this sensing's draw (sensing noise)
 
   bool operator==(const GridState&) const = default;
 };
@@ -59,6 +82,10 @@ struct GridState {
 struct GridWorldConfig {
   int robots = 0;  ///< 0: take robots.count from the scenario
   int delta = 0;   ///< 0: take sensing.radius from the scenario
+  /// Limited communication merges every cell of every group member each joint step (the
+  /// original merge_knowledge), not only what changed: the same results, slower. A reference
+  /// for tests and benchmarks.
+  bool full_merge = false;
 };
 
 /// The fixed part of a grid world.
@@ -84,16 +111,21 @@ class GridWorld : public CoverageTask {
   int covered(const GridState& state) const {
     return m_target_cells - state.uncovered - state.lost;
   }
-  /// Whether any of failures, limited communication or detailed metrics is on: step() then
-  /// takes the full-featured path (step_detail), not the paper's fast one.
-  bool detailed() const { return m_slow; }
+  /// Whether any of failures, limited communication or detailed metrics is on (the episode's
+  /// study metrics are reported).
+  bool detailed() const { return m_detail; }
+  /// Whether sensing noise or slip is on (a greedy episode is then not a function of the cells).
+  bool noisy() const { return m_noisy; }
+  /// Whether step() takes the full-featured path (step_detail), not the paper's fast one:
+  /// detailed() or noisy().
+  bool slow_path() const { return m_slow; }
 
   /// The packed observation of robot `robot` in `state`. `Cells` > 0 fixes the number of key
   /// cells at compile time (it must equal discretizer::key_cells(delta())): windows of up to
   /// 5 x 5 are then read a row at a time from the state's strips, larger ones cell by cell.
   template <int W, int Cells = 0>
   [[gnu::always_inline]] discretizer::ObsKey<W> observe(const GridState& state, int robot) const {
-    if (m_comm) [[unlikely]] {
+    if (m_window_detail) [[unlikely]] {
       return observe_known<W>(state, robot);
     }
     if constexpr (Cells == 8 || Cells == 24) {
@@ -162,27 +194,36 @@ class GridWorld : public CoverageTask {
   /// step() with failures, communication and the study metrics (grid_world.cpp).
   bool step_detail(GridState& state, std::span<const Action> actions,
                    std::span<double> rewards) const;
-  /// reset()'s part for them: the failure schedule, knowledge, metrics.
-  void reset_detail(GridState& state, std::uint64_t episode) const;
+  /// reset()'s part for them: the noise streams, the failure schedule, knowledge, metrics.
+  void reset_detail(GridState& state, std::uint64_t resets) const;
   /// Fails the robots due after the state's joint step; recomputes the reachable targets.
   void apply_failures(GridState& state) const;
   /// Merges the knowledge of robots within range; counts messages and bytes.
   void communicate(GridState& state) const;
-  /// observe() from the robot's own coverage knowledge (limited communication).
+  /// Draws this sensing's misreads (sensing noise).
+  void sense(GridState& state) const;
+  /// observe() from the robot's own coverage knowledge (limited communication), then misread
+  /// (sensing noise).
   template <int W>
   discretizer::ObsKey<W> observe_known(const GridState& state, int robot) const {
     std::array<discretizer::CellType, discretizer::key_cells(discretizer::kMaxDelta)> cells{};
     const std::size_t n = m_window.size();
     const std::int32_t p = state.pos[robot];
-    const std::uint8_t* know =
-        state.know.data() + static_cast<std::size_t>(robot) * state.visits.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::int32_t q = p + m_window[k];
-      discretizer::CellType t = state.codes[q];
-      if (t == discretizer::CellType::Covered || t == discretizer::CellType::Uncovered) {
-        t = know[q] ? discretizer::CellType::Covered : discretizer::CellType::Uncovered;
+    for (std::size_t k = 0; k < n; ++k) cells[k] = state.codes[p + m_window[k]];
+    if (m_comm) {
+      const std::uint8_t* know =
+          state.know.data() + static_cast<std::size_t>(robot) * state.visits.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const discretizer::CellType t = cells[k];
+        if (t == discretizer::CellType::Covered || t == discretizer::CellType::Uncovered) {
+          cells[k] = know[p + m_window[k]] ? discretizer::CellType::Covered
+                                           : discretizer::CellType::Uncovered;
+        }
       }
-      cells[k] = t;
+    }
+    if (m_sensing_noise) {
+      const double* u = state.misread.data() + static_cast<std::size_t>(robot) * n;
+      for (std::size_t k = 0; k < n; ++k) cells[k] = misread_cell(m_sensing, cells[k], u[k]);
     }
     return discretizer::pack<W>(std::span<const discretizer::CellType>(cells.data(), n));
   }
@@ -224,10 +265,19 @@ class GridWorld : public CoverageTask {
   static constexpr int kEnter = kMaxChange + static_cast<int>(discretizer::CellType::Robot);
   GridState m_initial;  ///< the state reset() copies
   // Issue 15 (env/realism.h).
-  bool m_slow = false;     ///< failures, limited communication or detailed metrics
-  bool m_comm = false;     ///< limited communication range
-  FailureModel m_failure;  ///< the failure schedule
-  double m_range = 0.0;    ///< communication range, cells
+  bool m_slow = false;           ///< step_detail: m_detail or m_noisy
+  bool m_detail = false;         ///< failures, limited communication or detailed metrics
+  bool m_comm = false;           ///< limited communication range
+  bool m_full_merge = false;     ///< GridWorldConfig::full_merge
+  bool m_window_detail = false;  ///< observe_known: m_comm or m_sensing_noise
+  // Noise (see the top of this file).
+  bool m_noisy = false;          ///< sensing noise or slip
+  bool m_sensing_noise = false;  ///< [noise.sensing] on
+  core::SensingNoise m_sensing;  ///< its levels
+  double m_slip = 0.0;           ///< noise.actuation.slip
+  std::uint64_t m_seed = 0;      ///< the scenario's seed (the noise streams')
+  FailureModel m_failure;        ///< the failure schedule
+  double m_range = 0.0;          ///< communication range, cells
   bool m_line_of_sight = false;
 };
 

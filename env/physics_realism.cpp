@@ -77,52 +77,23 @@ void PhysicsCoverageWorld::apply_failures(PhysicsCoverageState& s) const {
     any = true;
   }
   if (!any) return;
-  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(m_map.cols) * m_map.rows, 0);
-  std::vector<core::Cell> from;
-  for (int i = 0; i < m_robots; ++i) {
-    const core::Cell c = s.true_cells[i];
-    if (s.failed[i]) {
-      blocked[static_cast<std::size_t>(m_map.index(c))] = 1;
-    } else {
-      from.push_back(c);
-    }
-  }
-  const std::vector<std::uint8_t> reach =
-      reachable_targets(m_map, m_target, blocked, from, m_actions);
-  s.reach.assign(m_static.size(), 0);
-  std::int32_t uncovered = 0, lost = 0;
-  for (int r = 0; r < m_map.rows; ++r) {
-    for (int c = 0; c < m_map.cols; ++c) {
-      const std::size_t k = static_cast<std::size_t>(m_map.index({c, r}));
-      const std::int32_t p = to_padded({c, r});
-      s.reach[p] = reach[k];
-      if (!m_target[k] || s.visits[p] > 0) continue;
-      if (reach[k]) {
-        ++uncovered;
-      } else {
-        ++lost;
-      }
-    }
-  }
-  s.uncovered = uncovered;
-  s.lost = lost;
+  const Recount left =
+      recount_after_failure({s.visits, m_stride}, s.true_cells, s.failed, &s.reach);
+  s.uncovered = left.uncovered;
+  s.lost = left.lost;
   s.done = s.uncovered == 0;
 }
 
 void PhysicsCoverageWorld::communicate(PhysicsCoverageState& s) const {
   const double range = m_scenario.communication.range;
   const bool los = m_scenario.communication.line_of_sight;
-  auto linked = [&](int i, int j) {
-    if (!s.failed.empty() && (s.failed[i] || s.failed[j])) return false;
+  auto in_range = [&](int i, int j) {
     const core::Point a = s.physics->position(i), b = s.physics->position(j);
     if ((a - b).squaredNorm() > range * range) return false;
     return !los || !s.physics->segment_blocked(a, b);
   };
   std::vector<int> group;
-  std::int64_t links = 0;
-  link_groups(m_robots, linked, group, links);
-  s.study.messages += 2 * links;
-  s.study.bytes += 16 * links;
+  link_team(s.failed, in_range, group, s.study);
   std::vector<std::uint8_t> scratch;
   merge_knowledge(m_robots, m_static.size(), group, s.know, scratch, s.study.bytes);
 }

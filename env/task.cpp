@@ -35,6 +35,38 @@ Targets find_targets(const discretizer::GridMap& map, const std::vector<core::Ce
   return t;
 }
 
+Recount CoverageTask::recount_after_failure(VisitView view, std::span<const core::Cell> cells,
+                                            std::span<const std::uint8_t> failed,
+                                            std::vector<std::uint8_t>* reach) const {
+  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(m_map.cols) * m_map.rows, 0);
+  std::vector<core::Cell> from;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (failed[i] != 0) {
+      blocked[static_cast<std::size_t>(m_map.index(cells[i]))] = 1;
+    } else {
+      from.push_back(cells[i]);
+    }
+  }
+  const std::vector<std::uint8_t> reachable =
+      reachable_targets(m_map, m_target, blocked, from, m_actions);
+  if (reach != nullptr) reach->assign(view.visits.size(), 0);
+  Recount out;
+  for (int r = 0; r < m_map.rows; ++r) {
+    for (int c = 0; c < m_map.cols; ++c) {
+      const std::size_t k = static_cast<std::size_t>(m_map.index({c, r}));
+      const std::size_t p = static_cast<std::size_t>(r + m_delta) * view.stride + (c + m_delta);
+      if (reach != nullptr) (*reach)[p] = reachable[k];
+      if (!m_target[k] || view.visits[p] > 0) continue;
+      if (reachable[k]) {
+        ++out.uncovered;
+      } else {
+        ++out.lost;
+      }
+    }
+  }
+  return out;
+}
+
 void CoverageTask::set_team(const Team& team) {
   m_robots = team.robots;
   m_delta = team.delta;

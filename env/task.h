@@ -2,11 +2,13 @@
 // What every world of the coverage task shares: the team (size, radius, move set, rewards) and
 // the targets (the reachable free cells to cover and the lower bounds on doing it).
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
 #include "core/scenario.h"
 #include "discretizer/grid_map.h"
+#include "env/realism.h"
 
 namespace fieldcov::env {
 
@@ -34,6 +36,20 @@ struct Targets {
 Targets find_targets(const discretizer::GridMap& map, const std::vector<core::Cell>& starts,
                      int actions);
 
+/// A world's visit counts: per padded cell (the map with delta cells of padding on every side,
+/// `stride` cells per padded row, as both worlds' to_padded).
+struct VisitView {
+  std::span<const std::int32_t> visits;
+  int stride = 0;
+};
+
+/// The target cells not yet covered after a failure: those the surviving robots can still
+/// reach, and those they cannot (lost).
+struct Recount {
+  std::int32_t uncovered = 0;
+  std::int32_t lost = 0;
+};
+
 /// The part of a world both worlds share: the team, the raster, the start cells and the
 /// targets, with their accessors (a world derives from it and fills it in its constructor).
 class CoverageTask {
@@ -56,6 +72,34 @@ class CoverageTask {
   const discretizer::LowerBounds& bounds() const { return m_bounds; }
   /// Mask over map cells of the target (reachable free) cells.
   const std::vector<std::uint8_t>& target_mask() const { return m_target; }
+
+  /// After a failure (env/realism.h): the uncovered target cells the surviving robots (robot i
+  /// on map cell cells[i], failed when failed[i]) can reach over free cells, the failed robots'
+  /// cells blocked, and those they cannot. With `reach`, also per padded cell of `view` 1 for the
+  /// reachable target cells.
+  Recount recount_after_failure(VisitView view, std::span<const core::Cell> cells,
+                                std::span<const std::uint8_t> failed,
+                                std::vector<std::uint8_t>* reach = nullptr) const;
+
+  /// The communication groups after a joint step (env/realism.h): robots i and j are linked when
+  /// neither has failed (`failed` may be empty: none has) and in_range(i, j); group[i] gets the
+  /// smallest robot of i's connected group. Counts 2 messages and 16 bytes per link in `study`.
+  template <class InRange>
+  void link_team(std::span<const std::uint8_t> failed, const InRange& in_range,
+                 std::vector<int>& group, StudyMetrics& study) const {
+    auto linked = [&](int i, int j) {
+      // A failed robot is dead: it neither sends nor relays.
+      if (!failed.empty() &&
+          (failed[static_cast<std::size_t>(i)] != 0 || failed[static_cast<std::size_t>(j)] != 0)) {
+        return false;
+      }
+      return in_range(i, j);
+    };
+    std::int64_t links = 0;
+    link_groups(m_robots, linked, group, links);
+    study.messages += 2 * links;
+    study.bytes += 16 * links;
+  }
 
  protected:
   CoverageTask() = default;
