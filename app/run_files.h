@@ -9,8 +9,9 @@
 
 namespace fieldcov::app {
 
-/// episodes.csv: one row per episode; the physics columns are empty in the grid world.
-std::string episodes_csv(std::span<const env::EpisodeStats> episodes);
+/// episodes.csv: one row per episode; the physics columns are empty in the grid world. With
+/// `turning` (summary.h, reports_turning) two more columns: turn_time_s, turn_energy_j.
+std::string episodes_csv(std::span<const env::EpisodeStats> episodes, bool turning = false);
 
 /// Writes train's episodes.csv, qtable.bin and summary.json into `dir`, in that order.
 void write_train_files(const std::string& dir, std::span<const env::EpisodeStats> episodes,

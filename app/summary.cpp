@@ -17,6 +17,8 @@ void PhysicsTotals::add(const env::EpisodeStats& e) {
   collisions += e.collisions;
   energy_j += e.energy_j;
   failed_primitives += e.failed_primitives;
+  turn_time_s += e.turn_time_s;
+  turn_energy_j += e.turn_energy_j;
 }
 
 PhysicsTotals physics_totals(std::span<const env::EpisodeStats> episodes) {
@@ -37,6 +39,13 @@ PhysicsSettings physics_settings(const core::Scenario& s) {
           s.sensing.memory == core::SensingMemory::Shared ? "shared" : "none"};
 }
 
+bool reports_turning(const core::Scenario& s) {
+  for (int r = 0; r < s.robots.count; ++r) {
+    if (s.robots.model(r).drive == core::Drive::Differential) return true;
+  }
+  return false;
+}
+
 namespace {
 
 // A rate that is 0 for a run too short to time.
@@ -51,6 +60,7 @@ TrainPhysics train_physics(const core::Scenario& scenario, const WorldFacts& wor
       per_second(static_cast<double>(run.moves) / world.robots, run.train_seconds);
   p.final_greedy.add(run.greedy);
   p.settings = physics_settings(scenario);
+  p.turning = reports_turning(scenario);
   return p;
 }
 
@@ -187,11 +197,16 @@ std::string coverage_csv(const StudySummary& study, bool physics) {
 
 namespace {
 
-EvalPhysics eval_physics(std::span<const env::EpisodeStats> episodes) {
+EvalPhysics eval_physics(std::span<const env::EpisodeStats> episodes, bool turning) {
   const PhysicsTotals t = physics_totals(episodes);
   const int n = static_cast<int>(episodes.size());
-  return {t.sim_time_s / n, static_cast<double>(t.collisions) / n, t.energy_j / n,
-          t.failed_primitives};
+  return {t.sim_time_s / n,
+          static_cast<double>(t.collisions) / n,
+          t.energy_j / n,
+          t.failed_primitives,
+          turning,
+          t.turn_time_s / n,
+          t.turn_energy_j / n};
 }
 
 }  // namespace
@@ -229,7 +244,7 @@ EvalSummary make_eval_summary(const core::Scenario& scenario, const std::string&
   s.bound_parity = world.bounds.parity;
   s.layouts = run.layouts;
   s.layout_seed = run.layout_seed;
-  if (world.physics) s.physics = eval_physics(run.episodes);
+  if (world.physics) s.physics = eval_physics(run.episodes, reports_turning(scenario));
   s.study = study_summary(run.episodes);
   s.version = kVersion;
   return s;
@@ -260,12 +275,20 @@ void add_train_physics(ordered_json& j, const TrainPhysics& p) {
   j["collisions"] = p.totals.collisions;
   j["energy_j"] = p.totals.energy_j;
   j["failed_primitives"] = p.totals.failed_primitives;
+  if (p.turning) {
+    j["turn_time_s"] = p.totals.turn_time_s;
+    j["turn_energy_j"] = p.totals.turn_energy_j;
+  }
   j["real_time_factor"] = p.real_time_factor;
   j["joint_steps_per_second"] = p.joint_steps_per_second;
   j["final_greedy_sim_time_s"] = p.final_greedy.sim_time_s;
   j["final_greedy_collisions"] = p.final_greedy.collisions;
   j["final_greedy_energy_j"] = p.final_greedy.energy_j;
   j["final_greedy_failed_primitives"] = p.final_greedy.failed_primitives;
+  if (p.turning) {
+    j["final_greedy_turn_time_s"] = p.final_greedy.turn_time_s;
+    j["final_greedy_turn_energy_j"] = p.final_greedy.turn_energy_j;
+  }
   j["physics"] = settings_json(p.settings);
 }
 
@@ -370,6 +393,10 @@ void to_json(ordered_json& j, const EvalSummary& s) {
     j["collisions_mean"] = s.physics->collisions_mean;
     j["energy_j_mean"] = s.physics->energy_j_mean;
     j["failed_primitives"] = s.physics->failed_primitives;
+    if (s.physics->turning) {
+      j["turn_time_s_mean"] = s.physics->turn_time_s_mean;
+      j["turn_energy_j_mean"] = s.physics->turn_energy_j_mean;
+    }
   }
   if (s.study) j["study"] = study_json(*s.study);
   j["version"] = s.version;

@@ -40,6 +40,8 @@ struct PhysicsTotals {
   std::int64_t collisions = 0;
   double energy_j = 0.0;
   std::int64_t failed_primitives = 0;
+  double turn_time_s = 0.0;    ///< robot-seconds turning in place (differential drive)
+  double turn_energy_j = 0.0;  ///< turning's share of energy_j
   void add(const env::EpisodeStats& e);
 };
 PhysicsTotals physics_totals(std::span<const env::EpisodeStats> episodes);
@@ -57,6 +59,10 @@ struct PhysicsSettings {
   std::string memory;  ///< "none" or "shared"
 };
 PhysicsSettings physics_settings(const core::Scenario& scenario);
+
+/// True when a robot of `scenario`'s team has the differential drive: the summaries and
+/// episodes.csv then carry the turning figures (a holonomic run's files stay as they were).
+bool reports_turning(const core::Scenario& scenario);
 
 /// The study metrics ([metrics] detail, [failures], [communication]; env/realism.h): the key
 /// "study" of summary.json, only when the episodes have them. Means are per episode.
@@ -88,6 +94,7 @@ struct TrainPhysics {
   double joint_steps_per_second = 0.0;
   PhysicsTotals final_greedy;
   PhysicsSettings settings;
+  bool turning = false;  ///< reports_turning: the turn_* keys are written
 };
 
 /// train's "learner" object.
@@ -177,6 +184,9 @@ struct EvalPhysics {
   double collisions_mean = 0.0;
   double energy_j_mean = 0.0;
   std::int64_t failed_primitives = 0;
+  bool turning = false;  ///< reports_turning: the turn_*_mean keys are written
+  double turn_time_s_mean = 0.0;
+  double turn_energy_j_mean = 0.0;
 };
 
 /// eval's summary.json, in key order.

@@ -27,6 +27,8 @@ struct EpisodeStats {
   std::int64_t collisions = 0;         ///< robot-robot and robot-field contact begins
   double energy_j = 0.0;               ///< actuator work, joules
   std::int64_t failed_primitives = 0;  ///< primitives that did not arrive
+  double turn_time_s = 0.0;            ///< robot-seconds turning in place (differential drive)
+  double turn_energy_j = 0.0;          ///< turning's share of energy_j, joules
   // A greedy grid-world episode whose whole state repeated (learner/qlearning.h): it stopped at
   // cycle_after joint steps, its state recurring every cycle_period steps (0: no cycle found).
   std::int64_t cycle_after = 0;
@@ -74,6 +76,10 @@ void finish_episode_stats(const World& world, const typename World::State& state
     stats.collisions = m.collisions;
     stats.energy_j = m.energy_j;
     stats.failed_primitives = m.failed_primitives;
+    if constexpr (requires { m.turn_time_s; }) {
+      stats.turn_time_s = m.turn_time_s;
+      stats.turn_energy_j = m.turn_energy_j;
+    }
   }
   if constexpr (requires {
                   world.detailed();
