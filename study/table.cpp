@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <utility>
 
 namespace fieldcov::study {
 
@@ -55,6 +57,154 @@ std::vector<std::size_t> scenario_columns(const SweepSpec& spec) {
   return out;
 }
 
+// The study metrics' columns of results.csv: name and the per-episode value whose mean over a
+// trial's evaluation episodes the column holds.
+struct DetailColumn {
+  const char* name;
+  double (*value)(const EpisodeDetail&);
+};
+constexpr DetailColumn kDetailColumns[] = {
+    {"redundant_cells",
+     [](const EpisodeDetail& d) { return static_cast<double>(d.redundant_cells); }},
+    {"path_length", [](const EpisodeDetail& d) { return d.path_length; }},
+    {"idle_steps", [](const EpisodeDetail& d) { return static_cast<double>(d.idle_steps); }},
+    {"failed_blocked",
+     [](const EpisodeDetail& d) { return static_cast<double>(d.move_failures.blocked); }},
+    {"failed_robot",
+     [](const EpisodeDetail& d) { return static_cast<double>(d.move_failures.robot); }},
+    {"failed_corner",
+     [](const EpisodeDetail& d) { return static_cast<double>(d.move_failures.corner); }},
+    {"failed_stalled",
+     [](const EpisodeDetail& d) { return static_cast<double>(d.move_failures.stalled); }},
+    {"failed_timed_out",
+     [](const EpisodeDetail& d) { return static_cast<double>(d.move_failures.timed_out); }},
+    {"messages", [](const EpisodeDetail& d) { return static_cast<double>(d.messages); }},
+    {"bytes", [](const EpisodeDetail& d) { return static_cast<double>(d.bytes); }},
+    {"failed_robots", [](const EpisodeDetail& d) { return static_cast<double>(d.failed_robots); }},
+    {"lost_cells", [](const EpisodeDetail& d) { return static_cast<double>(d.lost_cells); }},
+};
+
+// Which optional column groups a sweep's results have: any trial recording them.
+struct ExtraColumns {
+  bool detail = false;
+  bool turning = false;
+};
+ExtraColumns extra_columns(const std::vector<TrialRecord>& trials) {
+  ExtraColumns x;
+  for (const TrialRecord& t : trials) {
+    x.detail = x.detail || t.result.detail;
+    x.turning = x.turning || t.result.turning;
+  }
+  return x;
+}
+
+std::string extra_header(const ExtraColumns& x) {
+  std::string out;
+  if (x.detail) {
+    for (const DetailColumn& c : kDetailColumns) {
+      out += ',';
+      out += c.name;
+    }
+  }
+  if (x.turning) out += ",turn_time_s,turn_energy_j";
+  return out;
+}
+
+// A trial's values of the optional columns (empty fields for a trial without them).
+std::string extra_fields(const ExtraColumns& x, const TrialResult& r) {
+  std::string out;
+  if (x.detail) {
+    for (const DetailColumn& c : kDetailColumns) {
+      out += ',';
+      if (r.detail) {
+        out += fmt_number(r.mean_of([&](const EvalEpisode& e) { return c.value(*e.detail); }));
+      }
+    }
+  }
+  if (x.turning) {
+    out += ',';
+    if (r.turning) out += fmt_number(r.mean_of([](const EvalEpisode& e) { return e.turn_time_s; }));
+    out += ',';
+    if (r.turning) {
+      out += fmt_number(r.mean_of([](const EvalEpisode& e) { return e.turn_energy_j; }));
+    }
+  }
+  return out;
+}
+
+// "mean ± sd" (population) of `values`, "-" when empty.
+std::string mean_sd(const std::vector<double>& values) {
+  if (values.empty()) return "-";
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  const double mean = sum / static_cast<double>(values.size());
+  double var = 0.0;
+  for (double v : values) var += (v - mean) * (v - mean);
+  return fixed(mean, 1) + " ± " + fixed(std::sqrt(var / static_cast<double>(values.size())), 1);
+}
+
+// One metric of the study table: its name, whether it is a turning figure (else a study
+// metric), and a trial's value (the mean over its evaluation episodes).
+struct TableMetric {
+  std::string name;
+  bool turning = false;
+  std::function<double(const TrialResult&)> value;
+};
+
+std::vector<TableMetric> table_metrics(const ExtraColumns& x) {
+  std::vector<TableMetric> metrics;
+  if (x.detail) {
+    for (const DetailColumn& c : kDetailColumns) {
+      metrics.push_back({c.name, false, [&c](const TrialResult& r) {
+                           return r.mean_of(
+                               [&c](const EvalEpisode& e) { return c.value(*e.detail); });
+                         }});
+    }
+  }
+  if (x.turning) {
+    metrics.push_back({"turn_time_s", true, [](const TrialResult& r) {
+                         return r.mean_of([](const EvalEpisode& e) { return e.turn_time_s; });
+                       }});
+  }
+  return metrics;
+}
+
+// The table of study metrics: per configuration, each metric's per-trial value, then mean ± sd
+// over the trials (the seeds).
+std::string extra_markdown(const ExtraColumns& x, const std::vector<Configuration>& configs,
+                           const std::vector<std::vector<const TrialRecord*>>& by_config) {
+  const std::vector<TableMetric> metrics = table_metrics(x);
+  std::string out =
+      "\nStudy metrics: per evaluation episode (summed over robots), mean ± standard deviation "
+      "over the trials.\n\n| # |";
+  std::string rule = "|---:|";
+  for (const TableMetric& m : metrics) {
+    out += ' ';
+    out += m.name;
+    out += " |";
+    rule += "---:|";
+  }
+  out += '\n';
+  out += rule;
+  out += '\n';
+  for (const Configuration& c : configs) {
+    out += "| ";
+    out += std::to_string(c.index);
+    out += " |";
+    for (const TableMetric& m : metrics) {
+      std::vector<double> values;
+      for (const TrialRecord* t : by_config[static_cast<std::size_t>(c.index)]) {
+        if (m.turning ? t->result.turning : t->result.detail) values.push_back(m.value(t->result));
+      }
+      out += ' ';
+      out += mean_sd(values);
+      out += " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string fmt_number(double v) {
@@ -101,6 +251,7 @@ ConfigStats config_stats(const std::vector<const TrialRecord*>& trials) {
 std::string results_csv(const SweepSpec& spec, const std::vector<Configuration>& configs,
                         const std::vector<TrialRecord>& trials) {
   const std::vector<std::size_t> columns = scenario_columns(spec);
+  const ExtraColumns extra = extra_columns(trials);
   std::string out = "trial,config";
   for (std::size_t k : columns) {
     out += ',';
@@ -108,7 +259,8 @@ std::string results_csv(const SweepSpec& spec, const std::vector<Configuration>&
   }
   out +=
       ",world,policy,seed,free_cells,bound_counting,bound_parity,steps,completed,coverage,"
-      "train_steps_max,train_steps_min,train_steps_avg_after_500,q_states,sim_time_s\n";
+      "train_steps_max,train_steps_min,train_steps_avg_after_500,q_states,sim_time_s";
+  out += extra_header(extra) + "\n";
   for (const TrialRecord& t : trials) {
     const Configuration& c = configs[static_cast<std::size_t>(t.config)];
     const TrialResult& r = t.result;
@@ -127,7 +279,7 @@ std::string results_csv(const SweepSpec& spec, const std::vector<Configuration>&
     } else {
       out += ",,,";
     }
-    out += opt(r.q_states) + "," + opt(r.sim_time_s()) + "\n";
+    out += opt(r.q_states) + "," + opt(r.sim_time_s()) + extra_fields(extra, r) + "\n";
   }
   return out;
 }
@@ -191,6 +343,8 @@ std::string table_markdown(const SweepSpec& spec, const std::vector<Configuratio
     out += fixed(s.parity, 0) + " | " + (s.ratio ? fixed(*s.ratio, 2) : std::string("-")) + " | " +
            fixed(s.seconds_per_trial, 2) + " s |\n";
   }
+  const ExtraColumns extra = extra_columns(trials);
+  if (extra.detail || extra.turning) out += extra_markdown(extra, configs, by_config);
   return out;
 }
 

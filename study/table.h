@@ -42,7 +42,12 @@ std::string fmt_number(double v);
 /// (mean over completed evaluation episodes; empty when none completed), completed (share of
 /// the evaluation episodes: 0 or 1 with one), coverage, train_steps_max, train_steps_min,
 /// train_steps_avg_after_500, q_states (qlearning, else empty), sim_time_s (physics, else
-/// empty). No timing: the file is byte-identical whatever --jobs is and after a resume.
+/// empty). Then, only when a trial records them (TrialResult::detail, ::turning): the study
+/// metrics redundant_cells, path_length, idle_steps, failed_blocked, failed_robot, failed_corner,
+/// failed_stalled, failed_timed_out, messages, bytes, failed_robots, lost_cells, and
+/// turn_time_s, turn_energy_j, each the mean over the trial's evaluation episodes (empty for a
+/// trial without them). No timing: the file is byte-identical whatever --jobs is and after a
+/// resume.
 std::string results_csv(const SweepSpec& spec, const std::vector<Configuration>& configs,
                         const std::vector<TrialRecord>& trials);
 
@@ -50,7 +55,8 @@ std::string results_csv(const SweepSpec& spec, const std::vector<Configuration>&
 std::string timings_csv(const std::vector<TrialRecord>& trials);
 
 /// table.md: one row per configuration with trials, completed share, steps mean ± sd, min,
-/// max, parity bound, mean / parity, mean time per trial.
+/// max, parity bound, mean / parity, mean time per trial; with study metrics, a second table of
+/// their mean ± sd over each configuration's trials.
 std::string table_markdown(const SweepSpec& spec, const std::vector<Configuration>& configs,
                            const std::vector<TrialRecord>& trials);
 

@@ -12,8 +12,8 @@
 #include "env/grid_world.h"
 #include "env/physics_world.h"
 #include "env/world.h"
-#include "learner/qtable.h"
 #include "learner/options.h"
+#include "learner/qtable.h"
 #include "learner/runner.h"
 #include "render/figure.h"
 #include "render/font.h"
@@ -26,8 +26,48 @@ namespace {
 
 using nlohmann::ordered_json;
 
-EvalEpisode to_episode(const learner::EpisodeStats& s) {
-  return {s.steps, s.completed, s.covered, s.target, s.physics ? s.sim_time_s : 0.0};
+// The episode as a trial stores it; the study metrics and turning figures only when `r` records
+// them (the trial's scenario has them on), so other trials' files stay as they were.
+EvalEpisode to_episode(const learner::EpisodeStats& s, const TrialResult& r) {
+  EvalEpisode e{s.steps, s.completed, s.covered, s.target, s.physics ? s.sim_time_s : 0.0};
+  if (r.detail) e.detail = episode_detail(s);
+  if (r.turning) {
+    e.turn_time_s = s.turn_time_s;
+    e.turn_energy_j = s.turn_energy_j;
+  }
+  return e;
+}
+
+ordered_json detail_json(const EpisodeDetail& d) {
+  return {{"redundant_cells", d.redundant_cells},
+          {"path_length", d.path_length},
+          {"idle_steps", d.idle_steps},
+          {"blocked", d.move_failures.blocked},
+          {"robot", d.move_failures.robot},
+          {"corner", d.move_failures.corner},
+          {"stalled", d.move_failures.stalled},
+          {"timed_out", d.move_failures.timed_out},
+          {"messages", d.messages},
+          {"bytes", d.bytes},
+          {"failed_robots", d.failed_robots},
+          {"lost_cells", d.lost_cells}};
+}
+
+EpisodeDetail read_detail(const nlohmann::json& j) {
+  EpisodeDetail d;
+  d.redundant_cells = j.at("redundant_cells").get<std::int64_t>();
+  d.path_length = j.at("path_length").get<double>();
+  d.idle_steps = j.at("idle_steps").get<std::int64_t>();
+  d.move_failures.blocked = j.at("blocked").get<std::int64_t>();
+  d.move_failures.robot = j.at("robot").get<std::int64_t>();
+  d.move_failures.corner = j.at("corner").get<std::int64_t>();
+  d.move_failures.stalled = j.at("stalled").get<std::int64_t>();
+  d.move_failures.timed_out = j.at("timed_out").get<std::int64_t>();
+  d.messages = j.at("messages").get<std::int64_t>();
+  d.bytes = j.at("bytes").get<std::int64_t>();
+  d.failed_robots = j.at("failed_robots").get<int>();
+  d.lost_cells = j.at("lost_cells").get<int>();
+  return d;
 }
 
 // The keys a configuration sets: as `fieldcov train --set KEY=...`, they win over the named
@@ -101,6 +141,8 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
   r.bound_counting = world.bounds().counting;
   r.bound_parity = world.bounds().parity;
   r.physics = std::is_same_v<World, env::PhysicsCoverageWorld>;
+  r.detail = trial_reports_detail(scenario);
+  r.turning = r.physics && trial_reports_turning(scenario, WorldKind::Physics);
   const std::int64_t cap =
       eval_max_steps.value_or(learner::default_eval_cap(world, scenario.learner));
   r.eval_max_steps = cap;
@@ -121,18 +163,18 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
       r.train_seconds = t.train_seconds;
       r.q_states = learner::table_states(table);
       // The trainer's own greedy episode is the first evaluation episode (same cap).
-      r.episodes.push_back(to_episode(t.greedy));
+      r.episodes.push_back(to_episode(t.greedy, r));
       for (int k = 1; k < eval_episodes; ++k)
-        r.episodes.push_back(to_episode(learner::greedy_on(world, table, cap)));
+        r.episodes.push_back(to_episode(learner::greedy_on(world, table, cap), r));
       if (want) {
         if (keep.qtable) artifacts->push_back({"qtable.bin", learner::serialize_qtable(table)});
         if (keep.curves) {
-          artifacts->push_back({"episodes.csv", episodes_csv(t.episodes)});
-          const render::Figure curve = learning_curve(
-              t.episodes, world.bounds().parity,
-              scenario.name + ": " + std::to_string(world.robots()) + " robots, delta " +
-                  std::to_string(world.delta()) + ", " + world_name(config.world) + ", seed " +
-                  std::to_string(seed));
+          artifacts->push_back({"episodes.csv", episodes_csv(t.episodes, r.turning)});
+          const render::Figure curve =
+              learning_curve(t.episodes, world.bounds().parity,
+                             scenario.name + ": " + std::to_string(world.robots()) +
+                                 " robots, delta " + std::to_string(world.delta()) + ", " +
+                                 world_name(config.world) + ", seed " + std::to_string(seed));
           // Drawn on the CPU, as `fieldcov train` draws it (throws RenderError without the font).
           render::Font font;
           artifacts->push_back({"learning-curve.svg", render::figure_svg(curve, &font)});
@@ -148,7 +190,7 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
       for (int k = 0; k < eval_episodes; ++k) {
         shown.push_back(learner::random_on(world, rng, cap));
         shown.back().episode = k + 1;
-        r.episodes.push_back(to_episode(shown.back()));
+        r.episodes.push_back(to_episode(shown.back(), r));
       }
       break;
     }
@@ -159,12 +201,12 @@ TrialResult run_in(const World& world, const core::Scenario& scenario, const Con
       for (int k = 0; k < eval_episodes; ++k) {
         shown.push_back(baselines::baseline_episode(world, kind, cap));
         shown.back().episode = k + 1;
-        r.episodes.push_back(to_episode(shown.back()));
+        r.episodes.push_back(to_episode(shown.back(), r));
       }
       break;
     }
   }
-  if (want && keep.curves) artifacts->push_back({"episodes.csv", episodes_csv(shown)});
+  if (want && keep.curves) artifacts->push_back({"episodes.csv", episodes_csv(shown, r.turning)});
   return r;
 }
 
@@ -226,22 +268,46 @@ std::vector<std::string> artifact_names(const KeepOptions& keep, const Configura
   return out;
 }
 
-std::string episodes_csv(const std::vector<env::EpisodeStats>& episodes) {
+std::string episodes_csv(std::span<const env::EpisodeStats> episodes, bool turning) {
   std::string out =
-      "episode,steps,reward,epsilon,covered,free,q_states,sim_time_s,collisions,energy_j\n";
+      "episode,steps,reward,epsilon,covered,free,q_states,sim_time_s,collisions,energy_j";
+  out += turning ? ",turn_time_s,turn_energy_j\n" : "\n";
   for (const auto& e : episodes) {
-    out += std::to_string(e.episode) + "," + std::to_string(e.steps) + "," +
-           number_text(e.reward) + "," + number_text(e.epsilon) + "," +
-           std::to_string(e.covered) + "," + std::to_string(e.target) + "," +
-           std::to_string(e.q_states) + ",";
+    out += std::to_string(e.episode) + "," + std::to_string(e.steps) + "," + number_text(e.reward) +
+           "," + number_text(e.epsilon) + "," + std::to_string(e.covered) + "," +
+           std::to_string(e.target) + "," + std::to_string(e.q_states) + ",";
     if (e.physics) {
       out += number_text(e.sim_time_s) + "," + std::to_string(e.collisions) + "," +
-             number_text(e.energy_j) + "\n";
+             number_text(e.energy_j);
     } else {
-      out += ",,\n";
+      out += ",";
     }
+    if (turning) {
+      out += ',';
+      out += number_text(e.turn_time_s);
+      out += ',';
+      out += number_text(e.turn_energy_j);
+    }
+    out += '\n';
   }
   return out;
+}
+
+EpisodeDetail episode_detail(const env::EpisodeStats& e) {
+  return {e.redundant_cells, env::total_path(e), env::total_idle(e), e.move_failures, e.messages,
+          e.bytes,           e.failed_robots,    e.lost_cells};
+}
+
+bool trial_reports_detail(const core::Scenario& s) {
+  return s.failures.enabled() || s.communication.limited() || s.metrics.detail;
+}
+
+bool trial_reports_turning(const core::Scenario& s, WorldKind world) {
+  if (world != WorldKind::Physics) return false;
+  for (int r = 0; r < s.robots.count; ++r) {
+    if (s.robots.model(r).drive == core::Drive::Differential) return true;
+  }
+  return false;
 }
 
 ordered_json trial_description(const SweepSpec& spec, const Configuration& config,
@@ -270,6 +336,11 @@ ordered_json trial_description(const SweepSpec& spec, const Configuration& confi
                       {"state", learner::state_design_name(l.state)}};
     }
   }
+  // Trials that record study metrics or turning figures say so, so their files from before
+  // these were recorded are computed again; every other trial keeps its hash.
+  const bool detail = trial_reports_detail(scenario);
+  const bool turning = trial_reports_turning(scenario, config.world);
+  if (detail || turning) d["records"] = {{"detail", detail}, {"turning", turning}};
   return d;
 }
 
@@ -299,6 +370,11 @@ ordered_json trial_json(const TrialSpec& trial, const TrialResult& r) {
     j["covered"] = e.covered;
     j["target"] = e.target;
     if (r.physics) j["sim_time_s"] = e.sim_time_s;
+    if (e.detail) j["detail"] = detail_json(*e.detail);
+    if (r.turning) {
+      j["turn_time_s"] = e.turn_time_s;
+      j["turn_energy_j"] = e.turn_energy_j;
+    }
     episodes.push_back(std::move(j));
   }
   ordered_json result;
@@ -362,6 +438,13 @@ std::optional<TrialResult> read_trial_json(const nlohmann::json& j, const TrialS
       ep.covered = e.at("covered").get<int>();
       ep.target = e.at("target").get<int>();
       if (r.physics) ep.sim_time_s = e.at("sim_time_s").get<double>();
+      if (e.contains("detail")) ep.detail = read_detail(e.at("detail"));
+      if (e.contains("turn_time_s")) {
+        ep.turn_time_s = e.at("turn_time_s").get<double>();
+        ep.turn_energy_j = e.at("turn_energy_j").get<double>();
+      }
+      r.detail = r.detail || ep.detail.has_value();
+      r.turning = r.turning || e.contains("turn_time_s");
       r.episodes.push_back(ep);
     }
     if (r.episodes.empty()) return std::nullopt;

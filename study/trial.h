@@ -12,6 +12,7 @@
 //   planner    seed gives the same episode)
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,23 @@
 
 namespace fieldcov::study {
 
+/// The study metrics of one evaluation episode (env::EpisodeStats' detail fields, summed over
+/// robots), as eval's summary.json "study" has them.
+struct EpisodeDetail {
+  std::int64_t redundant_cells = 0;  ///< target cells covered more than once
+  double path_length = 0.0;          ///< cells (grid) or metres (physics), all robots
+  std::int64_t idle_steps = 0;       ///< all robots
+  env::MoveFailures move_failures;   ///< by cause
+  std::int64_t messages = 0;
+  std::int64_t bytes = 0;
+  int failed_robots = 0;
+  int lost_cells = 0;
+  bool operator==(const EpisodeDetail&) const = default;
+};
+
+/// The detail of `e` (which has EpisodeStats::detail).
+EpisodeDetail episode_detail(const env::EpisodeStats& e);
+
 /// What one evaluation episode did.
 struct EvalEpisode {
   std::int64_t steps = 0;   ///< joint steps
@@ -30,6 +48,11 @@ struct EvalEpisode {
   int covered = 0;          ///< target cells covered at the end
   int target = 0;           ///< target (reachable free) cells
   double sim_time_s = 0.0;  ///< simulated seconds (physics world), else 0
+  /// Study metrics: set in every episode of a trial whose scenario has them
+  /// (trial_reports_detail).
+  std::optional<EpisodeDetail> detail = std::nullopt;
+  double turn_time_s = 0.0;    ///< robot-seconds turning (trial_reports_turning), else 0
+  double turn_energy_j = 0.0;  ///< turning's share of the energy, joules
   bool operator==(const EvalEpisode&) const = default;
 };
 
@@ -53,6 +76,8 @@ struct TrialResult {
   std::optional<std::size_t> q_states;  ///< qlearning: table states after training
   std::optional<TrainFigures> train;    ///< qlearning only
   bool physics = false;                 ///< ran in the physics world
+  bool detail = false;                  ///< the episodes have study metrics (trial_reports_detail)
+  bool turning = false;  ///< the episodes have turning figures (trial_reports_turning)
   // Timing (timings.csv, table.md; never results.csv).
   double seconds = 0.0;        ///< wall time of the whole trial
   double train_seconds = 0.0;  ///< wall time of the training loop (qlearning)
@@ -65,7 +90,22 @@ struct TrialResult {
   double coverage() const;
   /// Mean simulated seconds of the evaluation episodes (physics world).
   std::optional<double> sim_time_s() const;
+  /// Mean over the evaluation episodes of `f(episode)` (0 without episodes).
+  template <class F>
+  double mean_of(F&& f) const {
+    if (episodes.empty()) return 0.0;
+    double sum = 0.0;
+    for (const EvalEpisode& e : episodes) sum += static_cast<double>(f(e));
+    return sum / static_cast<double>(episodes.size());
+  }
 };
+
+/// True when a trial of `scenario` records study metrics: [failures], a finite
+/// communication.range or [metrics] detail (the worlds' detailed()).
+bool trial_reports_detail(const core::Scenario& scenario);
+/// True when a trial of `scenario` in `world` records turning figures: the physics world with a
+/// differential robot in the team.
+bool trial_reports_turning(const core::Scenario& scenario, WorldKind world);
 
 /// A trial: what it runs and how its file is named.
 struct TrialSpec {
@@ -108,8 +148,9 @@ struct KeepOptions {
 std::vector<std::string> artifact_names(const KeepOptions& keep, const Configuration& config);
 
 /// episodes.csv of a trial's episodes: the columns `fieldcov train` and `eval` write (episode,
-/// steps, reward, epsilon, covered, free, q_states, sim_time_s, collisions, energy_j).
-std::string episodes_csv(const std::vector<env::EpisodeStats>& episodes);
+/// steps, reward, epsilon, covered, free, q_states, sim_time_s, collisions, energy_j; with
+/// `turning`, turn_time_s and turn_energy_j).
+std::string episodes_csv(std::span<const env::EpisodeStats> episodes, bool turning = false);
 
 /// Runs a trial of `config` with `seed` on `scenario` (loaded with the configuration's
 /// overrides). `eval_episodes` >= 1; `eval_max_steps` nullopt: the CLI's default cap. With
