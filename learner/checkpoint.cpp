@@ -68,9 +68,9 @@ class Reader {
     need(sizeof(T), "a field");
     T v = 0;
     for (std::size_t i = 0; i < sizeof(T); ++i) {
-      v = static_cast<T>(v | static_cast<T>(static_cast<T>(static_cast<unsigned char>(
-                                                m_bytes[m_at + i]))
-                                            << (8 * i)));
+      v = static_cast<T>(
+          v |
+          static_cast<T>(static_cast<T>(static_cast<unsigned char>(m_bytes[m_at + i])) << (8 * i)));
     }
     m_at += sizeof(T);
     return v;
@@ -109,6 +109,55 @@ void episode_fields(Stats& e, F&& f) {
   f(e.failed_primitives);
   f(e.cycle_after);
   f(e.cycle_period);
+  // Version 2: the turning figures and the study metrics' scalars (issue 15).
+  f(e.turn_time_s);
+  f(e.turn_energy_j);
+  f(e.detail);
+  f(e.redundant_cells);
+  f(e.move_failures.blocked);
+  f(e.move_failures.robot);
+  f(e.move_failures.corner);
+  f(e.move_failures.stalled);
+  f(e.move_failures.timed_out);
+  f(e.messages);
+  f(e.bytes);
+  f(e.failed_robots);
+  f(e.lost_cells);
+}
+
+// The study metrics' per-robot and per-step lists, after an episode's fixed fields: u32 count,
+// then the values (path: f64; idle: i64; trace: i64 step, f64 seconds, i32 covered).
+void write_lists(Writer& w, const EpisodeStats& e) {
+  w.u32(static_cast<std::uint32_t>(e.path.size()));
+  for (const double p : e.path) w.f64(p);
+  w.u32(static_cast<std::uint32_t>(e.idle.size()));
+  for (const std::int64_t i : e.idle) w.i64(i);
+  w.u32(static_cast<std::uint32_t>(e.trace.size()));
+  for (const env::CoveragePoint& p : e.trace) {
+    w.i64(p.step);
+    w.f64(p.sim_time_s);
+    w.i32(p.covered);
+  }
+}
+
+// A list's count, refused when its items (of `item_bytes` each) cannot all be in what is left.
+std::uint32_t list_count(Reader& r, std::size_t item_bytes, std::size_t end, const char* what) {
+  const std::uint32_t n = r.u32();
+  if (std::uint64_t{n} * item_bytes > end - r.at()) r.fail(std::string("truncated inside ") + what);
+  return n;
+}
+
+void read_lists(Reader& r, std::size_t end, EpisodeStats& e) {
+  e.path.resize(list_count(r, 8, end, "an episode's path lengths"));
+  for (double& p : e.path) p = r.f64();
+  e.idle.resize(list_count(r, 8, end, "an episode's idle steps"));
+  for (std::int64_t& i : e.idle) i = r.i64();
+  e.trace.resize(list_count(r, 20, end, "an episode's coverage curve"));
+  for (env::CoveragePoint& p : e.trace) {
+    p.step = r.i64();
+    p.sim_time_s = r.f64();
+    p.covered = r.i32();
+  }
 }
 
 void write_episode(Writer& w, const EpisodeStats& e) {
@@ -124,9 +173,10 @@ void write_episode(Writer& w, const EpisodeStats& e) {
       w.u64(static_cast<std::uint64_t>(v));
     }
   });
+  write_lists(w, e);
 }
 
-EpisodeStats read_episode(Reader& r) {
+EpisodeStats read_episode(Reader& r, std::size_t end) {
   EpisodeStats e;
   episode_fields(e, [&](auto& v) {
     using T = std::decay_t<decltype(v)>;
@@ -140,6 +190,7 @@ EpisodeStats read_episode(Reader& r) {
       v = static_cast<T>(r.u64());
     }
   });
+  read_lists(r, end, e);
   return e;
 }
 
@@ -155,7 +206,11 @@ std::uint64_t header_size(const std::string& head, const std::string& name) {
   const std::uint32_t version = h.u32();
   if (version != kCheckpointVersion)
     fail("format version " + std::to_string(version) + ", this fieldcov reads version " +
-         std::to_string(kCheckpointVersion));
+         std::to_string(kCheckpointVersion) +
+         (version < kCheckpointVersion
+              ? " (written by an older fieldcov, whose episode records lack the turning and "
+                "study figures: continue the run with that fieldcov, or start it again)"
+              : ""));
   return h.u64();
 }
 
@@ -214,7 +269,8 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name) {
   if (std::uint64_t{done} * kEpisodeRecordBytes > bytes.size())
     body.fail("more episodes than the file holds");
   c.progress.episodes.reserve(done);
-  for (std::uint32_t i = 0; i < done; ++i) c.progress.episodes.push_back(read_episode(body));
+  for (std::uint32_t i = 0; i < done; ++i)
+    c.progress.episodes.push_back(read_episode(body, bytes.size() - 8));
   const std::string table = body.bytes("the table");
   c.table = load_qtable_bytes(table, name + " (its table)");
   if (body.at() != bytes.size() - 8) body.fail("bytes after the table");
@@ -223,8 +279,8 @@ Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name) {
 }
 
 Checkpoint load_checkpoint(const std::string& path) {
-  const std::uint64_t size = header_size(core::read_file_head(path, kHeaderBytes, "checkpoint"),
-                                         path);
+  const std::uint64_t size =
+      header_size(core::read_file_head(path, kHeaderBytes, "checkpoint"), path);
   const std::uint64_t actual = core::input_file_size(path, "checkpoint");
   if (size != actual) {
     throw core::InputError::message({path, 0, 0}, "checkpoint",

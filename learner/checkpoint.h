@@ -7,13 +7,17 @@
 // its initial state, the physics world builds a fresh Box2D world, the key makers recompute from
 // the state at joint step 0), so they are not stored.
 //
-// Format (version 1, little-endian):
+// Format (version 2, little-endian; version 1 had no turning or study figures in its episode
+// records and is refused, naming both versions):
 //   "FCOVCKPT"  8 bytes
 //   u32 version, u64 file size (every byte, trailer included), u64 run digest
 //   u32 n + n bytes: the run's description (what the digest is of; shown when they differ)
 //   u32 episodes done, f64 epsilon, i64 moves, f64 train seconds
 //   u32 n + n bytes: the exploration stream (core::Rng::state)
-//   u32 bytes per episode record (kEpisodeRecordBytes), then one record per episode
+//   u32 bytes of an episode record's fixed part (kEpisodeRecordBytes), then one record per
+//   episode: the fixed part (EpisodeStats' scalars), then its study lists (u32 count and the
+//   values: per-robot path lengths f64, idle steps i64, the coverage curve's points as i64 step,
+//   f64 simulated seconds, i32 covered)
 //   u64 n + n bytes: the table (qtable.bin's format, with its own CRC)
 //   u64 core::digest64 of every byte before it
 // A reader checks the magic, the version and the size in the header against the file's size
@@ -26,9 +30,10 @@
 
 namespace fieldcov::learner {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
-/// Bytes of one episode's stats in a checkpoint.
-inline constexpr std::uint32_t kEpisodeRecordBytes = 3 * 4 + 10 * 8 + 2;  // ints, 64-bit, flags
+inline constexpr std::uint32_t kCheckpointVersion = 2;
+/// Bytes of the fixed part of one episode's stats in a checkpoint (the lists' counts included).
+inline constexpr std::uint32_t kEpisodeRecordBytes =
+    (3 + 2) * 4 + (10 + 2 + 8) * 8 + 3 + 3 * 4;  // ints, 64-bit, flags, list counts
 
 /// A checkpoint read back.
 struct Checkpoint {
