@@ -56,10 +56,12 @@ render::Scene physics_scene(const env::PhysicsCoverageWorld& world,
     for (const core::Polygon& h : field.holes) s.outlines.push_back(shifted(h));
     for (const core::Polygon& o : field.obstacles) s.outlines.push_back(shifted(o));
   }
-  const double radius = world.scenario().robots.radius;
   const std::vector<core::Point> at = robot_points(world, state);
-  for (std::size_t r = 0; r < at.size(); ++r)
+  for (std::size_t r = 0; r < at.size(); ++r) {
+    // Each robot at its own size: a [[robots.group]] fleet mixes radii.
+    const double radius = state.physics->radius(static_cast<int>(r));
     s.robots.push_back({at[r].x(), at[r].y(), radius, static_cast<int>(r) + 1});
+  }
   if (options.sensing) {
     const bool disc = world.scenario().sensing.shape == core::SensingShape::Disc;
     s.sensing.disc = disc;
