@@ -19,8 +19,14 @@ COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
 
 
 def read(path):
+    """The rows of a results.csv; a varied scenario `seed` (the noise sweeps' seed axis) shares
+    its name with the trial's seed column, so it is read as "scenario seed"."""
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        rows = list(csv.reader(f))
+    header = rows[0]
+    if header.count("seed") > 1:
+        header[header.index("seed")] = "scenario seed"
+    return [dict(zip(header, r)) for r in rows[1:]]
 
 
 def stats(values):
@@ -33,6 +39,14 @@ def stats(values):
 
 def num(text):
     return float(text) if text not in ("", None) else None
+
+
+def is_number(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
 
 
 def label(row):
@@ -52,7 +66,10 @@ def group(rows, axis, extra):
 
 def svg(path, title, axis, series, y_label):
     w, h, ml, mr, mt, mb = 640, 360, 60, 170, 30, 45
-    xs = sorted({x for s in series.values() for x in s}, key=lambda v: (v == "inf", num(v) if v != "inf" else 0))
+    seen = list(OrderedDict.fromkeys(x for s in series.values() for x in s))
+    if all(is_number(x) for x in seen):  # numeric axes in order, inf last; others as they come
+        seen.sort(key=lambda v: (v == "inf", num(v) if v != "inf" else 0))
+    xs = seen
     ys = [m + (sd or 0) for s in series.values() for (m, sd) in s.values() if m is not None]
     y_max = max(ys) * 1.1 if ys else 1.0
     px = lambda i: ml + (w - ml - mr) * (i / max(1, len(xs) - 1))
@@ -102,15 +119,20 @@ def main(sweeps, out_dir):
         fixed = {"trial", "config", "world", "policy", "seed", "learner", "free_cells", "bound_counting",
                  "bound_parity", "steps", "completed", "coverage", "train_steps_max", "train_steps_min",
                  "train_steps_avg_after_500", "q_states", "sim_time_s", "failed_robots", "lost_cells",
-                 "messages", "bytes", "redundant_cells", "path_length", "idle_steps", "failures.seed"}
+                 "messages", "bytes", "redundant_cells", "path_length", "idle_steps", "failures.seed",
+                 "scenario seed", "failed_blocked", "failed_robot", "failed_corner", "failed_stalled",
+                 "failed_timed_out", "turn_time_s", "turn_energy_j"}
         varied = [c for c in rows[0].keys() if c not in fixed]
         axis, extra = varied[0], varied[1:]
         groups = group(rows, axis, extra)
+        # Physics sweeps are drawn in simulated seconds (of the completed trials), others in steps.
+        physics = all(r["world"] == "physics" for r in rows)
         print(f"### {name}\n")
         cols = ["policy"] + extra + [axis, "trials", "completed", "steps mean ± sd", "coverage"]
         has = lambda c: c in rows[0]
-        for c in ("sim_time_s", "failed_robots", "lost_cells", "messages", "redundant_cells"):
-            if has(c) and any(r[c] for r in rows):
+        for c in ("sim_time_s", "turn_time_s", "failed_blocked", "failed_robot", "failed_stalled",
+                  "failed_timed_out", "failed_robots", "lost_cells", "messages", "redundant_cells"):
+            if has(c) and any(num(r[c]) for r in rows):  # a column only where it is ever nonzero
                 cols.append(c + " (mean)")
         print("| " + " | ".join(cols) + " |")
         print("|" + "---|" * len(cols))
@@ -119,9 +141,10 @@ def main(sweeps, out_dir):
             line = figures.setdefault(" ".join(k for k in key if k), OrderedDict())
             for x, rs in by_x.items():
                 m, sd = stats([num(r["steps"]) for r in rs])
+                tm, tsd = stats([num(r["sim_time_s"]) if r["completed"] == "1" else None for r in rs])
                 cm, _ = stats([num(r["coverage"]) for r in rs])
                 done, _ = stats([num(r["completed"]) for r in rs])
-                line[x] = (m, sd)
+                line[x] = (tm, tsd) if physics else (m, sd)
                 cells = list(key) + [x, str(len(rs)), f"{done:.2f}",
                                      "—" if m is None else f"{m:.1f} ± {sd:.1f}", f"{cm:.3f}"]
                 for c in cols[len(key) + 5:]:
@@ -129,7 +152,8 @@ def main(sweeps, out_dir):
                     cells.append("—" if cm2 is None else f"{cm2:.1f}")
                 print("| " + " | ".join(cells) + " |")
         print()
-        svg(os.path.join(out_dir, name + ".svg"), name, axis, figures, "steps to full coverage")
+        svg(os.path.join(out_dir, name + ".svg"), name, axis, figures,
+            "simulated s to full coverage" if physics else "steps to full coverage")
 
 
 if __name__ == "__main__":
