@@ -13,24 +13,15 @@
 namespace fieldcov::app {
 namespace {
 
-using testing::fields;
-using testing::kPaper;
-using testing::lines;
-using testing::quote;
-using testing::read_json;
-using testing::Result;
-using testing::run;
-using testing::slurp;
-using testing::spit;
-using testing::TestDir;
+namespace t = testing;
 
 // results.csv's rows as maps from column name to field.
 std::vector<std::map<std::string, std::string>> rows_of(const std::string& csv) {
-  const std::vector<std::string> ls = lines(csv);
-  const std::vector<std::string> names = fields(ls.at(0));
+  const std::vector<std::string> ls = t::lines(csv);
+  const std::vector<std::string> names = t::fields(ls.at(0));
   std::vector<std::map<std::string, std::string>> out;
   for (std::size_t i = 1; i < ls.size(); ++i) {
-    const std::vector<std::string> f = fields(ls[i]);
+    const std::vector<std::string> f = t::fields(ls[i]);
     std::map<std::string, std::string>& row = out.emplace_back();
     for (std::size_t k = 0; k < names.size() && k < f.size(); ++k) row[names[k]] = f[k];
   }
@@ -42,17 +33,19 @@ double number(const std::map<std::string, std::string>& row, const std::string& 
 }
 
 TEST(SweepMetricsCli, StudyColumnsEqualEvalSummaries) {
-  const TestDir dir;
+  const t::TestDir dir;
   const std::string sets =
       "\"failures.robots\" = [2]\n\"failures.at\" = [10]\n"
       "\"communication.range\" = 4.0\n\"metrics.detail\" = true\n";
-  spit(dir / "s.toml", "scenario = \"" + kPaper +
-                           "\"\nseeds = 1\n[vary]\nworld = [\"grid\", \"physics\"]\n"
-                           "policy = [\"frontier\"]\n[set]\n\"robots.drive\" = \"differential\"\n" +
-                           sets);
-  Result r = run(dir, "sweep " + quote(dir / "s.toml") + " --quiet --out " + quote(dir / "out"));
+  t::spit(dir / "s.toml",
+          "scenario = \"" + t::kPaper +
+              "\"\nseeds = 1\n[vary]\nworld = [\"grid\", \"physics\"]\n"
+              "policy = [\"frontier\"]\n[set]\n\"robots.drive\" = \"differential\"\n" +
+              sets);
+  t::Result r =
+      t::run(dir, "sweep " + t::quote(dir / "s.toml") + " --quiet --out " + t::quote(dir / "out"));
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = rows_of(slurp(dir / "out/results.csv"));
+  const auto rows = rows_of(t::slurp(dir / "out/results.csv"));
   ASSERT_EQ(rows.size(), 2u);
   const std::string set_args =
       " --set failures.robots=[2] --set failures.at=[10] --set communication.range=4"
@@ -61,10 +54,11 @@ TEST(SweepMetricsCli, StudyColumnsEqualEvalSummaries) {
   for (int w = 0; w < 2; ++w) {
     SCOPED_TRACE(worlds[w]);
     const std::string out = std::string("eval-") + worlds[w];
-    r = run(dir, std::string("eval ") + quote(kPaper) + " --policy frontier --episodes 1 --world " +
-                     worlds[w] + set_args + " --quiet --out " + out);
+    r = t::run(dir, std::string("eval ") + t::quote(t::kPaper) +
+                        " --policy frontier --episodes 1 --world " + worlds[w] + set_args +
+                        " --quiet --out " + out);
     ASSERT_EQ(r.status, 0) << r.err;
-    const auto summary = read_json(dir / out / "summary.json");
+    const auto summary = t::read_json(dir / out / "summary.json");
     const auto& study = summary.at("study");
     const auto& row = rows[static_cast<std::size_t>(w)];
     EXPECT_EQ(number(row, "steps"), summary.at("steps_mean").get<double>());
