@@ -14,9 +14,15 @@ namespace fieldcov::core {
 namespace {
 
 constexpr int kPlacementTries = 16;
-// Cell visits the exact connectivity searches of one layout may make in all; once spent, a cell
-// the 3x3 ring test cannot clear is passed over (so a huge, crowded layout cannot take hours).
-constexpr std::int64_t kSearchBudget = std::int64_t{1} << 26;
+// Cell visits the exact connectivity searches of one layout may make in all: 2^20 plus 64 per
+// cell of the field, at most 2^26 (about a second). Once spent, a cell the 3x3 ring test cannot
+// clear is passed over, so a huge, crowded layout cannot take hours, nor a crowded mid-size one
+// seconds. The library's and the tests' layouts spend at most 162 visits per cell on fields of
+// 2 500 cells (405 126 visits) and under 0.03 per cell on fields above 10 000 cells, far inside it.
+std::int64_t search_budget(std::size_t cells) {
+  constexpr std::int64_t kFloor = std::int64_t{1} << 20, kCap = std::int64_t{1} << 26;
+  return std::min(kCap, kFloor + 64 * static_cast<std::int64_t>(cells));
+}
 
 // Draws the elements of `pool` in a uniformly random order, one at a time (a lazy Fisher-Yates
 // shuffle: only what is drawn is shuffled).
@@ -40,7 +46,11 @@ class Drawer {
 class LayoutGrid {
  public:
   LayoutGrid(FieldSpec& field, const RandomLayoutSpec& spec)
-      : m_cells(field.cells), m_cols(field.cols), m_rows(field.rows), m_spec(spec) {
+      : m_cells(field.cells),
+        m_cols(field.cols),
+        m_rows(field.rows),
+        m_spec(spec),
+        m_budget(search_budget(field.cells.size())) {
     m_keep.assign(m_cells.size(), 0);
     for (const Cell& c : spec.keep_free) {
       if (inside(c.col, c.row)) m_keep[index(c.col, c.row)] = 1;
@@ -153,7 +163,7 @@ class LayoutGrid {
   std::vector<std::uint32_t> m_seen;  ///< == m_stamp: seen by the current search
   std::uint32_t m_stamp = 0;
   std::vector<int> m_queue;
-  std::int64_t m_budget = kSearchBudget;
+  std::int64_t m_budget;  ///< cell visits left (search_budget)
 };
 
 std::string cell_text(Cell c) {

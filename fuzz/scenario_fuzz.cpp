@@ -24,8 +24,8 @@ void exercise(const fieldcov::core::Scenario& s) {
     }
   }
   // A generated layout is drawn again with another seed on small fields only: the generator's
-  // connectivity searches may spend up to 2^26 cell visits per layout (core/layout.cpp), a few
-  // seconds, on a large crowded field.
+  // connectivity searches may spend up to 2^20 + 64 visits per cell of the field (at most 2^26)
+  // per layout (core/layout.cpp), a second under the fuzzer's instrumentation on a crowded field.
   if (s.field.has_random_layout() && static_cast<long>(frame.cols) * frame.rows <= 4096) {
     const auto other = fieldcov::core::with_layout_seed(s, s.layout_seed + 1);
     FIELDCOV_ASSERT(other.field.cells.size() == s.field.cells.size());

@@ -3,13 +3,16 @@
 # put in <build>/python/fieldcov, so PYTHONPATH=<build>/python imports the built tree.
 set(FIELDCOV_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)
 
+# No link-time optimisation: pybind11_add_module adds -flto unless CMAKE_INTERPROCEDURAL_OPTIMIZATION
+# is defined, and the LTO link of a module over every library is a long serial step of each build
+# (the module's calls go into the libraries, compiled without LTO, so it gained nothing).
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_fieldcov MODULE src/module.cpp src/env_core.cpp src/extras.cpp)
 target_link_libraries(_fieldcov PRIVATE fieldcov_app_lib fieldcov_study fieldcov_env fieldcov_learner
   fieldcov_baselines fieldcov_render)
 target_include_directories(_fieldcov PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(_fieldcov PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${FIELDCOV_PYTHON_BUILD_DIR}/fieldcov
-  INTERPROCEDURAL_OPTIMIZATION OFF)
+  LIBRARY_OUTPUT_DIRECTORY ${FIELDCOV_PYTHON_BUILD_DIR}/fieldcov)
 
 # The package's Python files, copied next to the extension (re-copied when they change).
 file(GLOB FIELDCOV_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fieldcov/*.py)

@@ -13,18 +13,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using testing::eval_summary;
 using testing::kPaper;
 using testing::quote;
 using testing::Result;
 using testing::run;
 using testing::slurp;
 using testing::TestDir;
-
-json eval_summary(const fs::path& dir, const std::string& name, const std::string& args) {
-  const Result r = run(dir, "eval " + quote(kPaper) + " " + args + " --out " + quote(dir / name));
-  EXPECT_EQ(r.status, 0) << r.err;
-  return testing::read_json(dir / name / "summary.json");
-}
 
 TEST(BaselineCli, GridWorldBaselinesCompleteAndBeatRandom) {
   const TestDir dir;
@@ -41,20 +36,6 @@ TEST(BaselineCli, GridWorldBaselinesCompleteAndBeatRandom) {
   EXPECT_LE(planner["steps_mean"].get<double>(), frontier["steps_mean"].get<double>());
   EXPECT_LT(frontier["steps_mean"].get<double>(), random["steps_mean"].get<double>());
   EXPECT_LE(planner["ratio_parity"].get<double>(), 1.2);
-}
-
-TEST(BaselineCli, PhysicsWorldPlannerCompletesAndRecordsTheSameEpisode) {
-  const TestDir dir;
-  const std::string args = "--world physics --policy planner --episodes 1";
-  const json plain = eval_summary(dir, "plain", args);
-  EXPECT_EQ(plain["world"], "physics");
-  EXPECT_EQ(plain["completed_fraction"], 1.0);
-  EXPECT_GT(plain["sim_time_s_mean"].get<double>(), 0.0);
-  const json rec = eval_summary(dir, "rec", args + " --size 64x64 --frames " + quote(dir / "f"));
-  EXPECT_EQ(slurp(dir / "plain/episodes.csv"), slurp(dir / "rec/episodes.csv"));
-  int pngs = 0;
-  for (const auto& e : fs::directory_iterator(dir / "f")) pngs += e.path().extension() == ".png";
-  EXPECT_GT(pngs, plain["steps_mean"].get<double>()) << "several frames per primitive";
 }
 
 TEST(BaselineCli, UnknownPolicyIsAMissingFile) {

@@ -21,11 +21,12 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Child;
 using testing::expect_bad_input;
+using testing::joined;
 using testing::kPaper;
-using testing::quote;
 using testing::read_json;
 using testing::run;
 using testing::slurp;
+using testing::with;
 using testing::TestDir;
 
 // Random-policy episodes draw from the evaluation stream, so a resume that lost or repeated a
@@ -33,21 +34,6 @@ using testing::TestDir;
 std::vector<std::string> eval_args(int episodes) {
   return {"eval", kPaper, "--policy", "random", "--episodes", std::to_string(episodes),
           "--seed", "3", "--quiet"};
-}
-
-std::string joined(std::vector<std::string> args, const std::vector<std::string>& more) {
-  args.insert(args.end(), more.begin(), more.end());
-  std::string s;
-  for (const std::string& a : args) {
-    if (!s.empty()) s += ' ';
-    s += quote(a);
-  }
-  return s;
-}
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
 }
 
 TEST(EvalResumeCliSlow, KilledAndResumedEvaluationEndsWithTheSameFiles) {

@@ -22,11 +22,12 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Child;
 using testing::expect_bad_input;
-using testing::quote;
+using testing::joined;
 using testing::read_json;
 using testing::run;
 using testing::slurp;
 using testing::spit;
+using testing::with;
 using testing::TestDir;
 
 // The paper's field with `episodes` training episodes per run, as dir/field.toml.
@@ -67,20 +68,6 @@ int trial_files(const fs::path& dir) {
     if (name.starts_with("checkpoint-paper-") && name.ends_with(".json")) ++n;
   }
   return n;
-}
-
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-std::string joined(const std::vector<std::string>& args) {
-  std::string s;
-  for (const std::string& a : args) {
-    if (!s.empty()) s += ' ';
-    s += quote(a);
-  }
-  return s;
 }
 
 // A paper run into dir/run stopped by `sig` once its first training run is kept, then resumed.

@@ -1,8 +1,8 @@
 // The planner's offline plan (baselines/plan.h): regions that are disjoint, 4-connected, hold
 // their robot's start and cover every target cell; routes that visit every cell of their region
 // once, start first, with legs equal to the shortest path inside the region; spanning-tree
-// coverage giving Hamiltonian paths on block-shaped regions; determinism; and plans on
-// generated fields larger than the library's.
+// coverage giving Hamiltonian paths on block-shaped regions. Plans on generated fields and
+// determinism take longer: plan_slow_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,16 +33,6 @@ TEST(Plan, PaperFieldPlansAreValid) {
     c.robots = n;
     const Field f = make_field(env::GridWorld(s, c));
     check_plan(f, make_plan(f), "paper N=" + std::to_string(n));
-  }
-}
-
-TEST(Plan, GeneratedFieldPlansAreValid) {
-  for (const auto& [side, robots, actions] :
-       {std::tuple{20, 3, 4}, std::tuple{22, 4, 8}, std::tuple{26, 5, 4}}) {
-    const Field f = field_of(generated(side, robots, 7, actions));
-    check_plan(f, make_plan(f),
-               std::to_string(side) + "x" + std::to_string(side) + " N=" + std::to_string(robots) +
-                   " actions " + std::to_string(actions));
   }
 }
 
@@ -81,17 +71,6 @@ TEST(Plan, BudgetBoundsTheSearch) {
   // region per round.
   const std::int64_t step3 = 3 * o.estimate_rounds * f.robots;
   EXPECT_LE(plan.evaluations, step3 + 6 * (o.max_evaluations + 5));
-}
-
-TEST(Plan, Deterministic) {
-  const Field f = field_of(generated(22, 4, 5));
-  const Plan a = make_plan(f);
-  const Plan b = make_plan(f);
-  EXPECT_EQ(a.owner, b.owner);
-  EXPECT_EQ(a.route, b.route);
-  EXPECT_EQ(a.leg, b.leg);
-  EXPECT_EQ(a.route_steps, b.route_steps);
-  EXPECT_EQ(a.evaluations, b.evaluations);
 }
 
 /// All target cells of a map scenario's field.

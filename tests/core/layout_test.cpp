@@ -243,6 +243,19 @@ TEST(RandomLayoutError, BadSettings) {
                         "integer 3"));
 }
 
+// Found by scenario_fuzz (it took over 60 s under the fuzzer's instrumentation): a crowded
+// 278 x 93 field whose blobs run out of room. The connectivity searches' budget grows with the
+// field (core/layout.cpp search_budget: 2^20 + 64 per cell here, not 2^26), so the refusal comes
+// in a tenth of a second, and it is the same every time: 4 100 blobs found room (4 659 with the
+// old budget, after 1.3 s).
+TEST(RandomLayoutError, CrowdedMidSizeFieldIsRefusedWithinTheBudget) {
+  const std::string text =
+      "seed = 1110\n[field.random]\ncols = 278\nrows = 93\nobstacles = 16\nblobs = 21024\n"
+      "blob_size = 6\n[robots]\ncount = 3\nmin_separation = 2\nplacement = \"random\"\n";
+  EXPECT_THAT(load_error(text), HasSubstr("test.toml:2:1: field.random.blobs: expected at most "
+                                          "4100 (blobs that found room), got 21024"));
+}
+
 TEST(RandomLayout, FixedFieldsHaveNoRandomLayout) {
   const Scenario s = load_scenario_string("[field]\nmap = \"\"\"\n.1.\n\"\"\"\n", "t.toml");
   EXPECT_FALSE(s.field.has_random_layout());

@@ -76,9 +76,7 @@ TEST(MpiSweepSlow, KilledHalfwayAndRerunFinishesIdentical) {
 
 TEST(MpiSweepSlow, KeptArtifactsFromTheWorkersAreTheLocalOnes) {
   FIELDCOV_SKIP_WITHOUT_MPI();
-  const TestDir dir;
-  fs::copy_file(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios" / "paper-12x12.toml",
-                dir / "paper.toml");
+  const TestDir dir = testing::paper_test_dir();
   const std::string file = spit(dir / "k.toml",
                                 "scenario = \"paper.toml\"\nseeds = 3\n[vary]\n"
                                 "policy = [\"qlearning\", \"frontier\"]\n[set]\n"
@@ -106,9 +104,7 @@ TEST(MpiSweepSlow, KeptArtifactsFromTheWorkersAreTheLocalOnes) {
 
 TEST(MpiSweepSlow, BadInputIsAnsweredOnceByRankZero) {
   FIELDCOV_SKIP_WITHOUT_MPI();
-  const TestDir dir;
-  fs::copy_file(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios" / "paper-12x12.toml",
-                dir / "paper.toml");
+  const TestDir dir = testing::paper_test_dir();
   const std::string file =
       spit(dir / "bad.toml", "scenario = \"paper.toml\"\n[vary]\n\"robots.cont\" = [1, 2]\n");
   const testing::Shell r = testing::mpirun(dir, 3, "sweep " + quote(file) + " --out out");

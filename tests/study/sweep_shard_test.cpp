@@ -36,13 +36,6 @@ using testing::input_error;
 using testing::slurp;
 using testing::spit;
 
-testing::TestDir test_dir() {
-  testing::TestDir dir;
-  fs::copy_file(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios" / "paper-12x12.toml",
-                dir / "paper.toml");
-  return dir;
-}
-
 // 2 robot counts x {random, frontier, qlearning (20 episodes)} x 2 seeds = 12 trials.
 const char* const kSmall =
     "scenario = \"paper.toml\"\n"
@@ -175,7 +168,7 @@ TEST(Shard, SlurmRefusesMissingOrInconsistentVariables) {
 }
 
 TEST(Shard, AssignmentIsTheHashModuloNAndCoversEveryTrialOnce) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const SweepPlan plan = plan_sweep(spit(dir / "s.toml", kSmall));
   ASSERT_EQ(plan.trials.size(), 12u);
   for (int n : {1, 2, 3, 4, 7}) {
@@ -207,7 +200,7 @@ TEST(MpiLaunch, DetectedFromTheLauncherEnvironmentOnly) {
 // --- shards into one folder ------------------------------------------------------------------
 
 TEST(Shards, FourShardsAndAMergeGiveTheResultsOfOneJob) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string file = spit(dir / "s.toml", kSmall);
   ASSERT_TRUE(sweep(options(file, dir / "whole")).complete);
 
@@ -253,7 +246,7 @@ TEST(Shards, FourShardsAndAMergeGiveTheResultsOfOneJob) {
 }
 
 TEST(Shards, MergeOfAnIncompleteFolderWritesNothing) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string file = spit(dir / "s.toml", kSmall);
   const fs::path out = dir / "out";
   for (int k = 0; k < 3; ++k) run_shard(file, out, {k, 4});
@@ -285,7 +278,7 @@ TEST(Shards, MergeOfAnIncompleteFolderWritesNothing) {
 }
 
 TEST(Shards, TheSameShardTwiceIsRefusedWhileRunningAndAgreesAfter) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string file = spit(dir / "s.toml", kSmall);
   const fs::path out = dir / "out";
   {
@@ -319,7 +312,7 @@ TEST(Shards, TheSameShardTwiceIsRefusedWhileRunningAndAgreesAfter) {
 }
 
 TEST(Shards, APlainSweepHoldingTheFolderRefusesShards) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string file = spit(dir / "s.toml", kSmall);
   const fs::path out = dir / "out";
   const HeldLock held(out / ".fieldcov.lock", LOCK_EX, "pid 4343: fieldcov sweep s.toml\n");
@@ -334,7 +327,7 @@ TEST(Shards, APlainSweepHoldingTheFolderRefusesShards) {
 }
 
 TEST(Shards, RefuseOverwriteAndAFolderOfAnotherCommand) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string file = spit(dir / "s.toml", kSmall);
   SweepOptions o = options(file, dir / "out");
   o.shard = Shard{0, 2};
@@ -355,7 +348,7 @@ TEST(Shards, RefuseOverwriteAndAFolderOfAnotherCommand) {
 // --- status ----------------------------------------------------------------------------------
 
 TEST(SweepStatusCounts, MatchTheFolder) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string file = spit(dir / "s.toml", kSmall);
   const fs::path out = dir / "out";
   SweepOptions o = options(file, out);
@@ -399,7 +392,7 @@ TEST(SweepStatusCounts, MatchTheFolder) {
 }
 
 TEST(SweepStatusCounts, ShardsAreListedWithTheirState) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string file = spit(dir / "s.toml", kSmall);
   const fs::path out = dir / "out";
   run_shard(file, out, {0, 2});
@@ -421,7 +414,7 @@ TEST(SweepStatusCounts, ShardsAreListedWithTheirState) {
 }
 
 TEST(SweepStatusCounts, AFolderWithoutASweepIsBadInput) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   fs::create_directories(dir / "empty");
   FolderOptions f;
   f.dir = (dir / "empty").string();
@@ -435,7 +428,7 @@ TEST(SweepStatusCounts, AFolderWithoutASweepIsBadInput) {
 // --- [output] keep ---------------------------------------------------------------------------
 
 TEST(OutputKeep, WritesEachTrialsArtifactsAndLeavesTheResultsAlone) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string plain = spit(dir / "plain.toml", kSmall);
   const std::string kept = spit(dir / "kept.toml", std::string(kSmall) +
                                                        "[output]\nkeep = [\"qtable\", \"curves\"]\n");
@@ -479,7 +472,7 @@ TEST(OutputKeep, WritesEachTrialsArtifactsAndLeavesTheResultsAlone) {
 }
 
 std::string keep_error(const std::string& output) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path =
       spit(dir / "sweep.toml", "scenario = \"paper.toml\"\n[output]\n" + output);
   return input_error([&] { parse_sweep(path); });
@@ -509,7 +502,7 @@ TEST(OutputKeep, BadValuesNameFileLineColumnAndKey) {
   EXPECT_NE(unknown.find("sweep.toml:3:1: output.kept: unknown key; did you mean 'output.keep'?"),
             std::string::npos)
       << unknown;
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path = spit(dir / "s.toml", "scenario = \"paper.toml\"\noutput = 3\n");
   EXPECT_NE(input_error([&] { parse_sweep(path); })
                 .find("s.toml:2:10: output: expected a table ([output]), got integer 3"),

@@ -33,16 +33,9 @@ using testing::spit;
 
 // A fresh folder for one test (removed at its end), holding a copy of the paper scenario as
 // paper.toml.
-testing::TestDir test_dir() {
-  testing::TestDir dir;
-  fs::copy_file(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios" / "paper-12x12.toml",
-                dir / "paper.toml");
-  return dir;
-}
-
 // Parses `text` as sweep.toml in a test folder and returns the InputError's message.
 std::string parse_error(const std::string& text) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path = spit(dir / "sweep.toml", text);
   return input_error([&] { parse_sweep(path); });
 }
@@ -50,7 +43,7 @@ std::string parse_error(const std::string& text) {
 // Runs `text` as sweep.toml in a test folder (validation only: no trial is computed) and
 // returns the InputError's message.
 std::string sweep_error(const std::string& text) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   SweepOptions o;
   o.path = spit(dir / "sweep.toml", text);
   o.out = (dir / "out").string();
@@ -93,7 +86,7 @@ std::map<std::string, std::string> trial_files(const fs::path& out) {
 // --- the sweep file ------------------------------------------------------------------------
 
 TEST(SweepFile, ReadsKeysInFileOrderAndBuildsTheCrossProduct) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path = spit(dir / "s.toml",
                                 "scenario = \"paper.toml\"\n"
                                 "seeds = [3, 1, 7]\n"
@@ -143,7 +136,7 @@ TEST(SweepFile, ReadsKeysInFileOrderAndBuildsTheCrossProduct) {
 }
 
 TEST(SweepFile, SeedsCountMeansOneToN) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const SweepSpec spec =
       parse_sweep(spit(dir / "s.toml", "scenario = \"paper.toml\"\nseeds = 4\n"));
   EXPECT_EQ(spec.seeds, (std::vector<std::uint64_t>{1, 2, 3, 4}));
@@ -263,7 +256,7 @@ TEST(SweepErrors, SeedsBelowOne) {
 }
 
 TEST(SweepErrors, JobsBelowOne) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   SweepOptions o;
   o.path = spit(dir / "sweep.toml", "scenario = \"paper.toml\"\n");
   o.jobs = 0;
@@ -287,7 +280,7 @@ TEST(SweepErrors, InvalidTomlAndMissingFile) {
 // --- running -------------------------------------------------------------------------------
 
 TEST(Sweep, ResultsDoNotDependOnJobs) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path = spit(dir / "small.toml", kSmall);
   const SweepReport one = run(path, dir / "j1", 1);
   const SweepReport two = run(path, dir / "j2", 2);
@@ -338,7 +331,7 @@ TEST(Sweep, ResultsDoNotDependOnJobs) {
 }
 
 TEST(Sweep, InterruptedSweepResumesWithoutRecomputing) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path = spit(dir / "small.toml", kSmall);
   const SweepReport full = run(path, dir / "full", 2);
   ASSERT_TRUE(full.complete);
@@ -382,7 +375,7 @@ TEST(Sweep, InterruptedSweepResumesWithoutRecomputing) {
 }
 
 TEST(Sweep, ChangedSweepFileNeverMixesResults) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path = spit(dir / "small.toml", kSmall);
   ASSERT_TRUE(run(path, dir / "out", 2).complete);
 
@@ -430,7 +423,7 @@ TEST(Sweep, ChangedSweepFileNeverMixesResults) {
 }
 
 TEST(Sweep, EditedTruncatedOrForeignTrialFilesAreRecomputedWithAWarning) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path = spit(dir / "tiny.toml",
                                 "scenario = \"paper.toml\"\nseeds = 4\n[vary]\n"
                                 "policy = [\"frontier\"]\n[eval]\nmax_steps = 3000\n");
@@ -469,7 +462,7 @@ TEST(Sweep, EditedTruncatedOrForeignTrialFilesAreRecomputedWithAWarning) {
 }
 
 TEST(Sweep, PhysicsWorldTrialRecordsSimulatedTime) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   const std::string path = spit(dir / "phys.toml",
                                 "scenario = \"paper.toml\"\n"
                                 "[vary]\n"
@@ -488,7 +481,7 @@ TEST(Sweep, PhysicsWorldTrialRecordsSimulatedTime) {
 }
 
 TEST(Sweep, RunSweepReturnsTheExitStatus) {
-  const testing::TestDir dir = test_dir();
+  const testing::TestDir dir = testing::paper_test_dir();
   SweepOptions o;
   o.path = spit(dir / "s.toml",
                 "scenario = \"paper.toml\"\n[vary]\npolicy = [\"frontier\", \"planner\"]\n");

@@ -31,6 +31,28 @@ inline std::string quote(const std::string& s) {
   return out + "'";
 }
 
+/// `a` followed by `b`: an argument list with more arguments.
+inline std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+/// `args` as one shell command line, each argument quoted (for run()).
+inline std::string joined(const std::vector<std::string>& args) {
+  std::string s;
+  for (const std::string& a : args) {
+    if (!s.empty()) s += ' ';
+    s += quote(a);
+  }
+  return s;
+}
+
+/// `args` followed by `more`, as one shell command line.
+inline std::string joined(const std::vector<std::string>& args,
+                          const std::vector<std::string>& more) {
+  return joined(with(args, more));
+}
+
 /// A JSON file (summary.json, ...), parsed; a missing file fails the test (see slurp) and throws.
 inline nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
@@ -74,6 +96,15 @@ inline Result run(const fs::path& dir, const std::string& args, const fs::path& 
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+/// `fieldcov eval` of the paper scenario with `args` into `dir/name`, which must exit 0; its
+/// summary.json.
+inline nlohmann::json eval_summary(const fs::path& dir, const std::string& name,
+                                   const std::string& args) {
+  const Result r = run(dir, "eval " + quote(kPaper) + " " + args + " --out " + quote(dir / name));
+  EXPECT_EQ(r.status, 0) << r.err;
+  return read_json(dir / name / "summary.json");
 }
 
 /// Exit status 2 and exactly one line on stderr, starting "fieldcov: " and containing every one

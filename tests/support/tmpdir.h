@@ -89,4 +89,13 @@ inline std::string spit(const fs::path& p, const std::string& text) {
   return p.string();
 }
 
+/// A fresh test folder holding the bundled paper scenario as `paper.toml`, the scenario the test
+/// sweep files name.
+inline TestDir paper_test_dir() {
+  TestDir dir;
+  fs::copy_file(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios" / "paper-12x12.toml",
+                dir / "paper.toml");
+  return dir;
+}
+
 }  // namespace fieldcov::testing
