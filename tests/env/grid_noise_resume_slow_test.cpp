@@ -1,6 +1,7 @@
 // A noisy grid-world training run ([noise.sensing] and slip, whose streams are seeded by the
 // state's reset count) stopped by SIGINT at a checkpoint and resumed ends with the files of the
-// run never stopped (the resumed loop continues GridState::resets, learner/qlearning.h).
+// run never stopped (the resumed loop continues GridState::resets, learner/qlearning.h). Short
+// episodes (learner.max_steps): noisy windows make many states, and every checkpoint writes them.
 #include <signal.h>
 
 #include <filesystem>
@@ -24,7 +25,9 @@ TEST(GridNoiseResumeSlow, ANoisyGridRunResumesToTheSameFiles) {
   const std::vector<std::string> args = {"train",
                                          kPaper,
                                          "--episodes",
-                                         "1500",
+                                         "300",
+                                         "--set",
+                                         "learner.max_steps=300",
                                          "--set",
                                          "noise.actuation.slip=0.1",
                                          "--set",
@@ -34,7 +37,7 @@ TEST(GridNoiseResumeSlow, ANoisyGridRunResumesToTheSameFiles) {
                                          "--quiet",
                                          "--no-figures",
                                          "--checkpoint-every",
-                                         "1"};
+                                         "10"};
   auto with = [&](std::vector<std::string> more) {
     std::vector<std::string> a = args;
     a.insert(a.end(), more.begin(), more.end());

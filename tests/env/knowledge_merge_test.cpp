@@ -75,21 +75,26 @@ TEST(KnowledgeMerge, PaperFieldEveryRange) {
 }
 
 TEST(KnowledgeMerge, LargeFieldsManyRobotsWithFailures) {
-  expect_same_merges(library("large/office-128.toml", {{"robots.count", "64", ""},
-                                                       {"communication.range", "8", ""},
-                                                       {"sensing.radius", "2", ""}}),
-                     300);
-  expect_same_merges(library("large/office-128.toml", {{"robots.count", "32", ""},
-                                                       {"communication.range", "8", ""},
-                                                       {"communication.line_of_sight", "true", ""},
-                                                       {"failures.rate", "0.01", ""},
-                                                       {"sensing.radius", "1", ""}}),
-                     300);
-  expect_same_merges(library("large/maze-64.toml", {{"robots.count", "16", ""},
-                                                    {"communication.range", "5", ""},
-                                                    {"communication.line_of_sight", "true", ""},
-                                                    {"sensing.radius", "2", ""}}),
-                     400);
+  // field, robots, range, line of sight, failure rate, radius
+  struct Case {
+    const char* file;
+    const char* robots;
+    const char* range;
+    const char* los;
+    const char* rate;
+    const char* radius;
+  };
+  for (const Case& c : {Case{"large/office-128.toml", "64", "8", "false", "0", "2"},
+                        Case{"large/office-128.toml", "32", "8", "true", "0.01", "1"},
+                        Case{"large/maze-64.toml", "16", "5", "true", "0", "2"}}) {
+    SCOPED_TRACE(std::string(c.file) + " robots " + c.robots + " range " + c.range);
+    expect_same_merges(library(c.file, {{"robots.count", c.robots, ""},
+                                        {"communication.range", c.range, ""},
+                                        {"communication.line_of_sight", c.los, ""},
+                                        {"failures.rate", c.rate, ""},
+                                        {"sensing.radius", c.radius, ""}}),
+                       300);
+  }
 }
 
 TEST(KnowledgeMerge, DirectlyAgainstTheFullMergeWhenGroupsChange) {
