@@ -59,8 +59,13 @@ render::Scene physics_scene(const env::PhysicsCoverageWorld& world,
   const std::vector<core::Point> at = robot_points(world, state);
   for (std::size_t r = 0; r < at.size(); ++r) {
     // Each robot at its own size: a [[robots.group]] fleet mixes radii.
-    const double radius = state.physics->radius(static_cast<int>(r));
-    s.robots.push_back({at[r].x(), at[r].y(), radius, static_cast<int>(r) + 1});
+    const int robot = static_cast<int>(r);
+    render::SceneRobot drawn{at[r].x(), at[r].y(), state.physics->radius(robot), robot + 1};
+    if (state.physics->model(robot).drive == core::Drive::Differential) {
+      drawn.has_heading = true;  // its front, which a turn-then-drive primitive turns first
+      drawn.heading = state.physics->heading(robot);
+    }
+    s.robots.push_back(drawn);
   }
   if (options.sensing) {
     const bool disc = world.scenario().sensing.shape == core::SensingShape::Disc;

@@ -20,7 +20,7 @@ std::vector<core::Point> robot_points(const env::PhysicsCoverageWorld& world,
 /// A Scene of `world` in `state`. Mid-way through a joint step (videos), the cells under the
 /// robots' centres are drawn covered already: coverage is swept, so they will be once the joint
 /// step ends. options.robot_radius is ignored: each disc is drawn at its robot's own radius (a
-/// [[robots.group]] fleet mixes sizes).
+/// [[robots.group]] fleet mixes sizes), and a differential robot's disc shows its heading.
 render::Scene physics_scene(const env::PhysicsCoverageWorld& world,
                             const env::PhysicsCoverageState& state,
                             const GridSceneOptions& options = {});

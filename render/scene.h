@@ -26,10 +26,12 @@ struct SceneGrid {
 
 /// One robot, as drawn.
 struct SceneRobot {
-  double x = 0.0;       ///< centre, metres
-  double y = 0.0;       ///< centre, metres
-  double radius = 0.3;  ///< metres
-  int id = 1;           ///< 1-based; picks the palette colour and is written on the disc
+  double x = 0.0;            ///< centre, metres
+  double y = 0.0;            ///< centre, metres
+  double radius = 0.3;       ///< metres
+  int id = 1;                ///< 1-based; picks the palette colour and is written on the disc
+  bool has_heading = false;  ///< draw `heading` as a line from the centre to the rim
+  double heading = 0.0;      ///< radians from +x (differential-drive robots)
 };
 
 /// What a robot senses: a square window (the paper) or a disc, around its centre.

@@ -313,6 +313,11 @@ void draw_scene(const Scene& s, Canvas& c) {
     const double border = std::max(1.0, rad * 0.12);
     c.disc(p, rad, colors::kOutline);
     c.disc(p, rad - border, robot_color(r.id));
+    if (r.has_heading) {  // a radius towards the front: a differential robot's heading
+      const Px tip =
+          v.to_pixel(r.x + r.radius * std::cos(r.heading), r.y + r.radius * std::sin(r.heading));
+      c.polyline({p, tip}, colors::kOutline, std::max(1.0, border), false);
+    }
   }
   for (const SceneRobot& r : s.robots) {  // labels after all discs: one text run
     const Px p = v.to_pixel(r.x, r.y);

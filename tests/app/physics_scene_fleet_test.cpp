@@ -1,6 +1,6 @@
 // Scenes of the physics world (app/physics_scene.h) draw each robot at its own radius: a
 // [[robots.group]] fleet of two sizes gives discs of two sizes, in robot order; a uniform team
-// keeps robots.radius for every disc.
+// keeps robots.radius for every disc; differential robots' discs carry their heading.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -32,12 +32,21 @@ TEST(PhysicsSceneFleet, ATwoGroupFleetIsDrawnAtEachRobotsSize) {
   EXPECT_EQ(s.robots[2].radius, 0.4);
   EXPECT_EQ(s.robots[0].id, 1);
   EXPECT_EQ(s.robots[2].id, 3);
+  // The differential group's discs show their heading (robots start facing +x), the holonomic
+  // robot's does not.
+  EXPECT_FALSE(s.robots[0].has_heading);
+  EXPECT_TRUE(s.robots[1].has_heading);
+  EXPECT_TRUE(s.robots[2].has_heading);
+  EXPECT_EQ(s.robots[1].heading, 0.0);
 }
 
 TEST(PhysicsSceneFleet, AUniformTeamKeepsTheScenariosRadius) {
   const render::Scene s = scene_with({{"robots.count", "2", ""}, {"robots.radius", "0.35", ""}});
   ASSERT_EQ(s.robots.size(), 2u);
-  for (const render::SceneRobot& r : s.robots) EXPECT_EQ(r.radius, 0.35);
+  for (const render::SceneRobot& r : s.robots) {
+    EXPECT_EQ(r.radius, 0.35);
+    EXPECT_FALSE(r.has_heading);
+  }
 }
 
 }  // namespace
