@@ -205,8 +205,11 @@ void GridWorld::communicate(GridState& s) const {
   const int n = m_robots;
   // Each robot knows what it covered itself: its cell (its window's coverage is not sensed).
   for (int i = 0; i < n; ++i) learn_own(s.know, cells, s.know_log, i, s.pos[i]);
+  // The robots' map cells, once (the pairs below would divide by the stride again and again).
+  std::vector<core::Cell> at(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) at[static_cast<std::size_t>(i)] = to_cell(s.pos[i]);
   auto in_range = [&](int i, int j) {
-    const core::Cell a = to_cell(s.pos[i]), b = to_cell(s.pos[j]);
+    const core::Cell a = at[static_cast<std::size_t>(i)], b = at[static_cast<std::size_t>(j)];
     const double dc = a.col - b.col, dr = a.row - b.row;
     if (dc * dc + dr * dr > m_range * m_range) return false;
     if (!m_line_of_sight) return true;
