@@ -83,6 +83,7 @@ TrainSummary make_train_summary(const core::Scenario& scenario, const std::strin
   s.layout_seed = scenario.layout_seed;
   s.layouts = run.layouts;
   s.final_greedy_layout_seed = run.final_greedy_layout_seed;
+  s.layout_kind = generated_layout_kind(scenario);
   s.free_cells = world.free_cells;
   s.bound_counting = world.bounds.counting;
   s.bound_parity = world.bounds.parity;
@@ -211,6 +212,12 @@ EvalPhysics eval_physics(std::span<const env::EpisodeStats> episodes, bool turni
 
 }  // namespace
 
+std::optional<std::string> generated_layout_kind(const core::Scenario& scenario) {
+  const auto& random = scenario.field.random;
+  if (!random || random->kind == core::LayoutKind::Scatter) return std::nullopt;
+  return std::string(core::kLayoutKindNames[static_cast<std::size_t>(random->kind)]);
+}
+
 std::optional<CycleSummary> cycle_summary(std::span<const env::EpisodeStats> episodes) {
   std::optional<CycleSummary> c;
   for (const env::EpisodeStats& e : episodes) {
@@ -244,6 +251,7 @@ EvalSummary make_eval_summary(const core::Scenario& scenario, const std::string&
   s.bound_parity = world.bounds.parity;
   s.layouts = run.layouts;
   s.layout_seed = run.layout_seed;
+  s.layout_kind = generated_layout_kind(scenario);
   if (world.physics) s.physics = eval_physics(run.episodes, reports_turning(scenario));
   s.study = study_summary(run.episodes);
   s.version = kVersion;
@@ -337,6 +345,7 @@ void to_json(ordered_json& j, const TrainSummary& s) {
   j["layout_seed"] = s.layout_seed;
   j["layouts"] = s.layouts;
   j["final_greedy_layout_seed"] = s.final_greedy_layout_seed;
+  if (s.layout_kind) j["layout_kind"] = *s.layout_kind;
   j["free_cells"] = s.free_cells;
   j["bound_counting"] = s.bound_counting;
   j["bound_parity"] = s.bound_parity;
@@ -388,6 +397,7 @@ void to_json(ordered_json& j, const EvalSummary& s) {
     j["layouts"] = *s.layouts;
     j["layout_seed"] = s.layout_seed;
   }
+  if (s.layout_kind) j["layout_kind"] = *s.layout_kind;
   if (s.physics) {
     j["sim_time_s_mean"] = s.physics->sim_time_s_mean;
     j["collisions_mean"] = s.physics->collisions_mean;

@@ -112,6 +112,11 @@ struct CycleSummary {
   std::int64_t after = 0, period = 0;
   int episodes = 1;
 };
+/// `field.random.kind` of a field generated as rooms, maze, warehouse or cave: summary.json's
+/// "layout_kind". Empty for the paper's scattered obstacles and for fixed fields, whose summaries
+/// stay as they were.
+std::optional<std::string> generated_layout_kind(const core::Scenario& scenario);
+
 /// The cycle of the first episode of `episodes` that cycled, if any.
 std::optional<CycleSummary> cycle_summary(std::span<const env::EpisodeStats> episodes);
 
@@ -122,6 +127,7 @@ struct TrainSummary {
   std::uint64_t seed = 0, layout_seed = 0;
   int layouts = 1;
   std::uint64_t final_greedy_layout_seed = 0;
+  std::optional<std::string> layout_kind;  ///< generated_layout_kind(): "layout_kind" when set
   int free_cells = 0;
   std::int64_t bound_counting = 0, bound_parity = 0;
   std::int64_t steps_max = 0, steps_min = 0;
@@ -205,6 +211,7 @@ struct EvalSummary {
   std::int64_t bound_counting = 0, bound_parity = 0;  ///< the first layout's
   std::optional<int> layouts;                         ///< with --layouts / --layout-seed
   std::uint64_t layout_seed = 0;                      ///< the first layout's (with `layouts`)
+  std::optional<std::string> layout_kind;             ///< generated_layout_kind()
   std::optional<EvalPhysics> physics;                 ///< physics world only
   std::optional<StudySummary> study;                  ///< study metrics, when on
   std::string version;

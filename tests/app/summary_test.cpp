@@ -200,6 +200,26 @@ TEST(EvalSummary, PhysicsOnLayoutsKeysInTodaysOrder) {
   EXPECT_EQ(j["layout_seed"], 100);
 }
 
+// A generated floor plan names its kind ("layout_kind", after the layout keys); the paper's
+// scattered obstacles and fixed fields write no such key (the key lists above).
+TEST(Summaries, GeneratedFloorPlansNameTheirKind) {
+  const core::Scenario rooms = core::load_scenario_string(
+      "[field.random]\ncols = 24\nrows = 24\nkind = \"rooms\"\n[robots]\ncount = 2\n", "r.toml");
+  const std::vector<env::EpisodeStats> eps = {episode(1, 30, true)};
+  const ordered_json train =
+      make_train_summary(rooms, "r.toml", "grid", facts(false), outcome(eps, true));
+  EXPECT_EQ(train["layout_kind"], "rooms");
+  std::vector<std::string> want = kTrainGridKeys;
+  want.insert(want.begin() + 11, "layout_kind");  // after final_greedy_layout_seed
+  EXPECT_EQ(keys(train), want);
+  const ordered_json eval = make_eval_summary(rooms, "grid", facts(false), eval_run(eps, {29}));
+  EXPECT_EQ(eval["layout_kind"], "rooms");
+  const core::Scenario scatter = core::load_scenario_string(
+      "[field.random]\ncols = 12\nrows = 12\nobstacles = 5\n", "s.toml");
+  EXPECT_FALSE(generated_layout_kind(scatter).has_value());
+  EXPECT_FALSE(generated_layout_kind(paper()).has_value());
+}
+
 TEST(EvalAggregate, WorkedByHand) {
   // Completed: 20 and 40 steps on layouts with parity bounds 10 and 20; one not completed.
   const std::vector<env::EpisodeStats> eps = {episode(1, 20, true), episode(2, 99, false, 5),
