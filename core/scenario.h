@@ -105,8 +105,9 @@ struct CaveSpec {
 /// them, `blobs` clusters of up to `blob_size` 4-connected cells grown cell by cell from a random
 /// free cell. With `connected` (the default) an obstacle is only put where it does not split the
 /// free cells around it into parts, so a connected field stays connected. Each candidate cell is
-/// tried once, in random order; the exact (whole-field) part of that test has a budget of 2^26
-/// cell visits per layout, after which cells needing it are passed over.
+/// tried once, in random order; the exact (whole-field) part of that test has a budget of
+/// 2^20 + 64 per field cell, at most 2^26, cell visits per layout, after which cells needing it
+/// are passed over.
 struct RandomLayoutSpec {
   /// What is generated; the kinds besides Scatter draw their floor plan first (on the field's
   /// array, keeping the base's blocked and outside cells), then `obstacles` and `blobs` go on top.

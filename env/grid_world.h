@@ -116,6 +116,11 @@ class GridWorld : public CoverageTask {
   bool detailed() const { return m_detail; }
   /// Whether sensing noise or slip is on (a greedy episode is then not a function of the cells).
   bool noisy() const { return m_noisy; }
+  /// Whether a greedy episode's future is a function of the robots' cells and the coverage alone:
+  /// no noise draws, no failures still to come, no per-robot knowledge still spreading. Only then
+  /// may the cycle watch of greedy episodes (learner/qlearning.h) stop an episode whose cells
+  /// repeat.
+  bool cells_decide() const { return !m_noisy && !m_comm && !m_failure.enabled(); }
   /// Whether step() takes the full-featured path (step_detail), not the paper's fast one:
   /// detailed() or noisy().
   bool slow_path() const { return m_slow; }

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "env/sensing_noise.h"
 #include "env/task.h"
 
 namespace fieldcov::env {
@@ -296,20 +297,7 @@ CellType PhysicsCoverageWorld::true_type(const PhysicsCoverageState& s, std::int
 }
 
 CellType PhysicsCoverageWorld::misread(CellType t, double u) const {
-  const core::SensingNoise& n = m_scenario.noise.sensing;
-  switch (t) {
-    case CellType::Obstacle:
-    case CellType::OutOfBounds:
-      return u < n.missed_obstacle ? CellType::Uncovered : t;
-    case CellType::Uncovered:
-      return u < n.phantom_obstacle ? CellType::Obstacle : t;
-    case CellType::Covered:
-      return u < n.phantom_obstacle                      ? CellType::Obstacle
-             : u < n.phantom_obstacle + n.stale_coverage ? CellType::Uncovered
-                                                         : t;
-    default:
-      return t;  // Robot, Unknown
-  }
+  return misread_cell(m_scenario.noise.sensing, t, u);
 }
 
 void PhysicsCoverageWorld::window(const PhysicsCoverageState& s, int robot,

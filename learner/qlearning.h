@@ -241,7 +241,10 @@ requires KeyMaker<Keys, World> EpisodeStats episode_loop(const World& world, QTa
   constexpr bool kWatchable =
       !kLearn && std::is_same_v<typename World::State, env::GridState> &&
       Keys::kDesign != StateDesign::ObservationClaimedIncremental;
-  [[maybe_unused]] const bool watch_cycles = kWatchable && p.stop_cycles && p.epsilon == 0.0;
+  // A world with noise, failures or limited communication is not decided by its cells
+  // (GridWorld::cells_decide): its repeats are not cycles.
+  [[maybe_unused]] bool watch_cycles = kWatchable && p.stop_cycles && p.epsilon == 0.0;
+  if constexpr (requires { world.cells_decide(); }) watch_cycles = watch_cycles && world.cells_decide();
   [[maybe_unused]] CycleWatch cycles;
   while (!done && state.steps < p.max_steps) {
     // One coin for the whole team.

@@ -54,6 +54,15 @@ template <>
 struct Reader<env::GridWorld> {
   static void window(const env::GridWorld& w, const env::GridState& s, int robot,
                      std::uint8_t* out) {
+    if (w.noisy() || !s.know.empty()) {
+      // What the robot senses is not the true cells: misread (sensing noise) or its own coverage
+      // knowledge (limited communication). Read it as the learner does.
+      constexpr int kWords = discretizer::key_words(discretizer::kMaxDelta);
+      const std::vector<discretizer::CellType> cells =
+          discretizer::decode(w.template observe<kWords>(s, robot), w.delta());
+      std::memcpy(out, cells.data(), cells.size());
+      return;
+    }
     const int d = w.delta();
     const int stride = w.stride();
     const std::int32_t p = s.pos[robot];

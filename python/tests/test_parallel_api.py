@@ -160,3 +160,29 @@ def test_physics_infos(paper):
     assert set(info["outcome"]) >= {"arrived", "stalled", "timed_out", "end_error_m"}
     assert info["energy_j"] > 0 and info["sim_time_s"] > 0
     assert "collisions" in info
+
+
+def test_observations_are_what_the_robots_sense(paper):
+    # With sensing noise the observation is the misread window the learner sees, not the true
+    # cells: every free cell read as an obstacle (phantom_obstacle = 1), the robot itself at the
+    # centre. With limited communication a robot sees only the coverage it knows of.
+    obstacle, uncovered, robot = (fieldcov.CELL_TYPES.index(t)
+                                  for t in ("obstacle", "uncovered", "robot"))
+    env = fieldcov.parallel_env(paper, overrides={"noise.sensing.phantom_obstacle": 1.0})
+    obs, _ = env.reset()
+    for o in obs.values():
+        assert o[2, 2] == robot
+        assert not (o == uncovered).any()
+    ideal, _ = fieldcov.parallel_env(paper).reset()
+    assert any((ideal[a] == uncovered).any() for a in ideal)
+    near = fieldcov.parallel_env(paper, overrides={"communication.range": 0.0})
+    far = fieldcov.parallel_env(paper)
+    near.reset()
+    far.reset()
+    planner = fieldcov.PlannerPolicy()
+    differs = False
+    for _ in range(20):
+        o_near = near.step(planner.act(far))[0]
+        o_far = far.step(planner.act(far))[0]
+        differs = differs or any((o_near[a] != o_far[a]).any() for a in o_far)
+    assert differs, "robots out of range see the others' coverage as uncovered"

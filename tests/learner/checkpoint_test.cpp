@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "env/grid_world.h"
@@ -238,6 +240,34 @@ TEST(CycleWatch, ExploringOrPhysicsEpisodesAreNotWatched) {
   // An exploring evaluation is not deterministic: never watched.
   const EpisodeStats exploring = evaluate_grid(world, table, rng, 0.1, 500);
   EXPECT_EQ(exploring.cycle_after, 0);
+}
+
+// With noise, failures or limited communication a grid world is not decided by its cells
+// (GridWorld::cells_decide): robots standing still may slip, misread or fail later, so the
+// untrained team against the wall is not a cycle and runs to the cap; without them it is one.
+TEST(CycleWatch, WorldsNotDecidedByTheirCellsAreNotWatched) {
+  const core::Scenario ideal = testing::paper_scenario();
+  std::vector<std::pair<std::string, core::Scenario>> cases(4, {"", ideal});
+  cases[0].first = "slip";
+  cases[0].second.noise.actuation.slip = 0.1;
+  cases[1].first = "stale coverage";
+  cases[1].second.noise.sensing.stale_coverage = 0.1;
+  cases[2].first = "failures";
+  cases[2].second.failures.rate = 0.0001;
+  cases[3].first = "communication";
+  cases[3].second.communication.range = 3.0;
+  for (const auto& [what, s] : cases) {
+    const env::GridWorld world(s);
+    EXPECT_FALSE(world.cells_decide()) << what;
+    AnyQTable table = make_qtable(world.delta(), world.actions());
+    const EpisodeStats e = greedy_episode_grid(world, table, 400);
+    EXPECT_EQ(e.cycle_after, 0) << what;
+    EXPECT_EQ(e.steps, 400) << what;
+  }
+  const env::GridWorld world(ideal);
+  EXPECT_TRUE(world.cells_decide());
+  AnyQTable table = make_qtable(world.delta(), world.actions());
+  EXPECT_GT(greedy_episode_grid(world, table, 400).cycle_after, 0);
 }
 
 }  // namespace
