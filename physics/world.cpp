@@ -96,8 +96,10 @@ double bearing_error(const core::Point& to_goal, double heading) {
 }
 
 // The error of the robot's nearer end (its front, or its back when the goal lies behind it: the
-// robot then drives backwards), radians in [-pi/2, pi/2].
-double end_error(double a) { return std::cos(a) >= 0.0 ? a : wrap_angle(a - kPi); }
+// robot then drives backwards), radians in [-pi/2, pi/2]. For a in (-pi, pi], |a| <= pi/2 (the
+// double nearest pi/2, just below it) decides exactly as cos(a) >= 0 did, without the cosine
+// (a differential robot's step computes this twice per robot: a tenth of its cost).
+double end_error(double a) { return std::abs(a) <= 0.5 * kPi ? a : wrap_angle(a - kPi); }
 
 }  // namespace
 
