@@ -244,7 +244,9 @@ requires KeyMaker<Keys, World> EpisodeStats episode_loop(const World& world, QTa
   // A world with noise, failures or limited communication is not decided by its cells
   // (GridWorld::cells_decide): its repeats are not cycles.
   [[maybe_unused]] bool watch_cycles = kWatchable && p.stop_cycles && p.epsilon == 0.0;
-  if constexpr (requires { world.cells_decide(); }) watch_cycles = watch_cycles && world.cells_decide();
+  if constexpr (requires { world.cells_decide(); }) {
+    watch_cycles = watch_cycles && world.cells_decide();
+  }
   [[maybe_unused]] CycleWatch cycles;
   while (!done && state.steps < p.max_steps) {
     // One coin for the whole team.
