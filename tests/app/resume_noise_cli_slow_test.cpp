@@ -16,7 +16,6 @@ namespace fieldcov::app {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::Child;
 using testing::kPaper;
 using testing::slurp;
 using testing::TestDir;
@@ -27,25 +26,7 @@ TEST(ResumeNoiseCliSlow, ANoisyPhysicsRunResumesToTheSameFiles) {
       "train", kPaper, "--world", "physics", "--episodes", "30", "--set",
       "noise.actuation.slip=0.05", "--set", "noise.sensing.missed_obstacle=0.1", "--quiet",
       "--no-figures", "--checkpoint-every", "5"};
-  auto with = [&](std::vector<std::string> more) {
-    std::vector<std::string> a = args;
-    a.insert(a.end(), more.begin(), more.end());
-    return a;
-  };
-  {
-    Child ref(dir, with({"--out", "ref"}));
-    ASSERT_EQ(ref.wait(), 0) << ref.err();
-  }
-  {
-    Child child(dir, with({"--out", "run"}));
-    ASSERT_TRUE(testing::wait_for_file(child, dir / "run" / "checkpoint.bin", 60.0)) << child.err();
-    child.signal(SIGINT);
-    ASSERT_EQ(child.wait(), 130) << child.err();
-  }
-  {
-    Child resumed(dir, with({"--resume", "run"}));
-    ASSERT_EQ(resumed.wait(), 0) << resumed.err();
-  }
+  ASSERT_NO_FATAL_FAILURE(testing::stop_at_checkpoint_and_resume(dir, args));
   EXPECT_EQ(slurp(dir / "run" / "episodes.csv"), slurp(dir / "ref" / "episodes.csv"));
   EXPECT_TRUE(slurp(dir / "run" / "qtable.bin") == slurp(dir / "ref" / "qtable.bin"));
 }

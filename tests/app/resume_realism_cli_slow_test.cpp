@@ -17,7 +17,6 @@
 namespace fieldcov::app {
 namespace {
 
-using testing::Child;
 using testing::kPaper;
 using testing::read_json;
 using testing::slurp;
@@ -45,25 +44,7 @@ TEST(ResumeRealismCliSlow, ADifferentialRunWithFailuresAndRangeResumesToTheSameF
                                          "--no-figures",
                                          "--checkpoint-every",
                                          "3"};
-  auto with = [&](std::vector<std::string> more) {
-    std::vector<std::string> a = args;
-    a.insert(a.end(), more.begin(), more.end());
-    return a;
-  };
-  {
-    Child ref(dir, with({"--out", "ref"}));
-    ASSERT_EQ(ref.wait(), 0) << ref.err();
-  }
-  {
-    Child child(dir, with({"--out", "run"}));
-    ASSERT_TRUE(testing::wait_for_file(child, dir / "run" / "checkpoint.bin", 60.0)) << child.err();
-    child.signal(SIGINT);
-    ASSERT_EQ(child.wait(), 130) << child.err();
-  }
-  {
-    Child resumed(dir, with({"--resume", "run"}));
-    ASSERT_EQ(resumed.wait(), 0) << resumed.err();
-  }
+  ASSERT_NO_FATAL_FAILURE(testing::stop_at_checkpoint_and_resume(dir, args));
   testing::expect_same_training(dir / "run", dir / "ref");
   // The new figures are there, so the comparison above covers them.
   const std::string csv = slurp(dir / "run" / "episodes.csv");

@@ -116,4 +116,23 @@ inline void expect_same_training(const fs::path& got, const fs::path& want) {
   EXPECT_FALSE(fs::exists(got / "checkpoint.bin"));
 }
 
+/// `fieldcov ARGS --out ref` run to the end in `dir`; then `ARGS --out run` stopped by SIGINT once
+/// its first checkpoint.bin is written (exit 130), and `ARGS --resume run` run to the end. The
+/// caller compares dir/run with dir/ref (call it in ASSERT_NO_FATAL_FAILURE).
+inline void stop_at_checkpoint_and_resume(const fs::path& dir,
+                                          const std::vector<std::string>& args) {
+  {
+    Child ref(dir, with(args, {"--out", "ref"}));
+    ASSERT_EQ(ref.wait(), 0) << ref.err();
+  }
+  {
+    Child child(dir, with(args, {"--out", "run"}));
+    ASSERT_TRUE(wait_for_file(child, dir / "run" / "checkpoint.bin", 60.0)) << child.err();
+    child.signal(SIGINT);
+    ASSERT_EQ(child.wait(), 130) << child.err();
+  }
+  Child resumed(dir, with(args, {"--resume", "run"}));
+  ASSERT_EQ(resumed.wait(), 0) << resumed.err();
+}
+
 }  // namespace fieldcov::testing
