@@ -39,6 +39,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/error.h"
 #include "env/actions.h"
 
 namespace fieldcov::learner {
@@ -65,7 +66,7 @@ class ClaimSplit {
     m_split_step = -1;
     m_period = std::max(
         1, static_cast<int>(std::lround(
-               std::sqrt(static_cast<double>(m_cells.size()) / std::max(1, robots)) / 2.0)));
+               2.0 * std::sqrt(static_cast<double>(m_cells.size()) / std::max(1, robots)))));
     m_best.assign(padded, 0.0);
     m_last.assign(padded, -1);
     m_settled.assign(padded, 0);
@@ -84,6 +85,7 @@ class ClaimSplit {
     m_level.assign(n, 0);
     m_path.assign(n, {});
     m_path_pos.assign(n, 0);
+    m_detours.assign(n, 0);
     m_path_generation.assign(n, 0);
     m_failed.clear();
     m_alive = robots;
@@ -140,10 +142,11 @@ class ClaimSplit {
   /// a split is redone, with one balancing round, only every period() joint steps (the robots'
   /// claims are kept in between, and each robot's claimed uncovered cells counted down as they are
   /// covered); each robot's digit is searched as in compute() and the path of the search kept:
-  /// while the robot moves along it, its end is uncovered and no split has happened, the digit is
-  /// the next move on it (between splits the end stays one of the robot's nearest claimed
-  /// uncovered cells, so the digit is a searched one up to ties). `step` is the state's joint step
-  /// count.
+  /// while the robot moves along it (or rejoins it after a step off it, follow()), its end is
+  /// uncovered and no split has happened, the digit is the next move on it (between splits the end
+  /// stays one of the robot's nearest claimed uncovered cells, so on the path the digit is a
+  /// searched one up to ties, and after k rejoins it points along a way at most k moves longer
+  /// than a shortest one). `step` is the state's joint step count.
   template <class Visits>
   void update(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t step) {
     const int n = m_robots;
@@ -181,8 +184,9 @@ class ClaimSplit {
     }
   }
 
-  /// Joint steps between the incremental splits: about half the width of a robot's share of the
-  /// field, sqrt(target cells / robots) / 2, at least 1.
+  /// Joint steps between the incremental splits: about twice the width of a robot's share of the
+  /// field, 2 sqrt(target cells / robots) (docs/tuned-learner.md: a quarter of that covered the
+  /// generated fields no better, at a third of the speed).
   int period() const { return m_period; }
 
   /// The robot that claims padded cell `c` in the last split.
@@ -351,6 +355,7 @@ class ClaimSplit {
     std::vector<std::int32_t>& path = m_path[iu];
     path.clear();
     m_path_pos[iu] = 0;
+    m_detours[iu] = 0;
     if (d == 0 || cell < 0) return d;
     const std::int32_t start = robots[iu];
     for (std::int32_t p = cell; p != start; p = m_parent[static_cast<std::size_t>(p)]) {
@@ -362,12 +367,17 @@ class ClaimSplit {
     return d;
   }
 
-  // update()'s digit of robot i: along the kept path while it is still good (made since the last
-  // split, its end still uncovered, the robot on it or one cell further along), else by a search.
+  // update()'s digit of robot i: along the kept path while it is still good, else by a search.
+  // A path is good while it was made since the last split, its end is uncovered, and the robot is
+  // on it, one cell further along, or one cell off it: a robot that stepped off its path (an
+  // exploration move, a move the table prefers) rejoins it, through the cell beside it when that
+  // keeps the length (the robot is then on a shortest way again) or back onto the cell it left
+  // (one move longer), at most kDetours times per search.
+  static constexpr int kDetours = 2;
   template <class Visits>
   int follow(std::span<const std::int32_t> robots, const Visits& visits, int i) {
     const auto iu = static_cast<std::size_t>(i);
-    const std::vector<std::int32_t>& path = m_path[iu];
+    std::vector<std::int32_t>& path = m_path[iu];
     if (path.size() < 2 || m_path_generation[iu] != m_generation ||
         visits[static_cast<std::size_t>(path.back())] != 0) {
       return search_path(robots, visits, i);
@@ -377,16 +387,33 @@ class ClaimSplit {
     if (path[pos] != at) {
       if (pos + 2 < path.size() && path[pos + 1] == at) {
         ++pos;
+      } else if (m_detours[iu] < kDetours && adjacent(path[pos], at)) {
+        ++m_detours[iu];
+        if (pos + 2 < path.size() && adjacent(at, path[pos + 2])) {
+          path[++pos] = at;  // beside the path: on a way as short
+        } else if (pos > 0) {
+          path[--pos] = at;  // back onto the cell it left
+        } else {
+          path.insert(path.begin(), at);
+        }
       } else {
         return search_path(robots, visits, i);
       }
     }
     m_path_pos[iu] = pos;
-    const std::int32_t step = path[pos + 1] - path[pos];
+    return move_digit(path[pos + 1] - path[pos]);
+  }
+
+  bool adjacent(std::int32_t a, std::int32_t b) const {
+    const std::int32_t d = a > b ? a - b : b - a;
+    return d == 1 || d == m_stride;
+  }
+  int move_digit(std::int32_t step) const {
     for (int a = 0; a < 4; ++a) {
       if (env::kActionDRow[a] * m_stride + env::kActionDCol[a] == step) return 1 + a;
     }
-    return search_path(robots, visits, i);  // not reached: a path moves one cell at a time
+    FIELDCOV_ASSERT(false);  // a path moves one cell at a time
+    return 0;
   }
 
   std::vector<std::uint8_t> m_target;  ///< per padded cell: a target cell
@@ -420,6 +447,7 @@ class ClaimSplit {
   // the cell the digit points at, its position on it, and the split it was made in.
   std::vector<std::vector<std::int32_t>> m_path;
   std::vector<std::size_t> m_path_pos;
+  std::vector<int> m_detours;  ///< per robot: detours rejoined since its path was searched
   std::vector<std::uint32_t> m_path_generation;
   std::vector<std::uint8_t> m_failed;  ///< per robot: failed (empty: none)
   int m_alive = 0;                     ///< robots not failed

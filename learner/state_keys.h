@@ -241,8 +241,12 @@ class ClaimedDirectionKeys {
   /// Initial value of the pointed-to move of a new state (docs/tuned-learner.md: 0, 0.5, 1, 2).
   static constexpr double kPrior = 1.0;
   /// Bonus of the pointed-to move in every greedy choice, trained or not (heuristically
-  /// accelerated Q-learning; docs/tuned-learner.md: 0, 0.5, 1, 3, 10).
-  static constexpr double kHeuristic = 1.0;
+  /// accelerated Q-learning; docs/tuned-learner.md: 0, 0.5, 1, 3, 10). The incremental claims,
+  /// made for large fields, take 10: there the learned values of the window's aliased states
+  /// make the greedy policy worse than the claim it is given, and stall it (docs/tuned-learner.md,
+  /// "The claims at size"); at 10 they override the claim only where they disagree by a whole
+  /// new cell's reward.
+  static constexpr double kHeuristic = Incremental ? 10.0 : 1.0;
   /// Rounds and rate of the claim balancing (docs/tuned-learner.md: rounds 5..40, rates
   /// 0.1..1.2). The fixed-rate update can oscillate where whole groups of cells are at equal cost
   /// difference; the weights of the last round are kept.

@@ -180,7 +180,7 @@ TEST(IncrementalClaims, StartAsTheExactClaimsAndSplitAgainEveryPeriod) {
   std::vector<double> weights = inc.weights();
   int splits = 0;
   std::int64_t last_split = 0;
-  for (int t = 0; t < 60; ++t) {
+  for (int t = 0; t < 105; ++t) {
     for (int i = 0; i < 12; ++i) {
       const int d = inc.digits()[i];
       actions[i] = static_cast<env::Action>(d == 0 ? rng.below(4) : d - 1);
@@ -197,8 +197,8 @@ TEST(IncrementalClaims, StartAsTheExactClaimsAndSplitAgainEveryPeriod) {
     // robot with a digit moves towards an uncovered cell.
     for (int i = 0; i < 12; ++i) EXPECT_GE(inc.digits()[i], 0);
   }
-  EXPECT_EQ(inc.period(), 5);  // about 1300 target cells / 12 robots: sqrt(108) / 2
-  EXPECT_EQ(splits, 60 / inc.period());
+  EXPECT_EQ(inc.period(), 21);  // about 1300 target cells / 12 robots: 2 sqrt(108)
+  EXPECT_EQ(splits, 105 / inc.period());
 }
 
 // BFS distances over target cells from padded cell `from` (-1: not reached).
@@ -222,10 +222,12 @@ std::vector<int> distances_from(const env::GridWorld& world, std::int32_t from,
 }
 
 TEST(IncrementalClaims, KeptPathsPointAlongAShortestPathToANearestClaim) {
-  // update() keeps each robot's path to its target between searches. Whatever the robots do
-  // (here: random moves, so they leave their paths often), every digit must still be the first
-  // move of a shortest path to one of the robot's nearest claimed uncovered cells (or, for a robot
-  // that claims none it reaches, to a nearest uncovered cell), as the searched digits are.
+  // update() keeps each robot's path to its target between searches. Robots that do what their
+  // digits say (here: every move, whatever the world refuses) never leave their paths, and then
+  // every digit must still be the first move of a shortest path to one of the robot's nearest
+  // claimed uncovered cells (or, for a robot that claims none it reaches, to a nearest uncovered
+  // cell), as the searched digits are. (A robot that steps off its path rejoins it: the test
+  // below.)
   const core::Scenario s = core::load_scenario_string(
       "name = \"g\"\nseed = 5\n[field.random]\ncols = 32\nrows = 32\nobstacles = 90\n"
       "[robots]\ncount = 6\n[sensing]\nradius = 2\n",
@@ -245,8 +247,7 @@ TEST(IncrementalClaims, KeptPathsPointAlongAShortestPathToANearestClaim) {
   for (int t = 0; t < 400 && !state.done; ++t) {
     for (int i = 0; i < 6; ++i) {
       const int d = inc.digits()[i];
-      // Follow the digit half of the time, else a random move.
-      actions[i] = static_cast<env::Action>(d != 0 && rng.below(2) == 0 ? d - 1 : rng.below(4));
+      actions[i] = static_cast<env::Action>(d != 0 ? d - 1 : rng.below(4));
     }
     world.step(state, actions, rewards);
     inc.prepare(world, state);
@@ -284,13 +285,58 @@ TEST(IncrementalClaims, KeptPathsPointAlongAShortestPathToANearestClaim) {
   EXPECT_GT(checked, 500);
 }
 
-TEST(IncrementalClaims, ThePeriodIsHalfTheWidthOfARobotsShare) {
+TEST(IncrementalClaims, ARobotThatStepsOffItsPathRejoinsIt) {
+  // An open 10 x 5 field (padded by one cell: stride 12), one robot at (1, 2), one uncovered cell
+  // at (8, 2): the searched path runs right along row 2.
+  constexpr std::int32_t kStride = 12;
+  auto at = [](int col, int row) { return (row + 1) * kStride + col + 1; };
+  std::vector<std::uint8_t> target(static_cast<std::size_t>(kStride * 7), 0);
+  std::vector<std::int32_t> cells;
+  std::vector<int> visits(target.size(), 1);
+  for (int r = 0; r < 5; ++r) {
+    for (int c = 0; c < 10; ++c) {
+      target[static_cast<std::size_t>(at(c, r))] = 1;
+      cells.push_back(at(c, r));
+    }
+  }
+  visits[static_cast<std::size_t>(at(8, 2))] = 0;
+  ClaimSplit split;
+  split.build(target, cells, kStride, 1);
+  ASSERT_GT(split.period(), 10);  // no split during the test
+  constexpr int kRight = 1 + static_cast<int>(env::Action::Right);
+  constexpr int kDown = 1 + static_cast<int>(env::Action::Down);
+  std::vector<std::int32_t> robot{at(1, 2)};
+  split.update(robot, visits, 0);
+  EXPECT_EQ(split.digits()[0], kRight);
+  // Up, off the path: a search from (1, 1) would say right (as short); the kept path says back
+  // down onto the cell it left.
+  robot[0] = at(1, 1);
+  split.update(robot, visits, 1);
+  EXPECT_EQ(split.digits()[0], kDown);
+  // Back on it: right along it. Then the same once more (the second rejoin).
+  robot[0] = at(1, 2);
+  split.update(robot, visits, 2);
+  EXPECT_EQ(split.digits()[0], kRight);
+  robot[0] = at(1, 1);
+  split.update(robot, visits, 3);
+  EXPECT_EQ(split.digits()[0], kDown);
+  robot[0] = at(1, 2);
+  split.update(robot, visits, 4);
+  EXPECT_EQ(split.digits()[0], kRight);
+  // The ClaimSplit::kDetours rejoins are spent: the next step off the path is searched again,
+  // and the search from (1, 1) says right.
+  robot[0] = at(1, 1);
+  split.update(robot, visits, 5);
+  EXPECT_EQ(split.digits()[0], kRight);
+}
+
+TEST(IncrementalClaims, ThePeriodIsTwiceTheWidthOfARobotsShare) {
   const core::Scenario paper = testing::paper_scenario();
   const env::GridWorld small(paper, {.robots = 3, .delta = 2});
-  // 82 target cells / 3 robots: sqrt(27.3) / 2 = 2.6 -> 3.
-  EXPECT_EQ(IncrementalClaimedKeys<8>(small).period(), 3);
+  // 85 target cells / 3 robots: 2 sqrt(28.3) = 10.6 -> 11; 1 robot: 2 sqrt(85) = 18.4 -> 18.
+  EXPECT_EQ(IncrementalClaimedKeys<8>(small).period(), 11);
   const env::GridWorld one(paper, {.robots = 1, .delta = 2});
-  EXPECT_EQ(IncrementalClaimedKeys<8>(one).period(), 5);
+  EXPECT_EQ(IncrementalClaimedKeys<8>(one).period(), 18);
 }
 
 TEST(IncrementalClaims, AnUntrainedTableCoversTheField) {
