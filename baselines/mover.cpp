@@ -1,5 +1,6 @@
 #include "baselines/mover.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace fieldcov::baselines {
@@ -18,6 +19,10 @@ int dist_at(const Field& field, const Intent& intent, const FarDistance& far, in
 
 void Mover::reset(const Field& field) {
   m_waits.assign(static_cast<std::size_t>(field.robots), 0);
+  m_back.assign(static_cast<std::size_t>(field.robots), 0);
+  m_came_from.assign(static_cast<std::size_t>(field.robots), -1);
+  m_two_back.assign(static_cast<std::size_t>(field.robots), -1);
+  m_team_cycle = 0;
   m_occupant.assign(field.free.size(), 0);
   m_reserved.assign(field.free.size(), 0);
   m_touched.clear();
@@ -37,6 +42,17 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
   m_next.assign(static_cast<std::size_t>(n), -1);
   m_desired.assign(static_cast<std::size_t>(n), -1);
   m_make_way.assign(static_cast<std::size_t>(n), -1);
+  // The team's cells repeat with period 2 (so nobody covers anything new) since kCycle steps.
+  bool period2 = true;
+  for (int i = 0; i < n; ++i) {
+    period2 = period2 && m_two_back[i] == view.robots[i];
+    m_two_back[i] = m_came_from[i];
+  }
+  m_team_cycle = period2 ? m_team_cycle + 1 : 0;
+  m_in_cycle.assign(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    m_in_cycle[i] = m_team_cycle >= kCycle && m_back[i] >= kCycle ? 1 : 0;
+  }
 
   // Robot i's steps to its goal from `cell`.
   auto dist = [&](int i, int cell) { return dist_at(field, intents[i], far, i, cell); };
@@ -135,8 +151,31 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
     }
   };
 
+  // Calls `visit` with each other robot in a cycle in robot i's 3 x 3 box; stops at true.
+  auto cycle_neighbours = [&](int i, auto&& visit) {
+    const int col = view.robots[i] % field.cols;
+    const int row = view.robots[i] / field.cols;
+    for (int r = std::max(row - 1, 0); r <= std::min(row + 1, field.rows - 1); ++r) {
+      for (int c = std::max(col - 1, 0); c <= std::min(col + 1, field.cols - 1); ++c) {
+        const int k = m_occupant[r * field.cols + c] - 1;
+        if (k >= 0 && k != i && m_in_cycle[k] && visit(k)) return;
+      }
+    }
+  };
+  // Robot i is in a cycle and the highest index of the robots in a cycle in its box.
+  auto breaks_cycle = [&](int i) {
+    if (!m_in_cycle[i]) return false;
+    bool highest = true;
+    cycle_neighbours(i, [&](int k) { return !(highest = k < i); });
+    return highest;
+  };
+
   for (int i = 0; i < n; ++i) {
     const int cur = view.robots[i];
+    const int came_from = m_came_from[i];
+    m_came_from[i] = cur;
+    const int back = m_back[i];
+    m_back[i] = 0;
     if (has_failed(view, i)) {
       out[i] = env::Action::Left;  // the world ignores a failed robot's action
       continue;
@@ -175,7 +214,16 @@ void Mover::resolve(const Field& field, const View& view, std::span<const Intent
         best = to;
       }
     }
+    if (best >= 0 && breaks_cycle(i)) {
+      // Livelock: it has gone back to the cell it came from kCycle steps in a row, as two robots
+      // do that try to pass each other and each step aside to the same side, and so has the
+      // team. It waits one step (the higher index of such robots side by side), so the other can
+      // go round it.
+      wait(i);
+      continue;
+    }
     if (best >= 0) {
+      if (best == came_from) m_back[i] = back + 1;
       commit(i, best);
       m_waits[i] = 0;
       continue;

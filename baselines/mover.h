@@ -21,6 +21,15 @@
 //     the two): it steps to an allowed neighbour off the requester's way, if it can. A robot that
 //     has waited kPatience steps in a row side-steps to its allowed neighbour nearest its goal
 //     (ties in an action order that rotates with the step and the robot), so no standoff lasts.
+//   - Livelock breaking: two robots side by side that have to pass each other, each on a way
+//     round the other (as the planner's ways, which other robots block), can step aside to the
+//     same side together and back, a 2-step cycle in which nobody waits. When, for kCycle steps
+//     in a row, every robot has stood where it stood two steps before (so nothing new was
+//     covered), a robot that has gone back to the cell it came from by its best move kCycle
+//     steps in a row is in a cycle; one that has no robot in a cycle with a higher index in its
+//     3 x 3 box waits one step instead of its best move, so the other goes round it. Nothing else
+//     reads these counts: an episode in which they never reach kCycle together moves exactly as
+//     without this rule.
 #include <array>
 #include <functional>
 #include <span>
@@ -59,6 +68,9 @@ class Mover {
  public:
   /// Consecutive waits after which a robot with a goal side-steps.
   static constexpr int kPatience = 3;
+  /// Goal-directed moves in a row back to the cell the robot came from after which it is taken
+  /// to be in a livelock cycle (see the header).
+  static constexpr int kCycle = 8;
 
   /// Starts an episode.
   void reset(const Field& field);
@@ -69,6 +81,11 @@ class Mover {
 
  private:
   std::vector<int> m_waits;
+  std::vector<int> m_back;       // per robot: goal-directed moves in a row back where it came from
+  std::vector<int> m_came_from;  // per robot: its cell at the previous step, or -1
+  std::vector<int> m_two_back;   // per robot: its cell two steps before, or -1
+  int m_team_cycle = 0;          // steps in a row at which every robot's cell was two steps before
+  std::vector<std::uint8_t> m_in_cycle;  // per robot, this step: in a livelock cycle
   // Per-step scratch. The per-cell arrays stay all zero between steps: a step clears the cells
   // it set (m_touched), so a step costs nothing per cell of the field.
   std::vector<int> m_occupant;  // per cell: 1 + robot standing on it, or 0
