@@ -51,12 +51,14 @@ fc::core::Scenario scene(const benchmark::State& st) {
 // finish in a benchmark's time); a fresh table each iteration.
 constexpr std::int64_t kLearnerSteps = 256;
 
-void learner_bench(benchmark::State& st, fc::learner::LearnerName name) {
+void learner_bench(benchmark::State& st, fc::learner::LearnerName name,
+                   fc::core::LearnerState state = fc::core::LearnerState::Observation) {
   const fc::core::Scenario s = scene(st);
   const fc::env::GridWorld world(s);
   fc::core::LearnerSpec spec = s.learner;
   spec.episodes = 1;
   spec.max_steps = kLearnerSteps;
+  spec.state = state;
   const std::vector<std::string> explicit_keys{"learner.episodes", "learner.max_steps"};
   std::uint64_t seed = 1;
   std::int64_t steps = 0;
@@ -78,8 +80,42 @@ void BM_ScaleLearnerPaper(benchmark::State& st) {
 void BM_ScaleLearnerTuned(benchmark::State& st) {
   learner_bench(st, fc::learner::LearnerName::Tuned);
 }
+void BM_ScaleLearnerTunedIncremental(benchmark::State& st) {
+  learner_bench(st, fc::learner::LearnerName::Tuned,
+                fc::core::LearnerState::ObservationClaimedIncremental);
+}
 BENCHMARK(BM_ScaleLearnerPaper)->Apply(grid_args)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleLearnerTuned)->Apply(grid_args)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleLearnerTunedIncremental)->Apply(grid_args)->Unit(benchmark::kMillisecond);
+
+// A whole training run of the tuned learner with the incremental claims (the claims for large
+// fields) on 64 x 64 with 16 robots: `episodes` episodes (epsilon from 0.8 down, 0.99 a time:
+// 300 episodes end at 0.04), each capped at 20000 joint steps; robot-moves per second of the
+// training loop. One iteration is one whole run.
+void BM_TrainTunedIncremental(benchmark::State& st) {
+  const fc::core::Scenario s = fc::app::bench::scale_scene(64, 16);
+  const fc::env::GridWorld world(s);
+  fc::core::LearnerSpec spec = s.learner;
+  spec.episodes = static_cast<int>(st.range(0));
+  spec.max_steps = 20000;
+  spec.state = fc::core::LearnerState::ObservationClaimedIncremental;
+  const std::vector<std::string> explicit_keys{"learner.episodes", "learner.max_steps"};
+  std::int64_t moves = 0;
+  double seconds = 0.0;
+  for (auto _ : st) {
+    auto table = fc::learner::make_qtable(world.delta(), world.actions(),
+                                          fc::learner::StateDesign::ObservationClaimedIncremental);
+    const auto r = fc::learner::train_grid(
+        world,
+        fc::learner::make_train_options(spec, fc::learner::LearnerName::Tuned, explicit_keys, 1, 1),
+        table);
+    moves += r.moves;
+    seconds += r.train_seconds;
+    benchmark::DoNotOptimize(r.episodes.data());
+  }
+  st.counters["robot_moves_per_s"] = static_cast<double>(moves) / seconds;
+}
+BENCHMARK(BM_TrainTunedIncremental)->Arg(100)->Arg(300)->Unit(benchmark::kSecond)->Iterations(1);
 
 // Uniformly random joint steps, as a policy.
 struct RandomPolicy {

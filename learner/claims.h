@@ -49,6 +49,10 @@ class ClaimSplit {
  public:
   static constexpr int kBalanceRounds = 10;
   static constexpr double kBalanceRate = 0.5;
+  /// Balancing rounds of each split of update(), from the weights of the last one
+  /// (docs/tuned-learner.md: 1, 3, 5 and 10 were measured; 5 is as good as 10 on generated fields
+  /// at 1.5 times the speed).
+  static constexpr int kIncrementalRounds = 5;
   /// Keys this close to a cell's owner's count as tied (see split()).
   static constexpr double kTie = 1e-9;
 
@@ -61,19 +65,14 @@ class ClaimSplit {
     m_stride = stride;
     m_robots = robots;
     const std::size_t padded = m_target.size();
-    m_owner.assign(padded, 0);
+    m_cell.assign(padded, SplitCell{});
     m_open.assign(padded, 0);
     m_split_step = -1;
     m_period = std::max(
         1, static_cast<int>(std::lround(
                2.0 * std::sqrt(static_cast<double>(m_cells.size()) / std::max(1, robots)))));
-    m_best.assign(padded, 0.0);
-    m_last.assign(padded, -1);
-    m_settled.assign(padded, 0);
-    m_seen.assign(padded, 0);
-    m_dist.assign(padded, 0);
-    m_first.assign(padded, -1);
-    m_parent.assign(padded, -1);
+    m_advance = 0;
+    m_bfs.assign(padded, BfsCell{});
     m_generation = 0;
     m_bfs_generation = 0;
     const auto n = static_cast<std::size_t>(robots);
@@ -139,7 +138,7 @@ class ClaimSplit {
 
   /// The incremental claims (StateDesign::ObservationClaimedIncremental): at joint step 0 the
   /// claims and weights of compute(); after that the weights are carried from split to split and
-  /// a split is redone, with one balancing round, only every period() joint steps (the robots'
+  /// a split is redone, with kIncrementalRounds balancing rounds, only every period() joint steps (the robots'
   /// claims are kept in between, and each robot's claimed uncovered cells counted down as they are
   /// covered); each robot's digit is searched as in compute() and the path of the search kept:
   /// while the robot moves along it (or rejoins it after a step off it, follow()), its end is
@@ -158,8 +157,9 @@ class ClaimSplit {
     if (step - m_split_step >= m_period) {
       std::int64_t uncovered = 0;
       for (const std::int32_t p : m_cells) uncovered += visits[static_cast<std::size_t>(p)] == 0;
-      split(robots, visits, uncovered);
-      if (m_alive >= 2 && uncovered > 0) {
+      for (int round = 0; round < kIncrementalRounds; ++round) {
+        split(robots, visits, uncovered);
+        if (m_alive < 2 || uncovered == 0) break;
         const double mean = static_cast<double>(uncovered) / m_alive;
         for (int j = 0; j < n; ++j) {
           const auto ju = static_cast<std::size_t>(j);
@@ -175,7 +175,7 @@ class ClaimSplit {
         const auto pi = static_cast<std::size_t>(robots[static_cast<std::size_t>(i)]);
         if (m_open[pi] == m_generation && visits[pi] != 0) {
           m_open[pi] = 0;
-          --m_reached[static_cast<std::size_t>(m_owner[pi])];
+          --m_reached[static_cast<std::size_t>(m_cell[pi].owner)];
         }
       }
     }
@@ -190,7 +190,9 @@ class ClaimSplit {
   int period() const { return m_period; }
 
   /// The robot that claims padded cell `c` in the last split.
-  int owner(std::size_t c) const { return m_settled[c] == m_generation ? m_owner[c] : 0; }
+  int owner(std::size_t c) const {
+    return m_cell[c].settled == m_generation ? m_cell[c].owner : 0;
+  }
   /// Per robot: the digit after the last compute().
   const std::vector<int>& digits() const { return m_digit; }
   /// Per robot: the claim weight w_j after the last compute().
@@ -200,16 +202,6 @@ class ClaimSplit {
   bool failed(int j) const { return !m_failed.empty() && m_failed[static_cast<std::size_t>(j)]; }
 
   using Front = std::pair<double, int>;  // (w_j + level, j): the order fronts advance in
-
-  // A new stamp for `marks` (entries equal to it are valid), clearing them when it wraps.
-  static void next_generation(std::uint32_t& generation, std::vector<std::uint32_t>& marks,
-                              std::vector<std::uint32_t>* also = nullptr) {
-    if (++generation == 0) {
-      std::fill(marks.begin(), marks.end(), 0u);
-      if (also != nullptr) std::fill(also->begin(), also->end(), 0u);
-      generation = 1;
-    }
-  }
 
   // One search: the owner of every target cell under m_weight; m_claimed gets each robot's
   // uncovered cells (those no robot reaches counted for robot 0), m_reached those it reaches.
@@ -226,7 +218,11 @@ class ClaimSplit {
   template <class Visits>
   void split(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t uncovered) {
     const int n = m_robots;
-    next_generation(m_generation, m_settled, &m_open);
+    if (++m_generation == 0) {  // the stamps wrapped: clear them
+      for (SplitCell& c : m_cell) c.settled = 0;
+      std::fill(m_open.begin(), m_open.end(), 0u);
+      m_generation = 1;
+    }
     if (m_generation == 1) std::fill(m_path_generation.begin(), m_path_generation.end(), 0u);
     std::priority_queue<Front, std::vector<Front>, std::greater<Front>> fronts;
     for (int j = 0; j < n; ++j) {
@@ -241,36 +237,48 @@ class ClaimSplit {
       fronts.emplace(m_weight[ju], j);
     }
     std::int64_t reached = 0;
+    SplitCell* const cell = m_cell.data();
+    const std::uint8_t* const target = m_target.data();
     while (!fronts.empty()) {
       const auto [key, j] = fronts.top();
       fronts.pop();
       const auto ju = static_cast<std::size_t>(j);
       const double next_key = static_cast<double>(m_level[ju] + 1) + m_weight[ju];
+      // A cell goes into the next level once, however many of this level's cells reach it.
+      if (++m_advance == 0) {
+        for (SplitCell& c : m_cell) c.queued = 0;
+        m_advance = 1;
+      }
+      const std::uint32_t advance = m_advance;
       m_next.clear();
       for (const std::int32_t p : m_front[ju]) {
         const auto pi = static_cast<std::size_t>(p);
-        if (m_target[pi]) {
-          if (m_settled[pi] != m_generation) {
-            m_settled[pi] = m_generation;
-            m_owner[pi] = j;
-            m_best[pi] = key;
-            m_last[pi] = j;
+        SplitCell& c = cell[pi];
+        if (target[pi]) {
+          if (c.settled != m_generation) {
+            c.settled = m_generation;
+            c.owner = j;
+            c.best = key;
+            c.last = j;
             if (visits[pi] == 0) {
               ++m_claimed[ju];
               ++reached;
               m_open[pi] = m_generation;
             }
-          } else if (m_last[pi] == j || key > m_best[pi] + kTie) {
+          } else if (c.last == j || key > c.best + kTie) {
             continue;  // entered already by this front, or owned at a lower cost
           } else {
-            m_last[pi] = j;
+            c.last = j;
           }
         }
         // A robot off the target cells (it only starts there) still searches from its cell.
         for (int a = 0; a < 4; ++a) {
           const std::int32_t q = p + env::kActionDRow[a] * m_stride + env::kActionDCol[a];
           const auto qi = static_cast<std::size_t>(q);
-          if (m_target[qi] && (m_settled[qi] != m_generation || next_key <= m_best[qi] + kTie)) {
+          SplitCell& d = cell[qi];
+          if (target[qi] && d.queued != advance &&
+              (d.settled != m_generation || next_key <= d.best + kTie)) {
+            d.queued = advance;
             m_next.push_back(q);
           }
         }
@@ -288,18 +296,21 @@ class ClaimSplit {
   }
 
   // The digit of robot i from a search (see the top of this file); `cell` (when not null) gets
-  // the cell it points at, and m_parent holds the search tree back to the robot.
+  // the cell it points at, and m_bfs holds the search tree back to the robot.
   template <class Visits>
   int digit(std::span<const std::int32_t> robots, const Visits& visits, int i,
             std::int32_t* cell = nullptr) {
     const std::int32_t start = robots[static_cast<std::size_t>(i)];
     const bool claims = m_reached[static_cast<std::size_t>(i)] > 0;
-    next_generation(m_bfs_generation, m_seen);
+    if (++m_bfs_generation == 0) {  // the stamps wrapped: clear them
+      for (BfsCell& c : m_bfs) c.seen = 0;
+      m_bfs_generation = 1;
+    }
     m_queue.clear();
     m_queue.push_back(start);
-    m_seen[static_cast<std::size_t>(start)] = m_bfs_generation;
-    m_dist[static_cast<std::size_t>(start)] = 0;
-    m_first[static_cast<std::size_t>(start)] = -1;
+    m_bfs[static_cast<std::size_t>(start)].seen = m_bfs_generation;
+    m_bfs[static_cast<std::size_t>(start)].dist = 0;
+    m_bfs[static_cast<std::size_t>(start)].first = -1;
     int digit = 0, nearest = 0;
     std::int32_t digit_cell = -1, nearest_cell = -1;
     std::int32_t digit_dist = std::numeric_limits<std::int32_t>::max();
@@ -307,9 +318,9 @@ class ClaimSplit {
     for (std::size_t head = 0; head < m_queue.size(); ++head) {
       const std::int32_t p = m_queue[head];
       const auto pi = static_cast<std::size_t>(p);
-      if (m_dist[pi] > digit_dist) break;  // past the nearest claimed cells
+      if (m_bfs[pi].dist > digit_dist) break;  // past the nearest claimed cells
       if (visits[pi] == 0) {
-        const int move = 1 + m_first[pi];
+        const int move = 1 + m_bfs[pi].first;
         if (nearest == 0) {
           nearest = move;
           nearest_cell = p;
@@ -325,7 +336,7 @@ class ClaimSplit {
           if (open < digit_open) {
             digit = move;
             digit_cell = p;
-            digit_dist = m_dist[pi];
+            digit_dist = m_bfs[pi].dist;
             digit_open = open;
           }
         }
@@ -333,11 +344,11 @@ class ClaimSplit {
       for (int a = 0; a < 4; ++a) {
         const std::int32_t q = p + env::kActionDRow[a] * m_stride + env::kActionDCol[a];
         const auto qi = static_cast<std::size_t>(q);
-        if (m_target[qi] && m_seen[qi] != m_bfs_generation) {
-          m_seen[qi] = m_bfs_generation;
-          m_dist[qi] = m_dist[pi] + 1;
-          m_first[qi] = p == start ? static_cast<std::int8_t>(a) : m_first[pi];
-          m_parent[qi] = p;
+        if (m_target[qi] && m_bfs[qi].seen != m_bfs_generation) {
+          m_bfs[qi].seen = m_bfs_generation;
+          m_bfs[qi].dist = m_bfs[pi].dist + 1;
+          m_bfs[qi].first = p == start ? static_cast<std::int8_t>(a) : m_bfs[pi].first;
+          m_bfs[qi].parent = p;
           m_queue.push_back(q);
         }
       }
@@ -358,7 +369,7 @@ class ClaimSplit {
     m_detours[iu] = 0;
     if (d == 0 || cell < 0) return d;
     const std::int32_t start = robots[iu];
-    for (std::int32_t p = cell; p != start; p = m_parent[static_cast<std::size_t>(p)]) {
+    for (std::int32_t p = cell; p != start; p = m_bfs[static_cast<std::size_t>(p)].parent) {
       path.push_back(p);
     }
     path.push_back(start);
@@ -372,14 +383,22 @@ class ClaimSplit {
   // on it, one cell further along, or one cell off it: a robot that stepped off its path (an
   // exploration move, a move the table prefers) rejoins it, through the cell beside it when that
   // keeps the length (the robot is then on a shortest way again) or back onto the cell it left
-  // (one move longer), at most kDetours times per search.
+  // (one move longer), at most kDetours times per search. A robot that claims nothing it reaches
+  // heads for the nearest uncovered cell, which its owner covers soon: it keeps its way there
+  // while more than kStaleReach moves of it are left (the uncovered cells it headed for are
+  // beyond them) instead of searching again for the next nearest, far across the field, at every
+  // step (measured: four fifths of the searched cells on 64 x 64 with 16 robots).
   static constexpr int kDetours = 2;
+  static constexpr std::size_t kStaleReach = 4;
   template <class Visits>
   int follow(std::span<const std::int32_t> robots, const Visits& visits, int i) {
     const auto iu = static_cast<std::size_t>(i);
     std::vector<std::int32_t>& path = m_path[iu];
-    if (path.size() < 2 || m_path_generation[iu] != m_generation ||
-        visits[static_cast<std::size_t>(path.back())] != 0) {
+    if (path.size() < 2 || m_path_generation[iu] != m_generation) {
+      return search_path(robots, visits, i);
+    }
+    if (visits[static_cast<std::size_t>(path.back())] != 0 &&
+        (m_reached[iu] > 0 || path.size() <= m_path_pos[iu] + 1 + kStaleReach)) {
       return search_path(robots, visits, i);
     }
     std::size_t pos = m_path_pos[iu];
@@ -420,14 +439,21 @@ class ClaimSplit {
   std::vector<std::int32_t> m_cells;   ///< padded indices of the target cells
   std::int32_t m_stride = 0;
   int m_robots = 0;
-  // The split: per padded cell its owner, valid where m_settled == m_generation.
-  std::vector<int> m_owner;
-  std::vector<double> m_best;         ///< per padded cell: its owner's key
+  // The split, per padded cell: its owner and its owner's key, valid where settled ==
+  // m_generation; the last front that entered it; the front advance (m_advance) that last put it
+  // into a front's next level. One record per cell, so that a cell's test reads one cache line.
+  struct SplitCell {
+    double best = 0.0;
+    std::uint32_t settled = 0;
+    std::int32_t owner = 0;
+    std::int32_t last = -1;
+    std::uint32_t queued = 0;
+  };
+  std::vector<SplitCell> m_cell;
+  std::uint32_t m_advance = 0;
   std::vector<std::uint32_t> m_open;  ///< == m_generation: uncovered when split, not covered since
   std::int64_t m_split_step = -1;     ///< joint step of the last split (update())
   int m_period = 1;                   ///< joint steps between update()'s splits
-  std::vector<int> m_last;            ///< per padded cell: the last front that entered it
-  std::vector<std::uint32_t> m_settled;
   std::uint32_t m_generation = 0;
   std::vector<std::vector<std::int32_t>> m_front;  ///< per robot: its search's current level
   std::vector<int> m_level;                        ///< per robot: that level's distance
@@ -436,12 +462,16 @@ class ClaimSplit {
   std::vector<int> m_claimed;    ///< per robot: uncovered cells claimed in the last split
   std::vector<int> m_reached;    ///< per robot: of those, the ones it reaches
   std::vector<int> m_digit;      ///< per robot: the claimed direction digit
-  // The digit BFS: distance and first move, valid where m_seen == m_bfs_generation.
-  std::vector<std::uint32_t> m_seen;
+  // The digit BFS, per padded cell: distance, first move and predecessor in the search tree,
+  // valid where seen == m_bfs_generation.
+  struct BfsCell {
+    std::uint32_t seen = 0;
+    std::int32_t dist = 0;
+    std::int32_t parent = -1;
+    std::int8_t first = -1;
+  };
+  std::vector<BfsCell> m_bfs;
   std::uint32_t m_bfs_generation = 0;
-  std::vector<std::int32_t> m_dist;
-  std::vector<std::int8_t> m_first;
-  std::vector<std::int32_t> m_parent;  ///< the search tree: each cell's predecessor
   std::vector<std::int32_t> m_queue;
   // update()'s kept paths, per robot: the cells from where it was when its digit was searched to
   // the cell the digit points at, its position on it, and the split it was made in.

@@ -330,6 +330,44 @@ TEST(IncrementalClaims, ARobotThatStepsOffItsPathRejoinsIt) {
   EXPECT_EQ(split.digits()[0], kRight);
 }
 
+TEST(IncrementalClaims, ARobotThatClaimsNothingKeepsItsWayToTheUncoveredCells) {
+  // A corridor of 101 cells (padded: stride 103). Robot 1 at col 75 next to uncovered cols
+  // 70..72, robot 2 at col 22 next to uncovered cols 25..27; robot 0 at col 50, 17 and 20 moves
+  // farther from them than their neighbours, more than the balancing can make up: it claims
+  // nothing and heads for the nearest uncovered cell, col 70 (20 moves; col 27 is 23).
+  constexpr std::int32_t kStride = 103;
+  auto at = [](int col) { return kStride + col + 1; };
+  std::vector<std::uint8_t> target(static_cast<std::size_t>(kStride * 3), 0);
+  std::vector<std::int32_t> cells;
+  std::vector<int> visits(target.size(), 1);
+  for (int c = 0; c < 101; ++c) {
+    target[static_cast<std::size_t>(at(c))] = 1;
+    cells.push_back(at(c));
+  }
+  for (int c : {70, 71, 72, 25, 26, 27}) visits[static_cast<std::size_t>(at(c))] = 0;
+  constexpr int kLeft = 1 + static_cast<int>(env::Action::Left);
+  constexpr int kRight = 1 + static_cast<int>(env::Action::Right);
+  ClaimSplit split;
+  split.build(target, cells, kStride, 3);
+  ASSERT_GT(split.period(), 2);
+  std::vector<std::int32_t> robots{at(50), at(75), at(22)};
+  split.update(robots, visits, 0);
+  EXPECT_EQ(split.digits()[0], kRight);
+  for (int c = 70; c <= 72; ++c) EXPECT_EQ(split.owner(static_cast<std::size_t>(at(c))), 1);
+  // Robot 1 covers its cells while robot 0 takes a step along its way: the cells it headed for
+  // are gone, and a search would now send it left, to col 27 ...
+  for (int c : {70, 71, 72}) visits[static_cast<std::size_t>(at(c))] = 1;
+  robots[0] = at(51);
+  ClaimSplit fresh;
+  fresh.build(target, cells, kStride, 3);
+  fresh.compute(robots, visits);
+  EXPECT_EQ(fresh.digits()[0], kLeft);
+  // ... but 18 moves of its way are left, more than kStaleReach: it keeps going right (its
+  // digit is not searched again at every step while the uncovered cells move away from it).
+  split.update(robots, visits, 1);
+  EXPECT_EQ(split.digits()[0], kRight);
+}
+
 TEST(IncrementalClaims, ThePeriodIsTwiceTheWidthOfARobotsShare) {
   const core::Scenario paper = testing::paper_scenario();
   const env::GridWorld small(paper, {.robots = 3, .delta = 2});
