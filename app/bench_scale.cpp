@@ -205,12 +205,17 @@ void measure_here(const Point& point, const Options& options, Snapshot& snap, Re
   };
   switch (point.algorithm) {
     case Algorithm::PaperLearner:
-    case Algorithm::TunedLearner: {
+    case Algorithm::TunedLearner:
+    case Algorithm::TunedIncremental: {
       const env::GridWorld world(s);
       snap.target_cells = world.target_cells();
-      measure_learner(world, s.learner,
-                      point.algorithm == Algorithm::TunedLearner ? learner::LearnerName::Tuned
-                                                                 : learner::LearnerName::Paper,
+      core::LearnerSpec spec = s.learner;
+      if (point.algorithm == Algorithm::TunedIncremental) {
+        spec.state = core::LearnerState::ObservationClaimedIncremental;
+      }
+      measure_learner(world, spec,
+                      point.algorithm == Algorithm::PaperLearner ? learner::LearnerName::Paper
+                                                                 : learner::LearnerName::Tuned,
                       options, snap, report);
       break;
     }
@@ -369,6 +374,8 @@ std::string_view algorithm_name(Algorithm a) {
       return "paper";
     case Algorithm::TunedLearner:
       return "tuned";
+    case Algorithm::TunedIncremental:
+      return "tuned-incremental";
     case Algorithm::Frontier:
       return "frontier";
     case Algorithm::Planner:
@@ -392,6 +399,8 @@ Options default_options(bool quick) {
   // learner's peak memory on 256 x 256 with N = 64.
   o.extra = {{Algorithm::TunedLearner, 256, 32},
              {Algorithm::TunedLearner, 256, 64},
+             {Algorithm::TunedIncremental, 256, 32},
+             {Algorithm::TunedIncremental, 256, 64},
              {Algorithm::Frontier, 256, 32},
              {Algorithm::Planner, 256, 32},
              {Algorithm::PhysicsRandom, 128, 128}};

@@ -16,16 +16,21 @@ namespace fieldcov::app::scale {
 enum class Algorithm : std::uint8_t {
   PaperLearner,     ///< the paper's learner training (grid world)
   TunedLearner,     ///< the tuned learner training (grid world)
+  /// the tuned learner with the claims for large fields (learner.state =
+  /// "observation+claimed-incremental"), training (grid world)
+  TunedIncremental,
   Frontier,         ///< the frontier baseline (grid world)
   Planner,          ///< the planner baseline (grid world): plan, then execution
   PhysicsRandom,    ///< uniformly random joint steps in the physics world
   PhysicsFrontier,  ///< the frontier baseline in the physics world
 };
 inline constexpr Algorithm kAllAlgorithms[] = {
-    Algorithm::PaperLearner, Algorithm::TunedLearner,  Algorithm::Frontier,
-    Algorithm::Planner,      Algorithm::PhysicsRandom, Algorithm::PhysicsFrontier};
+    Algorithm::PaperLearner,    Algorithm::TunedLearner,  Algorithm::TunedIncremental,
+    Algorithm::Frontier,        Algorithm::Planner,       Algorithm::PhysicsRandom,
+    Algorithm::PhysicsFrontier};
 
-/// "paper", "tuned", "frontier", "planner", "physics-random", "physics-frontier".
+/// "paper", "tuned", "tuned-incremental", "frontier", "planner", "physics-random",
+/// "physics-frontier".
 std::string_view algorithm_name(Algorithm a);
 /// "grid" or "physics".
 std::string_view world_name(Algorithm a);

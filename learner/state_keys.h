@@ -227,11 +227,11 @@ class DirectionKeys {
 ///     heuristic where they disagree by more than kHeuristic.
 ///
 /// With `Incremental` (StateDesign::ObservationClaimedIncremental, IncrementalClaimedKeys) the
-/// claims are redone with one balancing round, from the weights of the last split, only every
-/// ClaimSplit::period() joint steps (learner/claims.h, ClaimSplit::update): the same digit rules
-/// on claims that are at most that many steps old (a robot's digit follows the path of its last
-/// search while it stays on it), at a cost per joint step that grows with the square root of the
-/// field rather than ten times the field.
+/// claims are redone with ClaimSplit::kIncrementalRounds balancing rounds, from the weights of the
+/// last split, only every ClaimSplit::period() joint steps (learner/claims.h, ClaimSplit::update):
+/// the same digit rules on claims that are at most that many steps old (a robot's digit follows
+/// the path of its last search while it stays on it or rejoins it), at a cost per joint step far
+/// below the exact design's eleven searches of the whole field; and the bonus is 10.
 template <int Cells, bool Incremental = false>
 class ClaimedDirectionKeys {
  public:

@@ -146,7 +146,7 @@ TEST(BenchScaleRun, WritesOneRowPerPointAndTheExponentsAndFigures) {
   o.budget_s = 0.02;
   o.out = (dir.path() / "scale").string();
   const std::vector<scale::Point> points = scale::points_of(o);
-  ASSERT_EQ(points.size(), 6u * 3u + 1u);  // (8, 2), (12, 2), (12, 1) per algorithm, the extra
+  ASSERT_EQ(points.size(), 7u * 3u + 1u);  // (8, 2), (12, 2), (12, 1) per algorithm, the extra
   const std::vector<scale::Row> rows = scale::run(o);
   ASSERT_EQ(rows.size(), points.size());
 
@@ -198,7 +198,7 @@ TEST(BenchScaleRun, WritesOneRowPerPointAndTheExponentsAndFigures) {
   EXPECT_EQ(skipped, 1);
 
   const std::vector<std::string> ex = lines(slurp(dir.path() / "scale" / "exponents.csv"));
-  ASSERT_EQ(ex.size(), 1u + 6u * 2u + 2u);  // each algorithm against cells and robots, the plan
+  ASSERT_EQ(ex.size(), 1u + 7u * 2u + 2u);  // each algorithm against cells and robots, the plan
   EXPECT_EQ(ex[0], "algorithm,world,measure,variable,fixed,points,exponent,r_squared");
   for (std::size_t i = 1; i < ex.size(); ++i) {
     const std::vector<std::string> c = fields(ex[i]);
