@@ -397,12 +397,9 @@ Options default_options(bool quick) {
   // The targets of issue 13: the tuned learner on 256 x 256 with N = 32, the frontier's and
   // the planner's 256 x 256 with N = 32, the physics world with 128 robots, and the tuned
   // learner's peak memory on 256 x 256 with N = 64.
-  o.extra = {{Algorithm::TunedLearner, 256, 32},
-             {Algorithm::TunedLearner, 256, 64},
-             {Algorithm::TunedIncremental, 256, 32},
-             {Algorithm::TunedIncremental, 256, 64},
-             {Algorithm::Frontier, 256, 32},
-             {Algorithm::Planner, 256, 32},
+  o.extra = {{Algorithm::TunedLearner, 256, 32},     {Algorithm::TunedLearner, 256, 64},
+             {Algorithm::TunedIncremental, 256, 32}, {Algorithm::TunedIncremental, 256, 64},
+             {Algorithm::Frontier, 256, 32},         {Algorithm::Planner, 256, 32},
              {Algorithm::PhysicsRandom, 128, 128}};
   if (quick) {
     o.budget_s = 0.15;

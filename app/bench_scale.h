@@ -14,8 +14,8 @@ namespace fieldcov::app::scale {
 
 /// What is measured: a learner training, a baseline policy acting, or random moves.
 enum class Algorithm : std::uint8_t {
-  PaperLearner,     ///< the paper's learner training (grid world)
-  TunedLearner,     ///< the tuned learner training (grid world)
+  PaperLearner,  ///< the paper's learner training (grid world)
+  TunedLearner,  ///< the tuned learner training (grid world)
   /// the tuned learner with the claims for large fields (learner.state =
   /// "observation+claimed-incremental"), training (grid world)
   TunedIncremental,
@@ -25,8 +25,8 @@ enum class Algorithm : std::uint8_t {
   PhysicsFrontier,  ///< the frontier baseline in the physics world
 };
 inline constexpr Algorithm kAllAlgorithms[] = {
-    Algorithm::PaperLearner,    Algorithm::TunedLearner,  Algorithm::TunedIncremental,
-    Algorithm::Frontier,        Algorithm::Planner,       Algorithm::PhysicsRandom,
+    Algorithm::PaperLearner,   Algorithm::TunedLearner, Algorithm::TunedIncremental,
+    Algorithm::Frontier,       Algorithm::Planner,      Algorithm::PhysicsRandom,
     Algorithm::PhysicsFrontier};
 
 /// "paper", "tuned", "tuned-incremental", "frontier", "planner", "physics-random",

@@ -138,13 +138,13 @@ class ClaimSplit {
 
   /// The incremental claims (StateDesign::ObservationClaimedIncremental): at joint step 0 the
   /// claims and weights of compute(); after that the weights are carried from split to split and
-  /// a split is redone, with kIncrementalRounds balancing rounds, only every period() joint steps (the robots'
-  /// claims are kept in between, and each robot's claimed uncovered cells counted down as they are
-  /// covered); each robot's digit is searched as in compute() and the path of the search kept:
-  /// while the robot moves along it (or rejoins it after a step off it, follow()), its end is
-  /// uncovered and no split has happened, the digit is the next move on it (between splits the end
-  /// stays one of the robot's nearest claimed uncovered cells, so on the path the digit is a
-  /// searched one up to ties, and after k rejoins it points along a way at most k moves longer
+  /// a split is redone, with kIncrementalRounds balancing rounds, only every period() joint steps
+  /// (the robots' claims are kept in between, and each robot's claimed uncovered cells counted down
+  /// as they are covered); each robot's digit is searched as in compute() and the path of the
+  /// search kept: while the robot moves along it (or rejoins it after a step off it, follow()), its
+  /// end is uncovered and no split has happened, the digit is the next move on it (between splits
+  /// the end stays one of the robot's nearest claimed uncovered cells, so on the path the digit is
+  /// a searched one up to ties, and after k rejoins it points along a way at most 2k moves longer
   /// than a shortest one). `step` is the state's joint step count.
   template <class Visits>
   void update(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t step) {
@@ -190,9 +190,7 @@ class ClaimSplit {
   int period() const { return m_period; }
 
   /// The robot that claims padded cell `c` in the last split.
-  int owner(std::size_t c) const {
-    return m_cell[c].settled == m_generation ? m_cell[c].owner : 0;
-  }
+  int owner(std::size_t c) const { return m_cell[c].settled == m_generation ? m_cell[c].owner : 0; }
   /// Per robot: the digit after the last compute().
   const std::vector<int>& digits() const { return m_digit; }
   /// Per robot: the claim weight w_j after the last compute().

@@ -24,9 +24,8 @@ TEST(BenchScaleCli, QuickRunWritesTheWholeGrid) {
             "algorithm,world,side,cells,robots,joint_steps,seconds_per_joint_step,"
             "robot_moves_per_s,seconds_per_episode,plan_seconds,peak_rss_bytes,target_cells,"
             "episodes,note");
-  const std::vector<std::string> algorithms{"paper",          "tuned",
-                                            "tuned-incremental", "frontier",
-                                            "planner",        "physics-random",
+  const std::vector<std::string> algorithms{"paper",           "tuned",   "tuned-incremental",
+                                            "frontier",        "planner", "physics-random",
                                             "physics-frontier"};
   std::set<std::tuple<std::string, int, int>> got;
   for (std::size_t i = 1; i < csv.size(); ++i) {
@@ -45,13 +44,14 @@ TEST(BenchScaleCli, QuickRunWritesTheWholeGrid) {
     for (int side : {12, 32, 64, 128, 256}) EXPECT_TRUE(got.count({a, side, 16})) << a << side;
     for (int robots : {1, 4, 16, 64}) EXPECT_TRUE(got.count({a, 64, robots})) << a << robots;
   }
-  for (const auto& p : std::vector<std::tuple<std::string, int, int>>{{"tuned", 256, 32},
-                                                                      {"tuned", 256, 64},
-                                                                      {"tuned-incremental", 256, 32},
-                                                                      {"tuned-incremental", 256, 64},
-                                                                      {"frontier", 256, 32},
-                                                                      {"planner", 256, 32},
-                                                                      {"physics-random", 128, 128}})
+  for (const auto& p :
+       std::vector<std::tuple<std::string, int, int>>{{"tuned", 256, 32},
+                                                      {"tuned", 256, 64},
+                                                      {"tuned-incremental", 256, 32},
+                                                      {"tuned-incremental", 256, 64},
+                                                      {"frontier", 256, 32},
+                                                      {"planner", 256, 32},
+                                                      {"physics-random", 128, 128}})
     EXPECT_TRUE(got.count(p)) << std::get<0>(p);
   EXPECT_EQ(got.size(), 7u * 8u + 7u);
   // Every algorithm with two or more measured points in a series has its exponent. (Under
