@@ -305,29 +305,24 @@ TEST(IncrementalClaims, ARobotThatStepsOffItsPathRejoinsIt) {
   ASSERT_GT(split.period(), 10);  // no split during the test
   constexpr int kRight = 1 + static_cast<int>(env::Action::Right);
   constexpr int kDown = 1 + static_cast<int>(env::Action::Down);
-  std::vector<std::int32_t> robot{at(1, 2)};
-  split.update(robot, visits, 0);
-  EXPECT_EQ(split.digits()[0], kRight);
+  // The robot's digit at joint step `step`, standing on `cell`.
+  std::vector<std::int32_t> robot{0};
+  auto digit_at = [&](std::int32_t cell, std::int64_t step) {
+    robot[0] = cell;
+    split.update(robot, visits, step);
+    return split.digits()[0];
+  };
+  EXPECT_EQ(digit_at(at(1, 2), 0), kRight);
   // Up, off the path: a search from (1, 1) would say right (as short); the kept path says back
   // down onto the cell it left.
-  robot[0] = at(1, 1);
-  split.update(robot, visits, 1);
-  EXPECT_EQ(split.digits()[0], kDown);
+  EXPECT_EQ(digit_at(at(1, 1), 1), kDown);
   // Back on it: right along it. Then the same once more (the second rejoin).
-  robot[0] = at(1, 2);
-  split.update(robot, visits, 2);
-  EXPECT_EQ(split.digits()[0], kRight);
-  robot[0] = at(1, 1);
-  split.update(robot, visits, 3);
-  EXPECT_EQ(split.digits()[0], kDown);
-  robot[0] = at(1, 2);
-  split.update(robot, visits, 4);
-  EXPECT_EQ(split.digits()[0], kRight);
+  EXPECT_EQ(digit_at(at(1, 2), 2), kRight);
+  EXPECT_EQ(digit_at(at(1, 1), 3), kDown);
+  EXPECT_EQ(digit_at(at(1, 2), 4), kRight);
   // The ClaimSplit::kDetours rejoins are spent: the next step off the path is searched again,
   // and the search from (1, 1) says right.
-  robot[0] = at(1, 1);
-  split.update(robot, visits, 5);
-  EXPECT_EQ(split.digits()[0], kRight);
+  EXPECT_EQ(digit_at(at(1, 1), 5), kRight);
 }
 
 TEST(IncrementalClaims, ARobotThatClaimsNothingKeepsItsWayToTheUncoveredCells) {
