@@ -32,15 +32,29 @@ std::string paper_line(const TrainSummary& s, const core::Scenario& scenario) {
                     p->delta == 2 ? "I" : "II", p->max, p->min, p->avg);
 }
 
+// "N Q-table states", and with learner.max_states whether and when the table reached it.
+std::string states_text(const TrainSummary& s) {
+  std::string text = fmt_printf("%zu Q-table states", s.q_states);
+  if (s.q_states_cap <= 0) return text;
+  const auto cap = static_cast<long long>(s.q_states_cap);
+  if (s.q_states_cap_episode) {
+    return text + fmt_printf(
+                      " (learner.max_states %lld reached in episode %d: later new states "
+                      "were not learned)",
+                      cap, *s.q_states_cap_episode);
+  }
+  return text + fmt_printf(" (learner.max_states %lld not reached)", cap);
+}
+
 std::string throughput_line(const TrainSummary& s, const std::string& dir) {
   const double t = s.train_seconds;
   if (s.physics) {
     // Integer robot-moves per robot, as printed since the physics world came.
-    return fmt_printf("%.0f joint steps/s, %zu Q-table states; results in %s/\n",
-                      t > 0 ? s.moves / s.robots / t : 0.0, s.q_states, dir.c_str());
+    return fmt_printf("%.0f joint steps/s, %s; results in %s/\n",
+                      t > 0 ? s.moves / s.robots / t : 0.0, states_text(s).c_str(), dir.c_str());
   }
-  return fmt_printf("%.2f M robot-moves/s, %zu Q-table states; results in %s/\n",
-                    t > 0 ? s.moves / t / 1e6 : 0.0, s.q_states, dir.c_str());
+  return fmt_printf("%.2f M robot-moves/s, %s; results in %s/\n", t > 0 ? s.moves / t / 1e6 : 0.0,
+                    states_text(s).c_str(), dir.c_str());
 }
 
 std::string train_physics_line(const TrainSummary& s) {

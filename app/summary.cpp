@@ -99,6 +99,15 @@ TrainSummary make_train_summary(const core::Scenario& scenario, const std::strin
   s.train_seconds = run.train_seconds;
   s.moves_per_second = per_second(static_cast<double>(run.moves), run.train_seconds);
   s.q_states = run.q_states;
+  s.q_states_cap = run.spec.max_states;
+  if (s.q_states_cap > 0) {
+    for (const env::EpisodeStats& e : run.episodes) {
+      if (static_cast<std::int64_t>(e.q_states) >= s.q_states_cap) {
+        s.q_states_cap_episode = e.episode;
+        break;
+      }
+    }
+  }
   s.greedy_max_steps = run.greedy_max_steps;
   if (world.physics) s.physics = train_physics(scenario, world, run);
   s.learner = {run.learner_name, run.state_design, run.spec.alpha,    run.spec.gamma,
@@ -362,6 +371,10 @@ void to_json(ordered_json& j, const TrainSummary& s) {
   j["train_seconds"] = s.train_seconds;
   j["moves_per_second"] = s.moves_per_second;
   j["q_states"] = s.q_states;
+  if (s.q_states_cap > 0) {  // learner.max_states: the keys only then
+    j["q_states_cap"] = s.q_states_cap;
+    j["q_states_cap_episode"] = or_null(s.q_states_cap_episode);
+  }
   j["greedy_max_steps"] = s.greedy_max_steps;
   if (s.physics) add_train_physics(j, *s.physics);
   const LearnerSummary& l = s.learner;

@@ -140,6 +140,10 @@ struct TrainSummary {
   std::int64_t moves = 0;
   double train_seconds = 0.0, moves_per_second = 0.0;
   std::size_t q_states = 0;
+  /// learner.max_states when set (> 0): "q_states_cap", and "q_states_cap_episode", the first
+  /// episode after which the table held that many states (null: the cap was never reached).
+  std::int64_t q_states_cap = 0;
+  std::optional<int> q_states_cap_episode;
   std::int64_t greedy_max_steps = 0;
   std::optional<TrainPhysics> physics;  ///< physics world only
   LearnerSummary learner;

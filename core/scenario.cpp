@@ -180,6 +180,7 @@ const KeySpec& schema() {
                // "observation" (the paper) | "location" | "observation+direction" |
                // "observation+claimed"
                {"state", Kind::Value, {}},
+               {"max_states", Kind::Value, {}},  // 0: no cap on the Q-table's states
            }},
           {"physics",
            Kind::Table,
@@ -1234,6 +1235,7 @@ void read_learner(const Reader& r, const toml::table& root, LearnerSpec& learner
   if (const int i = r.read_choice(t, "state", "learner", kLearnerStateNames); i >= 0) {
     learner.state = static_cast<LearnerState>(i);
   }
+  r.read_int(t, "max_states", "learner", learner.max_states, 0, limits::kMaxQStates);
 }
 
 void read_physics(const Reader& r, const toml::table& root, PhysicsSpec& physics) {

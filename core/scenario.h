@@ -44,6 +44,8 @@ inline constexpr int kMaxSeparation = 64;        ///< robots.min_separation, cel
 inline constexpr std::size_t kMaxStarts = 1024;  ///< entries of robots.starts
 inline constexpr int kMaxRobots = 1024;          ///< robots.count (as many as robots.starts holds)
 inline constexpr int kMaxSensingRadius = 6;      ///< sensing.radius (discretizer::kMaxDelta)
+/// learner.max_states: 2^40 states (49 TiB of Q-table at 49 bytes a state, beyond any machine)
+inline constexpr std::int64_t kMaxQStates = std::int64_t{1} << 40;
 }  // namespace limits
 
 /// `field.random.kind`: what [field.random] generates. Scatter is the paper's generator (single
@@ -298,6 +300,9 @@ struct LearnerSpec {
   int episodes = 1000;
   std::int64_t max_steps = 100000;  ///< safety cap on joint steps per episode
   LearnerState state = LearnerState::Observation;
+  /// Cap on the Q-table's states in training (0: none). Once the table holds this many, a state
+  /// not in it is treated as unseen: read as its first row, its updates discarded.
+  std::int64_t max_states = 0;
 };
 
 /// Box2D settings (physics world).

@@ -38,6 +38,9 @@ struct EpisodeParams {
   double alpha = 0.01;
   double gamma = 0.6;
   double q_init = 0.0;  ///< value of a new row (run_episode_with<Keys, true> only)
+  /// learner.max_states: once the table holds this many states (0: no cap), learning inserts no
+  /// more; a state not in the table is read as its first row and its updates are discarded.
+  std::int64_t max_states = 0;
   /// Stop a greedy grid-world episode (epsilon 0, no learning) whose state repeats (CycleWatch),
   /// reporting the cycle in its stats, instead of running it to max_steps.
   bool stop_cycles = true;
@@ -162,8 +165,10 @@ class CycleWatch {
 inline constexpr std::size_t kPrefetchSlots = std::size_t{1} << 19;
 
 namespace detail {
-/// run_episode_with's loop, compiled apart for learning and evaluation (kLearn is p.learn).
-template <class Keys, bool kInit, bool kLearn, int W, int A, env::CoverageWorld World>
+/// run_episode_with's loop, compiled apart for learning and evaluation (kLearn is p.learn), and
+/// for learning with a cap on the table's states (kCapped: p.max_states > 0), so that the
+/// uncapped loop has no cap check at all.
+template <class Keys, bool kInit, bool kLearn, bool kCapped, int W, int A, env::CoverageWorld World>
 requires KeyMaker<Keys, World> EpisodeStats episode_loop(const World& world, QTable<W, A>& table,
                                                          typename World::State& state,
                                                          core::Rng& rng, const EpisodeParams& p,
@@ -179,6 +184,14 @@ requires KeyMaker<Keys, World> EpisodeStats episode_loop(const World& world, QTa
   // row, or init_rows), never written.
   std::vector<Key> keys_storage(2 * static_cast<std::size_t>(n));
   std::vector<Row*> rows_storage(2 * static_cast<std::size_t>(n));
+  // p.max_states: a learning lookup of a state the full table does not hold gets a scratch row,
+  // one per key slot (keys_storage[j] has scratch_storage[j], so no two robots and no current
+  // and next state share one), set to the state's first row at each lookup: it is read as
+  // unseen and what the robot writes to it is lost at the next lookup.
+  static_assert(kLearn || !kCapped);
+  FIELDCOV_ASSERT(kCapped == (kLearn && p.max_states > 0));
+  [[maybe_unused]] const auto cap_limit = static_cast<std::size_t>(p.max_states);
+  [[maybe_unused]] std::vector<Row> scratch_storage(kCapped ? 2 * static_cast<std::size_t>(n) : 0);
   std::vector<env::Action> act_storage(n);
   std::vector<double> reward_storage(n);
   // Raw pointers into the storage, held in registers (a vector's data pointer would be reloaded
@@ -215,7 +228,23 @@ requires KeyMaker<Keys, World> EpisodeStats episode_loop(const World& world, QTa
       return init_rows[0];
     }
   };
+  // The row of `k`, an element of keys_storage (its scratch row is the one at its index).
+  [[maybe_unused]] auto capped_row = [&](const Key& k) -> Row* {
+    if (Row* r = table.find_existing(k)) return r;
+    Row& scratch = scratch_storage[static_cast<std::size_t>(&k - keys_storage.data())];
+    if constexpr (kInitRows) {
+      scratch = init_row(k);
+    } else {
+      scratch = Row{};
+    }
+    return &scratch;
+  };
   auto row_of = [&](const Key& k) -> Row* {
+    if constexpr (kCapped) {
+      if (table.states() >= cap_limit) [[unlikely]] {
+        return capped_row(k);
+      }
+    }
     if constexpr (kInitRows) {
       return kLearn ? table.find_or_insert(k, init_row(k))
                     : const_cast<Row*>(std::as_const(table).find_or(k, &init_row(k)));
@@ -330,8 +359,12 @@ requires KeyMaker<Keys, World> EpisodeStats run_episode_with(const World& world,
                                                              typename World::State& state,
                                                              core::Rng& rng, const EpisodeParams& p,
                                                              Keys& keys) {
-  return p.learn ? detail::episode_loop<Keys, kInit, true>(world, table, state, rng, p, keys)
-                 : detail::episode_loop<Keys, kInit, false>(world, table, state, rng, p, keys);
+  if (!p.learn) {
+    return detail::episode_loop<Keys, kInit, false, false>(world, table, state, rng, p, keys);
+  }
+  return p.max_states > 0
+             ? detail::episode_loop<Keys, kInit, true, true>(world, table, state, rng, p, keys)
+             : detail::episode_loop<Keys, kInit, true, false>(world, table, state, rng, p, keys);
 }
 
 /// Runs one episode of `world` from reset, choosing actions epsilon-greedily from `table`.
@@ -440,6 +473,7 @@ requires KeyMaker<Keys, World> TrainResult train_with(const World& world, QTable
   p.gamma = spec.gamma;
   p.max_steps = spec.max_steps;
   p.q_init = options.variant.q_init;
+  p.max_states = spec.max_states;
   p.learn = true;
   double epsilon = spec.epsilon;
   result.episodes.reserve(static_cast<std::size_t>(spec.episodes));

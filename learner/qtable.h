@@ -93,6 +93,11 @@ class QTable {
     if (inserted) it->second = init;
     return &it->second;
   }
+  /// Row of `key`, or null when unseen (never inserts).
+  Row* find_existing(const Key& key) {
+    const auto it = m_index.find(key);
+    return it == m_index.end() ? nullptr : &it->second;
+  }
   /// Row of `key`, or `fallback` when unseen.
   const Row* find_or(const Key& key, const Row* fallback) const {
     const auto it = m_index.find(key);

@@ -91,6 +91,7 @@ epsilon = 0.5
 decay = 0.95
 episodes = 200
 max_steps = 5000
+max_states = 123
 
 [physics]
 dt = 0.01
@@ -126,6 +127,7 @@ TEST(Scenario, FullScenarioRoundTripsEveryField) {
   EXPECT_DOUBLE_EQ(s.learner.decay, 0.95);
   EXPECT_EQ(s.learner.episodes, 200);
   EXPECT_EQ(s.learner.max_steps, 5000);
+  EXPECT_EQ(s.learner.max_states, 123);
   EXPECT_DOUBLE_EQ(s.physics.dt, 0.01);
   EXPECT_EQ(s.physics.velocity_iterations, 6);
   EXPECT_EQ(s.physics.position_iterations, 2);
@@ -180,6 +182,7 @@ TEST(Scenario, DefaultsWhenKeysAreLeftOut) {
   EXPECT_EQ(s.learner.episodes, 1000);
   EXPECT_EQ(s.learner.state, LearnerState::Observation);
   EXPECT_EQ(s.learner.max_steps, 100000);
+  EXPECT_EQ(s.learner.max_states, 0);  // no cap
   EXPECT_DOUBLE_EQ(s.physics.dt, 1.0 / 60.0);
   EXPECT_EQ(s.physics.velocity_iterations, 8);
   EXPECT_EQ(s.physics.position_iterations, 3);
@@ -335,14 +338,15 @@ TEST(Scenario, KnownKeysAreDottedAndComplete) {
                         "learner.episodes",
                         "learner.max_steps",
                         "learner.state",
+                        "learner.max_states",
                         "physics.dt",
                         "physics.velocity_iterations",
                         "physics.position_iterations"}) {
     EXPECT_EQ(unique.count(k), 1u) << k;
   }
   // 60 before issue 15; its drive & noise keys (robots.drive, 3 wheel keys, 8 robots.group keys,
-  // 7 noise keys) and its failures, communication and metrics keys (7).
-  EXPECT_EQ(keys.size(), 60u + 19u + 7u);
+  // 7 noise keys) and its failures, communication and metrics keys (7); learner.max_states.
+  EXPECT_EQ(keys.size(), 60u + 19u + 7u + 1u);
   // Every key outside an array of tables can be set; none is reported unknown.
   for (const std::string& key : keys) {
     if (key.starts_with("field.")) continue;  // a field override would change the field's form
@@ -463,6 +467,11 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"learner", "episodes = 0", ">= 1, got 0"},
         RangeCase{"learner", "episodes = 3000000000", "at most 2147483647"},
         RangeCase{"learner", "max_steps = 0", ">= 1, got 0"},
+        RangeCase{"learner", "max_states = -1", "an integer in [0, 1099511627776], got -1"},
+        RangeCase{"learner", "max_states = 1099511627777",
+                  "an integer in [0, 1099511627776], got 1099511627777"},
+        RangeCase{"learner", "max_states = 3.5e6", "an integer, got float 3500000"},
+        RangeCase{"learner", "max_states = \"many\"", "an integer, got string \"many\""},
         RangeCase{
             "learner", "state = \"cell\"",
             "\"observation\", \"location\", \"observation+direction\", \"observation+claimed\" or "
