@@ -30,6 +30,7 @@
 // the first survivor, and the incremental claims split again at once: the failed robot's share
 // goes to the others.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -73,6 +74,7 @@ class ClaimSplit {
                2.0 * std::sqrt(static_cast<double>(m_cells.size()) / std::max(1, robots)))));
     m_advance = 0;
     m_bfs.assign(padded, BfsCell{});
+    m_queue.assign(padded, 0);
     m_generation = 0;
     m_bfs_generation = 0;
     const auto n = static_cast<std::size_t>(robots);
@@ -189,7 +191,9 @@ class ClaimSplit {
   /// generated fields no better, at a third of the speed).
   int period() const { return m_period; }
 
-  /// The robot that claims padded cell `c` in the last split.
+  /// The robot that claims padded cell `c` in the last split, for an uncovered cell (a split
+  /// stops once every uncovered cell has its owner: a covered cell's is that of a front that
+  /// reached it, or 0).
   int owner(std::size_t c) const { return m_cell[c].settled == m_generation ? m_cell[c].owner : 0; }
   /// Per robot: the digit after the last compute().
   const std::vector<int>& digits() const { return m_digit; }
@@ -235,8 +239,14 @@ class ClaimSplit {
       fronts.emplace(m_weight[ju], j);
     }
     std::int64_t reached = 0;
+    // The loop reads the grid through locals: stores into the cells cannot then be taken to
+    // change the members (measured: the members' reloads were a fifth of the split's time).
     SplitCell* const cell = m_cell.data();
     const std::uint8_t* const target = m_target.data();
+    std::uint32_t* const open = m_open.data();
+    const auto* const visit = std::data(visits);
+    const std::uint32_t generation = m_generation;
+    const std::array<std::int32_t, 4> offset = neighbour_offsets();
     while (!fronts.empty()) {
       const auto [key, j] = fronts.top();
       fronts.pop();
@@ -248,20 +258,23 @@ class ClaimSplit {
         m_advance = 1;
       }
       const std::uint32_t advance = m_advance;
-      m_next.clear();
-      for (const std::int32_t p : m_front[ju]) {
+      const std::vector<std::int32_t>& front = m_front[ju];
+      m_next.resize(4 * front.size());  // each cell queues at most its four neighbours
+      std::int32_t* const next = m_next.data();
+      std::size_t queued = 0;
+      int claimed = 0;
+      for (const std::int32_t p : front) {
         const auto pi = static_cast<std::size_t>(p);
         SplitCell& c = cell[pi];
         if (target[pi]) {
-          if (c.settled != m_generation) {
-            c.settled = m_generation;
+          if (c.settled != generation) {
+            c.settled = generation;
             c.owner = j;
             c.best = key;
             c.last = j;
-            if (visits[pi] == 0) {
-              ++m_claimed[ju];
-              ++reached;
-              m_open[pi] = m_generation;
+            if (visit[pi] == 0) {
+              ++claimed;
+              open[pi] = generation;
             }
           } else if (c.last == j || key > c.best + kTie) {
             continue;  // entered already by this front, or owned at a lower cost
@@ -270,18 +283,24 @@ class ClaimSplit {
           }
         }
         // A robot off the target cells (it only starts there) still searches from its cell.
-        for (int a = 0; a < 4; ++a) {
-          const std::int32_t q = p + env::kActionDRow[a] * m_stride + env::kActionDCol[a];
+        for (const std::int32_t step : offset) {
+          const std::int32_t q = p + step;
           const auto qi = static_cast<std::size_t>(q);
           SplitCell& d = cell[qi];
           if (target[qi] && d.queued != advance &&
-              (d.settled != m_generation || next_key <= d.best + kTie)) {
+              (d.settled != generation || next_key <= d.best + kTie)) {
             d.queued = advance;
-            m_next.push_back(q);
+            next[queued++] = q;
           }
         }
       }
+      m_next.resize(queued);
+      m_claimed[ju] += claimed;
+      reached += claimed;
       std::swap(m_front[ju], m_next);
+      // Every uncovered cell has its owner: what the fronts would enter from here on are covered
+      // cells, whose owners nothing reads (claims, counts and digits are of uncovered cells).
+      if (reached == uncovered) break;
       if (!m_front[ju].empty()) {
         ++m_level[ju];
         fronts.emplace(next_key, j);
@@ -304,50 +323,61 @@ class ClaimSplit {
       for (BfsCell& c : m_bfs) c.seen = 0;
       m_bfs_generation = 1;
     }
-    m_queue.clear();
-    m_queue.push_back(start);
-    m_bfs[static_cast<std::size_t>(start)].seen = m_bfs_generation;
-    m_bfs[static_cast<std::size_t>(start)].dist = 0;
-    m_bfs[static_cast<std::size_t>(start)].first = -1;
+    // Locals, as in split(); the queue holds each cell at most once (m_queue has a slot per
+    // padded cell).
+    BfsCell* const bfs = m_bfs.data();
+    const SplitCell* const split_cell = m_cell.data();
+    const std::uint8_t* const target = m_target.data();
+    const auto* const visit = std::data(visits);
+    const std::uint32_t seen = m_bfs_generation;
+    const std::uint32_t generation = m_generation;
+    const std::array<std::int32_t, 4> offset = neighbour_offsets();
+    std::int32_t* const queue = m_queue.data();
+    std::size_t tail = 0;
+    queue[tail++] = start;
+    bfs[static_cast<std::size_t>(start)].seen = seen;
+    bfs[static_cast<std::size_t>(start)].dist = 0;
+    bfs[static_cast<std::size_t>(start)].first = -1;
     int digit = 0, nearest = 0;
     std::int32_t digit_cell = -1, nearest_cell = -1;
     std::int32_t digit_dist = std::numeric_limits<std::int32_t>::max();
     int digit_open = 5;
-    for (std::size_t head = 0; head < m_queue.size(); ++head) {
-      const std::int32_t p = m_queue[head];
+    for (std::size_t head = 0; head < tail; ++head) {
+      const std::int32_t p = queue[head];
       const auto pi = static_cast<std::size_t>(p);
-      if (m_bfs[pi].dist > digit_dist) break;  // past the nearest claimed cells
-      if (visits[pi] == 0) {
-        const int move = 1 + m_bfs[pi].first;
+      const BfsCell at = bfs[pi];
+      if (at.dist > digit_dist) break;  // past the nearest claimed cells
+      if (visit[pi] == 0) {
+        const int move = 1 + at.first;
         if (nearest == 0) {
           nearest = move;
           nearest_cell = p;
           if (!claims && nearest != 0) break;  // claims nothing: the nearest is the answer
         }
-        if (owner(pi) == i) {
+        if ((split_cell[pi].settled == generation ? split_cell[pi].owner : 0) == i) {  // owner()
           int open = 0;
-          for (int a = 0; a < 4; ++a) {
-            const auto qi =
-                static_cast<std::size_t>(p + env::kActionDRow[a] * m_stride + env::kActionDCol[a]);
-            open += m_target[qi] && visits[qi] == 0;
+          for (const std::int32_t step : offset) {
+            const auto qi = static_cast<std::size_t>(p + step);
+            open += target[qi] && visit[qi] == 0;
           }
           if (open < digit_open) {
             digit = move;
             digit_cell = p;
-            digit_dist = m_bfs[pi].dist;
+            digit_dist = at.dist;
             digit_open = open;
           }
         }
       }
       for (int a = 0; a < 4; ++a) {
-        const std::int32_t q = p + env::kActionDRow[a] * m_stride + env::kActionDCol[a];
+        const std::int32_t q = p + offset[static_cast<std::size_t>(a)];
         const auto qi = static_cast<std::size_t>(q);
-        if (m_target[qi] && m_bfs[qi].seen != m_bfs_generation) {
-          m_bfs[qi].seen = m_bfs_generation;
-          m_bfs[qi].dist = m_bfs[pi].dist + 1;
-          m_bfs[qi].first = p == start ? static_cast<std::int8_t>(a) : m_bfs[pi].first;
-          m_bfs[qi].parent = p;
-          m_queue.push_back(q);
+        BfsCell& b = bfs[qi];
+        if (target[qi] && b.seen != seen) {
+          b.seen = seen;
+          b.dist = at.dist + 1;
+          b.first = p == start ? static_cast<std::int8_t>(a) : at.first;
+          b.parent = p;
+          queue[tail++] = q;
         }
       }
     }
@@ -421,6 +451,14 @@ class ClaimSplit {
     return move_digit(path[pos + 1] - path[pos]);
   }
 
+  // Padded-index steps of the four moves, in action order.
+  std::array<std::int32_t, 4> neighbour_offsets() const {
+    std::array<std::int32_t, 4> offset{};
+    for (int a = 0; a < 4; ++a) {
+      offset[static_cast<std::size_t>(a)] = env::kActionDRow[a] * m_stride + env::kActionDCol[a];
+    }
+    return offset;
+  }
   bool adjacent(std::int32_t a, std::int32_t b) const {
     const std::int32_t d = a > b ? a - b : b - a;
     return d == 1 || d == m_stride;
