@@ -231,7 +231,8 @@ class DirectionKeys {
 /// last split, only every ClaimSplit::period() joint steps (learner/claims.h, ClaimSplit::update):
 /// the same digit rules on claims that are at most that many steps old (a robot's digit follows
 /// the path of its last search while it stays on it or rejoins it), at a cost per joint step far
-/// below the exact design's eleven searches of the whole field; and the bonus is 10.
+/// below the exact design's eleven searches of the whole field; and the bonus is infinite (the
+/// greedy choice follows the claim; see kHeuristic).
 template <int Cells, bool Incremental = false>
 class ClaimedDirectionKeys {
  public:
@@ -242,11 +243,12 @@ class ClaimedDirectionKeys {
   static constexpr double kPrior = 1.0;
   /// Bonus of the pointed-to move in every greedy choice, trained or not (heuristically
   /// accelerated Q-learning; docs/tuned-learner.md: 0, 0.5, 1, 3, 10). The incremental claims,
-  /// made for large fields, take 10: there the learned values of the window's aliased states
-  /// make the greedy policy worse than the claim it is given, and stall it (docs/tuned-learner.md,
-  /// "The claims at size"); at 10 they override the claim only where they disagree by a whole
-  /// new cell's reward.
-  static constexpr double kHeuristic = Incremental ? 10.0 : 1.0;
+  /// made for large fields, take an infinite bonus: a greedy choice follows the claim wherever
+  /// there is one, and the table decides only where nothing uncovered is reachable. There the
+  /// learned values of the window's aliased states made the greedy policy worse than the claims it
+  /// is given (measured with bonus 1 and 10: training episodes that grow longer as the values
+  /// learn, up to greedy episodes that stall; docs/tuned-learner.md, "The claims at size").
+  static constexpr double kHeuristic = Incremental ? std::numeric_limits<double>::infinity() : 1.0;
   /// Rounds and rate of the claim balancing (docs/tuned-learner.md: rounds 5..40, rates
   /// 0.1..1.2). The fixed-rate update can oscillate where whole groups of cells are at equal cost
   /// difference; the weights of the last round are kept.

@@ -389,5 +389,33 @@ TEST(IncrementalClaims, AnUntrainedTableCoversTheField) {
   EXPECT_LE(gi.steps, ge.steps * 6 / 5) << "no more than a fifth longer than the exact claims";
 }
 
+TEST(IncrementalClaims, TheGreedyPolicyFollowsTheClaimsWhateverTheTableLearned) {
+  // The incremental design's bonus is infinite (ClaimedDirectionKeys::kHeuristic): a greedy choice
+  // takes the pointed move wherever there is one. On a maze with 16 robots, where the learned
+  // values of aliased corridor states pull against the claims (with bonus 10, 30 training
+  // episodes here give a greedy episode of the same length as the untrained one's but with
+  // another reward: other moves), a trained table's greedy episode is the untrained table's.
+  const core::Scenario s = core::load_scenario_string(
+      "name = \"m\"\nseed = 1111\n[field.random]\nkind = \"maze\"\ncols = 48\nrows = 48\n"
+      "obstacles = 0\n[robots]\ncount = 16\n[sensing]\nradius = 2\n",
+      "m.toml");
+  const env::GridWorld world(s);
+  core::LearnerSpec spec = s.learner;
+  spec.state = StateDesign::ObservationClaimedIncremental;
+  spec.episodes = 30;
+  spec.max_steps = 3000;
+  const std::vector<std::string> explicit_keys{"learner.episodes", "learner.max_steps"};
+  AnyQTable trained = make_qtable(2, 4, StateDesign::ObservationClaimedIncremental);
+  const TrainResult r = train_grid(
+      world, make_train_options(spec, LearnerName::Tuned, explicit_keys, 1, 5000), trained);
+  ASSERT_GT(table_states(trained), 1000u) << "the table learned";
+  AnyQTable untrained = make_qtable(2, 4, StateDesign::ObservationClaimedIncremental);
+  const EpisodeStats g = greedy_episode_grid(world, untrained, 5000);
+  EXPECT_TRUE(g.completed);
+  EXPECT_TRUE(r.greedy.completed);
+  EXPECT_EQ(r.greedy.steps, g.steps);
+  EXPECT_EQ(r.greedy.reward, g.reward);
+}
+
 }  // namespace
 }  // namespace fieldcov::learner
