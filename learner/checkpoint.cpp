@@ -232,8 +232,15 @@ std::string serialize_checkpoint(const std::string& run_text, const TrainPoint& 
   w.u32(kEpisodeRecordBytes);
   FIELDCOV_ASSERT(point.result.episodes.size() == static_cast<std::size_t>(point.done));
   for (const EpisodeStats& e : point.result.episodes) write_episode(w, e);
-  w.bytes(serialize_qtable(table));
+  // The table's bytes with their length in front, as Writer::bytes, written in place.
   std::string& out = w.out();
+  w.u64(0);
+  const std::size_t table_at = out.size();
+  append_qtable(table, out);
+  const std::uint64_t table_bytes = out.size() - table_at;
+  for (std::size_t i = 0; i < 8; ++i) {
+    out[table_at - 8 + i] = static_cast<char>((table_bytes >> (8 * i)) & 0xff);
+  }
   const std::uint64_t size = out.size() + 8;
   for (std::size_t i = 0; i < 8; ++i) out[12 + i] = static_cast<char>((size >> (8 * i)) & 0xff);
   const std::uint64_t digest = core::digest64(out);

@@ -169,13 +169,15 @@ double table_bytes_per_state(const AnyQTable& t) {
   return std::visit([](const auto& q) { return q.bytes_per_state(); }, t);
 }
 
-std::string serialize_qtable(const AnyQTable& any) {
-  return std::visit(
-      [](const auto& q) {
+void append_qtable(const AnyQTable& any, std::string& out) {
+  std::visit(
+      [&out](const auto& q) {
         constexpr int W = std::decay_t<decltype(q)>::kWords;
-        std::string out;
+        const std::size_t start = out.size();
         const auto keys = q.sorted_keys();
-        out.reserve(kHeaderBytes + kFieldBytes + keys.size() * (W * 8 + q.actions() * 8) + 4);
+        // (+ 16: room for a caller's trailer, such as a checkpoint's digest, without a copy)
+        out.reserve(start + kHeaderBytes + kFieldBytes + keys.size() * (W * 8 + q.actions() * 8) +
+                    4 + 16);
         out.append(kMagic, sizeof(kMagic));
         // Location tables that know their field are version 2 with the field after the
         // header; every other table is written as before (version 1).
@@ -197,10 +199,15 @@ std::string serialize_qtable(const AnyQTable& any) {
           for (int j = 0; j < W; ++j) put<std::uint64_t>(out, k.w[j]);
           for (double v : *q.find(k)) put<double>(out, v);
         }
-        put<std::uint32_t>(out, crc(out.data(), out.size()));
-        return out;
+        put<std::uint32_t>(out, crc(out.data() + start, out.size() - start));
       },
       any);
+}
+
+std::string serialize_qtable(const AnyQTable& any) {
+  std::string out;
+  append_qtable(any, out);
+  return out;
 }
 
 void save_qtable(const AnyQTable& table, const std::string& path) {
