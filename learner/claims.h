@@ -240,7 +240,7 @@ class ClaimSplit {
     }
     std::int64_t reached = 0;
     // The loop reads the grid through locals: stores into the cells cannot then be taken to
-    // change the members (measured: the members' reloads were a fifth of the split's time).
+    // change the members, which the compiler would otherwise reload after every store.
     SplitCell* const cell = m_cell.data();
     const std::uint8_t* const target = m_target.data();
     std::uint32_t* const open = m_open.data();

@@ -174,8 +174,8 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
                             QTableInfo* info = nullptr);
 /// The bytes save_qtable writes.
 std::string serialize_qtable(const AnyQTable& table);
-/// The same bytes appended to `out` (a checkpoint embeds them without a copy of the table's
-/// bytes: at millions of states that copy was a tenth of a training run's peak memory).
+/// The same bytes appended to `out` (a checkpoint embeds them without a second, temporary copy;
+/// the peak RSS of a 256² run capped at 3.5 M states stayed 575 MiB: its peak is elsewhere).
 void append_qtable(const AnyQTable& table, std::string& out);
 
 /// Radius, action count and state count of any table.
