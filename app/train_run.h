@@ -80,19 +80,42 @@ learner::TrainOptions train_options(const RunOptions& o, const core::Scenario& s
                                      learner::default_eval_cap(world, scenario.learner));
 }
 
+/// Fields of at least this many cells (the map's, walls included) get train's note on the tuned
+/// learner's exact claims.
+inline constexpr int kExactClaimsNoteCells = 64 * 64;
+
+/// The note `fieldcov train` prints on stderr (unless --quiet) when the tuned learner's exact
+/// claims (learner.state = "observation+claimed", eleven full-field searches per joint step) meet a
+/// field of kExactClaimsNoteCells or more: there they run at a few ten thousand robot-moves/s,
+/// and the incremental claims made for large fields at about a million. Results are unchanged.
+template <env::CoverageWorld World>
+void note_exact_claims_at_size(const RunOptions& o, const learner::TrainOptions& options,
+                               const World& world) {
+  if (o.quiet || options.variant.state != learner::StateDesign::ObservationClaimed) return;
+  const auto& map = world.map();
+  if (map.cols * map.rows < kExactClaimsNoteCells) return;
+  std::fprintf(stderr,
+               "fieldcov: note: the tuned learner's exact claims search the whole %d x %d field "
+               "eleven times per joint step; --set "
+               "learner.state=observation+claimed-incremental is the tuned learner made for "
+               "large fields, about 50 times faster (docs/tuned-learner.md)\n",
+               map.cols, map.rows);
+}
+
 /// Trains a table on `base` (or on --layouts K generated layouts), with a progress bar unless
 /// --quiet or stderr is not a terminal. With `dir` (train's run folder): checkpoints every
 /// --checkpoint-every, a stop at SIGINT / SIGTERM after a checkpoint (run.stop_signal), and with
 /// --resume the run continues from the folder's checkpoint.
 template <env::CoverageWorld World>
-TrainRun<World> run_training(const RunOptions& o, const core::Scenario& scenario,
-                             const World& base, core::RunDir* dir = nullptr) {
+TrainRun<World> run_training(const RunOptions& o, const core::Scenario& scenario, const World& base,
+                             core::RunDir* dir = nullptr) {
   TrainRun<World> run{train_options(o, scenario, base),
                       learner::make_qtable(base.delta(), base.actions()),
                       {},
                       o.layouts.value_or(1),
                       std::nullopt};
   check_layouts(scenario, run.layouts, "--layouts");
+  note_exact_claims_at_size(o, run.options, base);
   const int episodes = run.options.learner.episodes;
   if (run.layouts > 1) run.cycle.emplace(scenario, scenario.layout_seed, run.layouts);
   // Checkpoints and --resume.
@@ -122,10 +145,10 @@ TrainRun<World> run_training(const RunOptions& o, const core::Scenario& scenario
       std::fprintf(stderr, "fieldcov: %s holds no checkpoint: training from episode 1\n",
                    dir->dir().c_str());
     }
-    checkpointer.emplace(*dir, run_text,
-                         o.checkpoint_every ? parse_checkpoint_every(*o.checkpoint_every)
-                                            : CheckpointEvery{},
-                         run.table);
+    checkpointer.emplace(
+        *dir, run_text,
+        o.checkpoint_every ? parse_checkpoint_every(*o.checkpoint_every) : CheckpointEvery{},
+        run.table);
     run.options.control.at_boundary = [&](const learner::TrainPoint& p) {
       return checkpointer->at_boundary(p);
     };

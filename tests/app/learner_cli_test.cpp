@@ -118,6 +118,37 @@ TEST(LearnerCli, EveryStateDesignDrawsItsCoverageMapAndFrames) {
   }
 }
 
+const std::string kRandom = std::string(FIELDCOV_SOURCE_DIR) + "/scenarios/random-12x12.toml";
+
+TEST(LearnerCli, TheExactClaimsOnALargeFieldGetANoteOnTheIncrementalOnes) {
+  // A 64 x 64 generated field: --learner tuned (the exact claims) prints the note on stderr, once;
+  // the incremental claims, --quiet, and the paper learner do not; a 63 x 64 field does not.
+  const TestDir dir;
+  const std::string field = " --set field.random.cols=64 --set field.random.rows=64";
+  const std::string run_args = " --robots 2 --episodes 1 --set learner.max_steps=20 --no-figures";
+  const std::string note = "fieldcov: note: the tuned learner's exact claims search the whole";
+  const std::string base = "train " + quote(kRandom) + field + run_args;
+  Result r = run(dir, base + " --learner tuned --out " + quote(dir / "exact"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto at = r.err.find(note);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(note, at + 1), std::string::npos) << "once";
+  EXPECT_NE(r.err.find("64 x 64 field"), std::string::npos) << r.err;
+  int k = 0;
+  for (const std::string& other :
+       {std::string(" --learner tuned --set learner.state=observation+claimed-incremental"),
+        std::string(" --learner tuned --quiet"), std::string(" --learner paper")}) {
+    r = run(dir, base + other + " --out " + quote(dir / ("other" + std::to_string(k++))));
+    ASSERT_EQ(r.status, 0) << other << ": " << r.err;
+    EXPECT_EQ(r.err.find(note), std::string::npos) << other << ": " << r.err;
+  }
+  r = run(dir, "train " + quote(kRandom) +
+                   " --set field.random.cols=63 --set field.random.rows=64" + run_args +
+                   " --learner tuned --out " + quote(dir / "smaller"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find(note), std::string::npos) << r.err;
+}
+
 TEST(LearnerCli, BadInputExitsTwoWithOneLine) {
   const TestDir dir;
   expect_bad_input(run(dir, "train " + quote(kPaper) + " --learner fancy"), {"--learner", "fancy"});
