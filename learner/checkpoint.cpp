@@ -29,10 +29,6 @@ class Writer {
     u32(static_cast<std::uint32_t>(s.size()));
     m_out += s;
   }
-  void bytes(const std::string& s) {
-    u64(s.size());
-    m_out += s;
-  }
   std::string& out() { return m_out; }
 
  private:
@@ -232,7 +228,7 @@ std::string serialize_checkpoint(const std::string& run_text, const TrainPoint& 
   w.u32(kEpisodeRecordBytes);
   FIELDCOV_ASSERT(point.result.episodes.size() == static_cast<std::size_t>(point.done));
   for (const EpisodeStats& e : point.result.episodes) write_episode(w, e);
-  // The table's bytes with their length in front, as Writer::bytes, written in place.
+  // The table's bytes with their length in front (as Reader::bytes reads them), written in place.
   std::string& out = w.out();
   w.u64(0);
   const std::size_t table_at = out.size();

@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,71 +18,13 @@
 #include "learner/qtable.h"
 #include "learner/runner.h"
 #include "support/paper_field.h"
+#include "support/resume.h"
 
 namespace fieldcov::learner {
 namespace {
 
-void expect_same_episode(const EpisodeStats& x, const EpisodeStats& y) {
-  EXPECT_EQ(x.episode, y.episode);
-  EXPECT_EQ(x.steps, y.steps);
-  EXPECT_EQ(x.reward, y.reward);
-  EXPECT_EQ(x.epsilon, y.epsilon);
-  EXPECT_EQ(x.covered, y.covered);
-  EXPECT_EQ(x.q_states, y.q_states);
-  EXPECT_EQ(x.completed, y.completed);
-  EXPECT_EQ(x.sim_time_s, y.sim_time_s);
-  EXPECT_EQ(x.collisions, y.collisions);
-  EXPECT_EQ(x.energy_j, y.energy_j);
-  EXPECT_EQ(x.failed_primitives, y.failed_primitives);
-  EXPECT_EQ(x.cycle_after, y.cycle_after);
-}
-
-// Trains `world` for the options' episodes straight, and again stopped after each of `stops`
-// (a checkpoint written there, read back from its bytes, the run continued from it): both end
-// with the same episodes, table bytes and greedy episode.
-template <class World>
-void expect_resume_matches(const World& world, const TrainOptions& options,
-                           std::initializer_list<int> stops) {
-  AnyQTable straight = make_qtable(world.delta(), world.actions());
-  const TrainResult want = train_on(world, options, straight);
-  ASSERT_FALSE(want.interrupted);
-
-  std::optional<Checkpoint> at;
-  for (const int stop : stops) {
-    TrainOptions o = options;
-    AnyQTable table = make_qtable(world.delta(), world.actions());
-    if (at) {
-      table = std::move(at->table);
-      o.control.resume = &at->progress;
-    }
-    std::string bytes;
-    o.control.at_boundary = [&](const TrainPoint& p) {
-      if (p.done != stop) return false;
-      bytes = serialize_checkpoint("run\n", p, table);
-      return true;
-    };
-    const TrainResult part = train_on(world, o, table);
-    ASSERT_TRUE(part.interrupted);
-    ASSERT_EQ(static_cast<int>(part.episodes.size()), stop);
-    Checkpoint next = parse_checkpoint(bytes, "checkpoint.bin");
-    EXPECT_EQ(next.run_text, "run\n");
-    EXPECT_EQ(serialize_qtable(next.table), serialize_qtable(table));
-    at.emplace(std::move(next));
-  }
-  TrainOptions o = options;
-  AnyQTable table = std::move(at->table);
-  o.control.resume = &at->progress;
-  const TrainResult got = train_on(world, o, table);
-  ASSERT_FALSE(got.interrupted);
-  ASSERT_EQ(got.episodes.size(), want.episodes.size());
-  for (std::size_t e = 0; e < want.episodes.size(); ++e) {
-    SCOPED_TRACE("episode " + std::to_string(e + 1));
-    expect_same_episode(got.episodes[e], want.episodes[e]);
-  }
-  EXPECT_EQ(got.moves, want.moves);
-  expect_same_episode(got.greedy, want.greedy);
-  EXPECT_EQ(serialize_qtable(table), serialize_qtable(straight));
-}
+using testing::expect_resume_matches;
+using testing::expect_same_episode;
 
 TrainOptions options_of(const core::Scenario& s, LearnerName name, std::uint64_t seed,
                         std::int64_t greedy_cap) {
@@ -156,8 +97,7 @@ TEST(Checkpoint, DamagedTruncatedOrForeignFilesAreRefused) {
   EXPECT_NE(refusal("").find("not a fieldcov checkpoint"), std::string::npos);
   EXPECT_NE(refusal("hello world, not a checkpoint at all").find("not a fieldcov checkpoint"),
             std::string::npos);
-  EXPECT_NE(refusal(good.substr(0, good.size() - 1)).find("the header states"),
-            std::string::npos);
+  EXPECT_NE(refusal(good.substr(0, good.size() - 1)).find("the header states"), std::string::npos);
   EXPECT_NE(refusal(good + "x").find("the header states"), std::string::npos);
   std::string version = good;
   version[8] = 9;
@@ -205,8 +145,8 @@ TEST(CycleWatch, FindsLongerPeriodsAndOnlyWhileCoverageStands) {
   std::int64_t found = 0, at = 0;
   for (std::int64_t step = 1; step <= 2000 && found == 0; ++step) {
     const int covered = step < 100 ? static_cast<int>(step) : 100;
-    const std::int32_t phase = step < 300 ? static_cast<std::int32_t>(step) * 13
-                                          : static_cast<std::int32_t>(step % 7);
+    const std::int32_t phase =
+        step < 300 ? static_cast<std::int32_t>(step) * 13 : static_cast<std::int32_t>(step % 7);
     const std::int32_t pos[2] = {phase, 1000 + phase};
     found = w.watch(pos, covered, step);
     at = step;

@@ -21,11 +21,11 @@
 #include "discretizer/observation.h"
 #include "env/actions.h"
 #include "env/grid_world.h"
-#include "learner/checkpoint.h"
 #include "learner/qlearning.h"
 #include "learner/qtable.h"
 #include "learner/runner.h"
 #include "support/paper_field.h"
+#include "support/resume.h"
 
 namespace fieldcov::learner {
 namespace {
@@ -264,37 +264,10 @@ TEST(QTableCap, ResumedCappedTrainingMatchesTheUninterruptedRun) {
     const env::GridWorld world(s);
     const TrainOptions options = case_options(s, c, 5);
     AnyQTable straight = make_qtable(world.delta(), world.actions());
-    const TrainResult want = train_grid(world, options, straight);
+    train_grid(world, options, straight);
     ASSERT_EQ(table_states(straight), 120u);
-    std::optional<Checkpoint> at;
     // Stops before the cap is reached, at it and after it.
-    for (const int stop : {1, 6, 19}) {
-      TrainOptions o = options;
-      AnyQTable table = make_qtable(world.delta(), world.actions());
-      if (at) {
-        table = std::move(at->table);
-        o.control.resume = &at->progress;
-      }
-      std::string bytes;
-      o.control.at_boundary = [&](const TrainPoint& p) {
-        if (p.done != stop) return false;
-        bytes = serialize_checkpoint("run\n", p, table);
-        return true;
-      };
-      const TrainResult part = train_grid(world, o, table);
-      ASSERT_TRUE(part.interrupted);
-      at.emplace(parse_checkpoint(bytes, "checkpoint.bin"));
-    }
-    TrainOptions o = options;
-    AnyQTable table = std::move(at->table);
-    o.control.resume = &at->progress;
-    const TrainResult got = train_grid(world, o, table);
-    ASSERT_FALSE(got.interrupted);
-    ASSERT_EQ(got.episodes.size(), want.episodes.size());
-    expect_same_episodes(got, want, want.episodes.size());
-    EXPECT_EQ(got.greedy.steps, want.greedy.steps);
-    EXPECT_EQ(got.moves, want.moves);
-    EXPECT_EQ(serialize_qtable(table), serialize_qtable(straight));
+    testing::expect_resume_matches(world, options, {1, 6, 19});
   }
 }
 
