@@ -24,6 +24,29 @@
 // uncovered is reachable. tests/learner/claims_test.cpp compares all of it, step by step, with
 // the one-BFS-per-robot implementation this replaced.
 //
+// Exact keys (build()'s exact_keys: the incremental claims). The weights are integers in units
+// of 2^-32 moves (kUnit per move; each balancing step rounded to the unit), so a cell's cost
+// (level · kUnit + w_j, j) compares exactly, and the least-cost owner of a cell owns every cell of
+// its shortest path there: the first front to reach a cell owns it, and no front passes through
+// a cell it does not own. That lets a balancing round repair the split of the round before
+// instead of searching the whole field again, for between two rounds only the weights change
+// (the robots stand where they stood):
+//   - every cell keeps its owner and level (its distance from the owner): a path of that owner,
+//     so its cost under the new weights is at least its least cost;
+//   - two neighbouring cells of one owner still agree (their levels are that owner's distances),
+//     so only a border cell (a neighbour owned by another robot), a robot's own cell, or a cell a
+//     front had not reached when the search stopped early can be offered a better cost;
+//   - repair() makes those offers and runs the multi-source search from them in (cost, owner)
+//     order, each cell taking the first offer better than what it holds and offering itself to
+//     its neighbours; once no offer left can win an uncovered cell (its cost above every
+//     uncovered cell's) it stops and keeps the offers left for the next round.
+// The result is the split a whole search gives (tests/learner/exact_claims_test.cpp compares the
+// two at every joint step of whole episodes, and the split with one BFS per robot), at the cost
+// of the border cells and the cells that change owner (measured on 64 x 64 with 16 robots: a
+// border of a fifth of the field, 5 % of it changing owner per round).
+// Against the exact design's floating-point weights, the rounding moves an owner only where two
+// robots' costs tie to within the rounding (at most 2^-33 per round).
+//
 // Failures ([failures], env/realism.h): set_failed() takes robots out of the split. A failed
 // robot's cell stops being a target cell, its front is never started (it claims nothing, its
 // digit is 0), the balancing mean is over the survivors, the cells no survivor reaches count for
@@ -59,8 +82,13 @@ class ClaimSplit {
 
   /// The grid: per padded cell whether it is a target cell, the target cells' padded indices,
   /// the row stride of the padded grid, and the team size.
+  /// With `exact_keys` (the incremental claims) the weights are integers in units of 2^-32 moves,
+  /// so that costs compare exactly, and a balancing round after the first repairs the split of the
+  /// round before instead of searching the whole field (see "Exact keys" at the top of this file).
   void build(std::vector<std::uint8_t> target, std::vector<std::int32_t> cells, std::int32_t stride,
-             int robots) {
+             int robots, bool exact_keys = false) {
+    m_exact = exact_keys;
+    m_repairs = 0;
     m_target = std::move(target);
     m_cells = std::move(cells);
     m_stride = stride;
@@ -79,10 +107,16 @@ class ClaimSplit {
     m_bfs_generation = 0;
     const auto n = static_cast<std::size_t>(robots);
     m_weight.assign(n, 0.0);
+    m_units.assign(n, 0);
+    m_max_level.assign(n, -1);
+    m_mark.assign(padded, 0);
+    m_marked.clear();
+    m_pending.clear();
     m_claimed.assign(n, 0);
     m_reached.assign(n, 0);
     m_digit.assign(n, 0);
     m_front.assign(n, {});
+    m_front_size.assign(n, 0);
     m_level.assign(n, 0);
     m_path.assign(n, {});
     m_path_pos.assign(n, 0);
@@ -117,20 +151,18 @@ class ClaimSplit {
                bool keep_paths = false) {
     const int n = m_robots;
     std::fill(m_weight.begin(), m_weight.end(), 0.0);
+    std::fill(m_units.begin(), m_units.end(), 0);
     std::int64_t uncovered = 0;
     for (const std::int32_t p : m_cells) uncovered += visits[static_cast<std::size_t>(p)] == 0;
+    int round = 0;
     if (m_alive >= 2 && uncovered > 0) {
       const double mean = static_cast<double>(uncovered) / m_alive;
-      for (int round = 0; round < kBalanceRounds; ++round) {
-        split(robots, visits, uncovered);
-        for (int j = 0; j < n; ++j) {
-          const auto ju = static_cast<std::size_t>(j);
-          if (failed(j)) continue;
-          m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
-        }
+      for (; round < kBalanceRounds; ++round) {
+        split_round(robots, visits, uncovered, round == 0);
+        move_weights(mean);
       }
     }
-    split(robots, visits, uncovered);
+    split_round(robots, visits, uncovered, round == 0);
     for (int i = 0; i < n; ++i) {
       m_digit[static_cast<std::size_t>(i)] = failed(i)    ? 0
                                              : keep_paths ? search_path(robots, visits, i)
@@ -160,14 +192,9 @@ class ClaimSplit {
       std::int64_t uncovered = 0;
       for (const std::int32_t p : m_cells) uncovered += visits[static_cast<std::size_t>(p)] == 0;
       for (int round = 0; round < kIncrementalRounds; ++round) {
-        split(robots, visits, uncovered);
+        split_round(robots, visits, uncovered, round == 0);
         if (m_alive < 2 || uncovered == 0) break;
-        const double mean = static_cast<double>(uncovered) / m_alive;
-        for (int j = 0; j < n; ++j) {
-          const auto ju = static_cast<std::size_t>(j);
-          if (failed(j)) continue;
-          m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
-        }
+        move_weights(static_cast<double>(uncovered) / m_alive);
       }
       m_split_step = step;
     } else {
@@ -197,13 +224,314 @@ class ClaimSplit {
   int owner(std::size_t c) const { return m_cell[c].settled == m_generation ? m_cell[c].owner : 0; }
   /// Per robot: the digit after the last compute().
   const std::vector<int>& digits() const { return m_digit; }
-  /// Per robot: the claim weight w_j after the last compute().
+  /// Per robot: the claim weight w_j after the last compute() (with exact keys: the integer
+  /// weight times 2^-32, which a double holds exactly).
   const std::vector<double>& weights() const { return m_weight; }
+  /// With exact keys, whether the rounds after the first of a split repair the round before
+  /// (the default) or search the whole field again: the same split either way, for tests.
+  void set_repair(bool repair) { m_repair = repair; }
+  /// With exact keys: the rounds repaired since build().
+  std::int64_t repairs() const { return m_repairs; }
+  /// Exact keys: one move in weight units.
+  static constexpr std::int64_t kUnit = std::int64_t{1} << 32;
 
  private:
   bool failed(int j) const { return !m_failed.empty() && m_failed[static_cast<std::size_t>(j)]; }
 
   using Front = std::pair<double, int>;  // (w_j + level, j): the order fronts advance in
+
+  // A round's split: a search of the whole field, or with exact keys after the first round of a
+  // split, a repair of the round before.
+  template <class Visits>
+  void split_round(std::span<const std::int32_t> robots, const Visits& visits,
+                   std::int64_t uncovered, bool first) {
+    if (!m_exact) {
+      split(robots, visits, uncovered);
+    } else if (first || !m_repair) {
+      split_exact(robots, visits, uncovered);
+    } else {
+      repair(robots, visits, uncovered);
+      ++m_repairs;
+    }
+  }
+
+  // One balancing step: w_j += kBalanceRate (claimed_j − mean) / mean (with exact keys rounded
+  // to the unit).
+  void move_weights(double mean) {
+    for (int j = 0; j < m_robots; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      if (failed(j)) continue;
+      if (m_exact) {
+        m_units[ju] += std::llround(kBalanceRate * (m_claimed[ju] - mean) / mean *
+                                    static_cast<double>(kUnit));
+        m_weight[ju] = static_cast<double>(m_units[ju]) / static_cast<double>(kUnit);
+      } else {
+        m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
+      }
+    }
+  }
+
+  // A new split generation (the stamps cleared when they wrap).
+  void next_generation() {
+    if (++m_generation == 0) {
+      for (SplitCell& c : m_cell) c.settled = 0;
+      std::fill(m_open.begin(), m_open.end(), 0u);
+      std::fill(m_mark.begin(), m_mark.end(), 0u);
+      m_generation = 1;
+    }
+    if (m_generation == 1) std::fill(m_path_generation.begin(), m_path_generation.end(), 0u);
+  }
+  // A new stamp for SplitCell::queued.
+  std::uint32_t next_advance() {
+    if (++m_advance == 0) {
+      for (SplitCell& c : m_cell) c.queued = 0;
+      m_advance = 1;
+    }
+    return m_advance;
+  }
+  // Records target cell `c` as on a border between two robots' regions (once per split).
+  void mark(std::int32_t c) {
+    const auto ci = static_cast<std::size_t>(c);
+    if (m_mark[ci] == m_generation) return;
+    m_mark[ci] = m_generation;
+    m_marked.push_back(c);
+  }
+  // The exact key of a settled cell: level · kUnit + its owner's weight.
+  std::int64_t key_of(std::int32_t level, std::int32_t owner) const {
+    return static_cast<std::int64_t>(level) * kUnit + m_units[static_cast<std::size_t>(owner)];
+  }
+  // After a split or a repair: the claims from the reached counts (the cells no robot reaches
+  // count for the first survivor).
+  void claims_from_reached(std::int64_t uncovered) {
+    int first = 0;
+    while (first + 1 < m_robots && failed(first)) ++first;
+    std::int64_t reached = 0;
+    for (int j = 0; j < m_robots; ++j) {
+      m_claimed[static_cast<std::size_t>(j)] = m_reached[static_cast<std::size_t>(j)];
+      reached += m_reached[static_cast<std::size_t>(j)];
+    }
+    m_claimed[static_cast<std::size_t>(first)] += static_cast<int>(uncovered - reached);
+  }
+
+  // The split with exact keys (see the top of this file): the fronts of split() on integer keys
+  // (level · kUnit + w_j, j), where the first front to reach a cell owns it and no other front
+  // passes through it. On the way it records, for repair(), the cells on a border between two
+  // regions (m_marked) and the fronts left when it stops early (m_pending); in a cell,
+  // SplitCell::last holds the owner's level (its distance from the owner).
+  template <class Visits>
+  void split_exact(std::span<const std::int32_t> robots, const Visits& visits,
+                   std::int64_t uncovered) {
+    const int n = m_robots;
+    next_generation();
+    m_marked.clear();
+    m_pending.clear();
+    using ExactFront = std::pair<std::int64_t, int>;
+    std::priority_queue<ExactFront, std::vector<ExactFront>, std::greater<ExactFront>> fronts;
+    for (int j = 0; j < n; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      m_level[ju] = 0;
+      m_reached[ju] = 0;
+      m_max_level[ju] = -1;
+      if (failed(j)) {
+        m_front_size[ju] = 0;
+        continue;
+      }
+      if (m_front[ju].empty()) m_front[ju].resize(1);
+      m_front[ju][0] = robots[ju];
+      m_front_size[ju] = 1;
+      fronts.emplace(m_units[ju], j);
+    }
+    std::int64_t reached = 0;
+    SplitCell* const cell = m_cell.data();
+    const std::uint8_t* const target = m_target.data();
+    std::uint32_t* const open = m_open.data();
+    const auto* const visit = std::data(visits);
+    const std::uint32_t generation = m_generation;
+    const std::array<std::int32_t, 4> offset = neighbour_offsets();
+    while (!fronts.empty()) {
+      const int j = fronts.top().second;
+      fronts.pop();
+      const auto ju = static_cast<std::size_t>(j);
+      const std::int32_t level = m_level[ju];
+      const std::uint32_t advance = next_advance();
+      const std::size_t size = m_front_size[ju];
+      if (m_next.size() < 4 * size) m_next.resize(4 * size);
+      const std::int32_t* const front = m_front[ju].data();
+      std::int32_t* const next = m_next.data();
+      std::size_t queued = 0;
+      int claimed = 0;
+      for (std::size_t f = 0; f < size; ++f) {
+        const std::int32_t p = front[f];
+        const auto pi = static_cast<std::size_t>(p);
+        if (target[pi]) {
+          SplitCell& c = cell[pi];
+          if (c.settled == generation) continue;  // a front of a lower key owns it
+          c.settled = generation;
+          c.owner = j;
+          c.last = level;
+          if (visit[pi] == 0) {
+            ++claimed;
+            open[pi] = generation;
+            m_max_level[ju] = level;
+          }
+        }
+        for (const std::int32_t step : offset) {
+          const std::int32_t q = p + step;
+          const auto qi = static_cast<std::size_t>(q);
+          if (!target[qi]) continue;
+          SplitCell& d = cell[qi];
+          if (d.settled != generation) {
+            if (d.queued != advance) {
+              d.queued = advance;
+              next[queued++] = q;
+            }
+          } else if (d.owner != j && target[pi]) {
+            mark(p);
+            mark(q);
+          }
+        }
+      }
+      m_reached[ju] += claimed;
+      reached += claimed;
+      std::swap(m_front[ju], m_next);
+      m_front_size[ju] = queued;
+      if (queued > 0) ++m_level[ju];
+      if (reached == uncovered) break;  // as in split()
+      if (queued > 0) {
+        fronts.emplace(static_cast<std::int64_t>(m_level[ju]) * kUnit + m_units[ju], j);
+      }
+    }
+    // The fronts left: offers of their cells for the repairs.
+    for (int j = 0; j < n; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      for (std::size_t f = 0; f < m_front_size[ju]; ++f) {
+        m_pending.push_back({0, j, m_front[ju][f], m_level[ju]});
+      }
+      m_front_size[ju] = 0;
+    }
+    claims_from_reached(uncovered);
+  }
+
+  // The split of the current weights from the split of the weights before, robots where they
+  // were (see the top of this file): a search from the cells whose offer to a neighbour may now
+  // win there (the border cells, the robots' cells, the offers left from before), in the order
+  // of (key, owner), each cell taking the first offer better than what it holds; it stops once
+  // no offer left can win an uncovered cell (its key above every uncovered cell's) and keeps the
+  // offers left for the next repair.
+  template <class Visits>
+  void repair(std::span<const std::int32_t> robots, const Visits& visits,
+              std::int64_t uncovered) {
+    const int n = m_robots;
+    SplitCell* const cell = m_cell.data();
+    const std::uint8_t* const target = m_target.data();
+    std::uint32_t* const open = m_open.data();
+    const auto* const visit = std::data(visits);
+    const std::uint32_t generation = m_generation;
+    const std::array<std::int32_t, 4> offset = neighbour_offsets();
+    // Above every uncovered cell's key: no offer of a larger key can change a claim.
+    bool any = false;
+    std::int64_t limit = 0;
+    for (int j = 0; j < n; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      if (failed(j) || m_max_level[ju] < 0) continue;
+      const std::int64_t k = static_cast<std::int64_t>(m_max_level[ju]) * kUnit + m_units[ju];
+      limit = any ? std::max(limit, k) : k;
+      any = true;
+    }
+    if (!any) {
+      claims_from_reached(uncovered);
+      return;
+    }
+    std::vector<Offer>& heap = m_heap;
+    heap.clear();
+    // Whether `o` beats what its cell holds (a cell no front reached holds nothing).
+    const auto wins = [&](const Offer& o) {
+      const SplitCell& d = cell[static_cast<std::size_t>(o.cell)];
+      if (d.settled != generation) return true;
+      const std::int64_t k = key_of(d.last, d.owner);
+      return o.key < k || (o.key == k && o.owner < d.owner);
+    };
+    // The offers that can win now: those left for cells no front reached (an offer left for a
+    // cell that a front reached since is made again by a border cell, or never wins: its cell's
+    // owner is the offer's robot, at no larger level), the border cells' offers to their
+    // neighbours, and the robots' offers of their own cells.
+    for (Offer o : m_pending) {
+      if (cell[static_cast<std::size_t>(o.cell)].settled == generation) continue;
+      o.key = key_of(o.level, o.owner);
+      heap.push_back(o);
+    }
+    for (const std::int32_t c : m_marked) {
+      const SplitCell& x = cell[static_cast<std::size_t>(c)];
+      const std::int64_t offer = key_of(x.last, x.owner) + kUnit;
+      for (const std::int32_t step : offset) {
+        const Offer o{offer, x.owner, c + step, x.last + 1};
+        if (target[static_cast<std::size_t>(c + step)] && wins(o)) heap.push_back(o);
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      if (failed(j)) continue;
+      const std::int32_t p = robots[ju];
+      if (target[static_cast<std::size_t>(p)]) {
+        const Offer o{m_units[ju], j, p, 0};
+        if (wins(o)) heap.push_back(o);
+      } else {
+        for (const std::int32_t step : offset) {
+          const Offer o{kUnit + m_units[ju], j, p + step, 1};
+          if (target[static_cast<std::size_t>(p + step)] && wins(o)) heap.push_back(o);
+        }
+      }
+    }
+    const auto later = [](const Offer& a, const Offer& b) {
+      return a.key != b.key ? a.key > b.key : a.owner > b.owner;
+    };
+    std::make_heap(heap.begin(), heap.end(), later);
+    const std::uint32_t done = next_advance();
+    while (!heap.empty() && heap.front().key <= limit) {
+      std::pop_heap(heap.begin(), heap.end(), later);
+      const Offer o = heap.back();
+      heap.pop_back();
+      const auto ci = static_cast<std::size_t>(o.cell);
+      SplitCell& c = cell[ci];
+      if (c.queued == done) continue;  // taken in this repair at a key at most o's
+      if (c.settled == generation) {
+        const std::int64_t k = key_of(c.last, c.owner);
+        if (k < o.key || (k == o.key && c.owner <= o.owner)) continue;  // holds a better one
+        if (visit[ci] == 0) --m_reached[static_cast<std::size_t>(c.owner)];
+      }
+      c.settled = generation;
+      c.owner = o.owner;
+      c.last = o.level;
+      if (visit[ci] == 0) {
+        const auto ou = static_cast<std::size_t>(o.owner);
+        ++m_reached[ou];
+        open[ci] = generation;
+        m_max_level[ou] = std::max(m_max_level[ou], o.level);
+      }
+      c.queued = done;
+      const std::int64_t offer = o.key + kUnit;
+      for (const std::int32_t step : offset) {
+        const std::int32_t q = o.cell + step;
+        const auto qi = static_cast<std::size_t>(q);
+        if (!target[qi]) continue;
+        const SplitCell& d = cell[qi];
+        if (d.settled == generation) {
+          const std::int64_t k = key_of(d.last, d.owner);
+          if (k < offer || (k == offer && d.owner <= o.owner)) {
+            if (d.owner != o.owner) {
+              mark(o.cell);
+              mark(q);
+            }
+            continue;
+          }
+        }
+        heap.push_back({offer, o.owner, q, o.level + 1});
+        std::push_heap(heap.begin(), heap.end(), later);
+      }
+    }
+    m_pending.swap(heap);  // the offers left
+    claims_from_reached(uncovered);
+  }
 
   // One search: the owner of every target cell under m_weight; m_claimed gets each robot's
   // uncovered cells (those no robot reaches counted for robot 0), m_reached those it reaches.
@@ -220,22 +548,19 @@ class ClaimSplit {
   template <class Visits>
   void split(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t uncovered) {
     const int n = m_robots;
-    if (++m_generation == 0) {  // the stamps wrapped: clear them
-      for (SplitCell& c : m_cell) c.settled = 0;
-      std::fill(m_open.begin(), m_open.end(), 0u);
-      m_generation = 1;
-    }
-    if (m_generation == 1) std::fill(m_path_generation.begin(), m_path_generation.end(), 0u);
+    next_generation();
     std::priority_queue<Front, std::vector<Front>, std::greater<Front>> fronts;
     for (int j = 0; j < n; ++j) {
       const auto ju = static_cast<std::size_t>(j);
       m_level[ju] = 0;
       m_claimed[ju] = 0;
       if (failed(j)) {
-        m_front[ju].clear();  // a failed robot claims nothing
+        m_front_size[ju] = 0;  // a failed robot claims nothing
         continue;
       }
-      m_front[ju].assign(1, robots[ju]);
+      if (m_front[ju].empty()) m_front[ju].resize(1);
+      m_front[ju][0] = robots[ju];
+      m_front_size[ju] = 1;
       fronts.emplace(m_weight[ju], j);
     }
     std::int64_t reached = 0;
@@ -253,17 +578,17 @@ class ClaimSplit {
       const auto ju = static_cast<std::size_t>(j);
       const double next_key = static_cast<double>(m_level[ju] + 1) + m_weight[ju];
       // A cell goes into the next level once, however many of this level's cells reach it.
-      if (++m_advance == 0) {
-        for (SplitCell& c : m_cell) c.queued = 0;
-        m_advance = 1;
-      }
-      const std::uint32_t advance = m_advance;
-      const std::vector<std::int32_t>& front = m_front[ju];
-      m_next.resize(4 * front.size());  // each cell queues at most its four neighbours
+      const std::uint32_t advance = next_advance();
+      const std::size_t size = m_front_size[ju];
+      // Each cell queues at most its four neighbours. The buffers only grow, so that a level
+      // costs no clearing of its buffer.
+      if (m_next.size() < 4 * size) m_next.resize(4 * size);
+      const std::int32_t* const front = m_front[ju].data();
       std::int32_t* const next = m_next.data();
       std::size_t queued = 0;
       int claimed = 0;
-      for (const std::int32_t p : front) {
+      for (std::size_t f = 0; f < size; ++f) {
+        const std::int32_t p = front[f];
         const auto pi = static_cast<std::size_t>(p);
         SplitCell& c = cell[pi];
         if (target[pi]) {
@@ -294,14 +619,14 @@ class ClaimSplit {
           }
         }
       }
-      m_next.resize(queued);
       m_claimed[ju] += claimed;
       reached += claimed;
       std::swap(m_front[ju], m_next);
+      m_front_size[ju] = queued;
       // Every uncovered cell has its owner: what the fronts would enter from here on are covered
       // cells, whose owners nothing reads (claims, counts and digits are of uncovered cells).
       if (reached == uncovered) break;
-      if (!m_front[ju].empty()) {
+      if (queued > 0) {
         ++m_level[ju];
         fronts.emplace(next_key, j);
       }
@@ -492,9 +817,28 @@ class ClaimSplit {
   int m_period = 1;                   ///< joint steps between update()'s splits
   std::uint32_t m_generation = 0;
   std::vector<std::vector<std::int32_t>> m_front;  ///< per robot: its search's current level
+  std::vector<std::size_t> m_front_size;           ///< per robot: that level's cells in m_front
   std::vector<int> m_level;                        ///< per robot: that level's distance
   std::vector<std::int32_t> m_next;
   std::vector<double> m_weight;  ///< per robot: claim weight w_j
+  // Exact keys (build()'s exact_keys): the weights in units of kUnit, per robot the level of its
+  // farthest uncovered cell (-1: none; an upper bound after repairs), the border cells of the
+  // split (m_marked, stamped in m_mark) and the offers a split or repair left for the next one.
+  struct Offer {  ///< robot `owner` at `level` moves from it offers itself to `cell`
+    std::int64_t key;
+    std::int32_t owner;
+    std::int32_t cell;
+    std::int32_t level;
+  };
+  bool m_exact = false;
+  bool m_repair = true;
+  std::int64_t m_repairs = 0;
+  std::vector<std::int64_t> m_units;
+  std::vector<std::int32_t> m_max_level;
+  std::vector<std::uint32_t> m_mark;
+  std::vector<std::int32_t> m_marked;
+  std::vector<Offer> m_pending;
+  std::vector<Offer> m_heap;
   std::vector<int> m_claimed;    ///< per robot: uncovered cells claimed in the last split
   std::vector<int> m_reached;    ///< per robot: of those, the ones it reaches
   std::vector<int> m_digit;      ///< per robot: the claimed direction digit

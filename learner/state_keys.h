@@ -230,9 +230,10 @@ class DirectionKeys {
 /// claims are redone with ClaimSplit::kIncrementalRounds balancing rounds, from the weights of the
 /// last split, only every ClaimSplit::period() joint steps (learner/claims.h, ClaimSplit::update):
 /// the same digit rules on claims that are at most that many steps old (a robot's digit follows
-/// the path of its last search while it stays on it or rejoins it), at a cost per joint step far
-/// below the exact design's eleven searches of the whole field; and the bonus is infinite (the
-/// greedy choice follows the claim; see kHeuristic).
+/// the path of its last search while it stays on it or rejoins it), on exact integer weights
+/// whose balancing rounds after a split's first repair the round before (learner/claims.h,
+/// "Exact keys"), at a cost per joint step far below the exact design's eleven searches of the
+/// whole field; and the bonus is infinite (the greedy choice follows the claim; see kHeuristic).
 template <int Cells, bool Incremental = false>
 class ClaimedDirectionKeys {
  public:
@@ -266,7 +267,7 @@ class ClaimedDirectionKeys {
     std::vector<std::uint8_t> target;
     std::vector<std::int32_t> cells;
     mark_target_cells(world, m_delta, target, cells);
-    m_split.build(std::move(target), std::move(cells), world.stride(), world.robots());
+    m_split.build(std::move(target), std::move(cells), world.stride(), world.robots(), Incremental);
     m_robot_cells.assign(static_cast<std::size_t>(world.robots()), 0);
   }
 

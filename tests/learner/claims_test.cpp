@@ -172,8 +172,13 @@ TEST(IncrementalClaims, StartAsTheExactClaimsAndSplitAgainEveryPeriod) {
   world.reset(state);
   inc.prepare(world, state);
   exact.prepare(world, state);
+  // The incremental claims' weights are integers in units of 2^-32 moves (exact keys): the
+  // rounds' steps are rounded, by at most 2^-33 each.
   EXPECT_EQ(inc.digits(), exact.digits());
-  EXPECT_EQ(inc.weights(), exact.weights());
+  ASSERT_EQ(inc.weights().size(), exact.weights().size());
+  for (std::size_t j = 0; j < inc.weights().size(); ++j) {
+    EXPECT_NEAR(inc.weights()[j], exact.weights()[j], 1e-8);
+  }
   core::Rng rng(4, "claims-test");
   std::vector<env::Action> actions(12);
   std::vector<double> rewards(12);
