@@ -112,6 +112,8 @@ class ClaimSplit {
     m_mark.assign(padded, 0);
     m_marked.clear();
     m_pending.clear();
+    m_batch.assign(n, {});
+    m_at.assign(n, 0);
     m_claimed.assign(n, 0);
     m_reached.assign(n, 0);
     m_digit.assign(n, 0);
@@ -405,7 +407,7 @@ class ClaimSplit {
     for (int j = 0; j < n; ++j) {
       const auto ju = static_cast<std::size_t>(j);
       for (std::size_t f = 0; f < m_front_size[ju]; ++f) {
-        m_pending.push_back({0, j, m_front[ju][f], m_level[ju]});
+        m_pending.push_back({j, m_front[ju][f], m_level[ju]});
       }
       m_front_size[ju] = 0;
     }
@@ -442,94 +444,131 @@ class ClaimSplit {
       claims_from_reached(uncovered);
       return;
     }
-    std::vector<Offer>& heap = m_heap;
-    heap.clear();
-    // Whether `o` beats what its cell holds (a cell no front reached holds nothing).
-    const auto wins = [&](const Offer& o) {
-      const SplitCell& d = cell[static_cast<std::size_t>(o.cell)];
+    // Whether robot j's offer of `level` beats what padded cell q holds (a cell no front
+    // reached holds nothing).
+    const auto wins = [&](int j, std::int32_t level, std::size_t q) {
+      const SplitCell& d = cell[q];
       if (d.settled != generation) return true;
       const std::int64_t k = key_of(d.last, d.owner);
-      return o.key < k || (o.key == k && o.owner < d.owner);
+      const std::int64_t key = key_of(level, j);
+      return key < k || (key == k && j < d.owner);
     };
-    // The offers that can win now: those left for cells no front reached (an offer left for a
-    // cell that a front reached since is made again by a border cell, or never wins: its cell's
-    // owner is the offer's robot, at no larger level), the border cells' offers to their
-    // neighbours, and the robots' offers of their own cells.
-    for (Offer o : m_pending) {
-      if (cell[static_cast<std::size_t>(o.cell)].settled == generation) continue;
-      o.key = key_of(o.level, o.owner);
-      heap.push_back(o);
+    // The offers that can win now, per robot: those left for cells no front reached (an offer
+    // left for a cell that a front reached since is made again by a border cell, or never wins:
+    // its cell's owner is the offer's robot, at no larger level), the border cells' offers to
+    // their neighbours, and the robots' offers of their own cells.
+    for (int j = 0; j < n; ++j) m_batch[static_cast<std::size_t>(j)].clear();
+    const auto offer = [&](int j, std::int32_t level, std::int32_t q) {
+      m_batch[static_cast<std::size_t>(j)].push_back({level, q});
+    };
+    for (const Offer& o : m_pending) {
+      if (cell[static_cast<std::size_t>(o.cell)].settled != generation) {
+        offer(o.owner, o.level, o.cell);
+      }
     }
     for (const std::int32_t c : m_marked) {
       const SplitCell& x = cell[static_cast<std::size_t>(c)];
-      const std::int64_t offer = key_of(x.last, x.owner) + kUnit;
       for (const std::int32_t step : offset) {
-        const Offer o{offer, x.owner, c + step, x.last + 1};
-        if (target[static_cast<std::size_t>(c + step)] && wins(o)) heap.push_back(o);
+        const auto qi = static_cast<std::size_t>(c + step);
+        if (target[qi] && wins(x.owner, x.last + 1, qi)) offer(x.owner, x.last + 1, c + step);
       }
     }
     for (int j = 0; j < n; ++j) {
-      const auto ju = static_cast<std::size_t>(j);
       if (failed(j)) continue;
-      const std::int32_t p = robots[ju];
+      const std::int32_t p = robots[static_cast<std::size_t>(j)];
       if (target[static_cast<std::size_t>(p)]) {
-        const Offer o{m_units[ju], j, p, 0};
-        if (wins(o)) heap.push_back(o);
+        if (wins(j, 0, static_cast<std::size_t>(p))) offer(j, 0, p);
       } else {
         for (const std::int32_t step : offset) {
-          const Offer o{kUnit + m_units[ju], j, p + step, 1};
-          if (target[static_cast<std::size_t>(p + step)] && wins(o)) heap.push_back(o);
+          const auto qi = static_cast<std::size_t>(p + step);
+          if (target[qi] && wins(j, 1, qi)) offer(j, 1, p + step);
         }
       }
     }
-    const auto later = [](const Offer& a, const Offer& b) {
-      return a.key != b.key ? a.key > b.key : a.owner > b.owner;
-    };
-    std::make_heap(heap.begin(), heap.end(), later);
+    // The search: per robot its offers by level (m_batch sorted, m_at the next one), the robots
+    // in the order of (key of their next level, index); a robot's level is taken as one batch
+    // (its offers have one key), and what it offers on goes to its next level.
+    using Next = std::pair<std::int64_t, int>;
+    std::priority_queue<Next, std::vector<Next>, std::greater<Next>> robots_next;
+    for (int j = 0; j < n; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      std::vector<LevelCell>& b = m_batch[ju];
+      m_at[ju] = 0;
+      if (b.empty()) continue;
+      std::sort(b.begin(), b.end());
+      robots_next.emplace(key_of(b[0].first, j), j);
+    }
     const std::uint32_t done = next_advance();
-    while (!heap.empty() && heap.front().key <= limit) {
-      std::pop_heap(heap.begin(), heap.end(), later);
-      const Offer o = heap.back();
-      heap.pop_back();
-      const auto ci = static_cast<std::size_t>(o.cell);
-      SplitCell& c = cell[ci];
-      if (c.queued == done) continue;  // taken in this repair at a key at most o's
-      if (c.settled == generation) {
-        const std::int64_t k = key_of(c.last, c.owner);
-        if (k < o.key || (k == o.key && c.owner <= o.owner)) continue;  // holds a better one
-        if (visit[ci] == 0) --m_reached[static_cast<std::size_t>(c.owner)];
-      }
-      c.settled = generation;
-      c.owner = o.owner;
-      c.last = o.level;
-      if (visit[ci] == 0) {
-        const auto ou = static_cast<std::size_t>(o.owner);
-        ++m_reached[ou];
-        open[ci] = generation;
-        m_max_level[ou] = std::max(m_max_level[ou], o.level);
-      }
-      c.queued = done;
-      const std::int64_t offer = o.key + kUnit;
-      for (const std::int32_t step : offset) {
-        const std::int32_t q = o.cell + step;
-        const auto qi = static_cast<std::size_t>(q);
-        if (!target[qi]) continue;
-        const SplitCell& d = cell[qi];
-        if (d.settled == generation) {
-          const std::int64_t k = key_of(d.last, d.owner);
-          if (k < offer || (k == offer && d.owner <= o.owner)) {
-            if (d.owner != o.owner) {
-              mark(o.cell);
-              mark(q);
-            }
-            continue;
-          }
+    while (!robots_next.empty() && robots_next.top().first <= limit) {
+      const int j = robots_next.top().second;
+      robots_next.pop();
+      const auto ju = static_cast<std::size_t>(j);
+      std::vector<LevelCell>& b = m_batch[ju];
+      const std::int32_t level = b[m_at[ju]].first;
+      const std::int64_t key = key_of(level, j);
+      const std::int64_t next_key = key + kUnit;
+      // b grows at its end with the next level's offers, which sort after the rest of it
+      // (levels above this one that were offered before the search are kept in order by a
+      // merge below).
+      const std::size_t end = b.size();
+      std::size_t i = m_at[ju];
+      for (; i < end && b[i].first == level; ++i) {
+        const std::int32_t p = b[i].second;
+        const auto ci = static_cast<std::size_t>(p);
+        SplitCell& c = cell[ci];
+        if (c.queued == done) continue;  // taken in this repair at a key at most this one
+        if (c.settled == generation) {
+          const std::int64_t k = key_of(c.last, c.owner);
+          if (k < key || (k == key && c.owner <= j)) continue;  // holds a better one
+          if (visit[ci] == 0) --m_reached[static_cast<std::size_t>(c.owner)];
         }
-        heap.push_back({offer, o.owner, q, o.level + 1});
-        std::push_heap(heap.begin(), heap.end(), later);
+        c.settled = generation;
+        c.owner = j;
+        c.last = level;
+        if (visit[ci] == 0) {
+          ++m_reached[ju];
+          open[ci] = generation;
+          m_max_level[ju] = std::max(m_max_level[ju], level);
+        }
+        c.queued = done;
+        for (const std::int32_t step : offset) {
+          const std::int32_t q = p + step;
+          const auto qi = static_cast<std::size_t>(q);
+          if (!target[qi]) continue;
+          const SplitCell& d = cell[qi];
+          if (d.settled == generation) {
+            const std::int64_t k = key_of(d.last, d.owner);
+            if (k < next_key || (k == next_key && d.owner <= j)) {
+              if (d.owner != j) {
+                mark(p);
+                mark(q);
+              }
+              continue;
+            }
+          }
+          b.push_back({level + 1, q});
+        }
+      }
+      m_at[ju] = i;
+      if (b.size() > end && i < end && b[i].first <= level + 1) {
+        // Offers of the next level made before the search, and ones beyond: keep b sorted.
+        std::inplace_merge(b.begin() + static_cast<std::ptrdiff_t>(i),
+                           b.begin() + static_cast<std::ptrdiff_t>(end), b.end());
+      } else if (b.size() > end && i < end) {
+        std::rotate(b.begin() + static_cast<std::ptrdiff_t>(i),
+                    b.begin() + static_cast<std::ptrdiff_t>(end), b.end());
+      }
+      if (m_at[ju] < b.size()) robots_next.emplace(key_of(b[m_at[ju]].first, j), j);
+    }
+    // The offers left.
+    m_pending.clear();
+    for (int j = 0; j < n; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      const std::vector<LevelCell>& b = m_batch[ju];
+      for (std::size_t i = m_at[ju]; i < b.size(); ++i) {
+        m_pending.push_back({j, b[i].second, b[i].first});
       }
     }
-    m_pending.swap(heap);  // the offers left
     claims_from_reached(uncovered);
   }
 
@@ -825,7 +864,6 @@ class ClaimSplit {
   // farthest uncovered cell (-1: none; an upper bound after repairs), the border cells of the
   // split (m_marked, stamped in m_mark) and the offers a split or repair left for the next one.
   struct Offer {  ///< robot `owner` at `level` moves from it offers itself to `cell`
-    std::int64_t key;
     std::int32_t owner;
     std::int32_t cell;
     std::int32_t level;
@@ -838,7 +876,9 @@ class ClaimSplit {
   std::vector<std::uint32_t> m_mark;
   std::vector<std::int32_t> m_marked;
   std::vector<Offer> m_pending;
-  std::vector<Offer> m_heap;
+  using LevelCell = std::pair<std::int32_t, std::int32_t>;  // (level, padded cell): an offer
+  std::vector<std::vector<LevelCell>> m_batch;  ///< per robot: repair()'s offers, by level
+  std::vector<std::size_t> m_at;                ///< per robot: its next offer in m_batch
   std::vector<int> m_claimed;    ///< per robot: uncovered cells claimed in the last split
   std::vector<int> m_reached;    ///< per robot: of those, the ones it reaches
   std::vector<int> m_digit;      ///< per robot: the claimed direction digit
