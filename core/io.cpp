@@ -11,9 +11,9 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -75,7 +75,8 @@ void file_written(const std::string& path) {
   if (hook) hook(path);  // outside the lock: the hook may write files itself
 }
 
-void write_file_atomic(const std::string& path, const std::string& bytes) {
+void write_file_atomic_stream(const std::string& path,
+                              const std::function<void(const ByteSink& sink)>& produce) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) {
@@ -86,18 +87,28 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
                                ec.message());
   }
   const fs::path tmp = temporary_path_for(path);
-  std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
+    const auto cannot_write = [&tmp] { return std::runtime_error("cannot write " + tmp.string()); };
+    const ByteSink sink = [&out, &cannot_write](const char* data, std::size_t n) {
+      out.write(data, static_cast<std::streamsize>(n));
+      if (!out) throw cannot_write();
+    };
+    try {
+      produce(sink);
+      out.flush();
+      if (!out) throw cannot_write();
+      out.close();  // the last of the stream's buffer is written here: checked too
+      if (out.fail()) throw cannot_write();
+    } catch (...) {
       out.close();
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw;
     }
   }
+  std::error_code ec;
   fs::rename(tmp, target, ec);
   if (ec) {
     std::error_code ignored;
@@ -105,6 +116,11 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
     throw std::runtime_error("cannot rename " + tmp.string() + " to " + path + ": " + ec.message());
   }
   file_written(path);
+}
+
+void write_file_atomic(const std::string& path, const std::string& bytes) {
+  write_file_atomic_stream(path,
+                           [&bytes](const ByteSink& sink) { sink(bytes.data(), bytes.size()); });
 }
 
 std::uint64_t input_file_size(const std::string& path, const std::string& what) {
@@ -160,28 +176,71 @@ std::string read_file_head(const std::string& path, std::uint64_t bytes, const s
   return text;
 }
 
-std::uint64_t digest64(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
+namespace {
+
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;
+
+// FNV-1a 64 of `n` more bytes, from the state `h`.
+std::uint64_t fnv1a(std::uint64_t h, const char* data, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
     h *= 0x100000001b3ull;
   }
-  return mix64(h);
+  return h;
 }
 
-std::string digest_hex(const std::string& bytes) {
-  const std::uint64_t h = digest64(bytes);
+std::string hex16(std::uint64_t h) {
   char buffer[17];
   std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(h));
   return buffer;
 }
 
+InputError cannot_open(const std::string& path, const std::string& what) {
+  return InputError::message({path, 0, 0}, "", "cannot open " + what + " file");
+}
+
+}  // namespace
+
+std::uint64_t digest64(const std::string& bytes) {
+  return mix64(fnv1a(kFnvOffset, bytes.data(), bytes.size()));
+}
+
+std::string digest_hex(const std::string& bytes) { return hex16(digest64(bytes)); }
+
 std::string read_file(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError::message({path, 0, 0}, "", "cannot open " + what + " file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  if (!in) throw cannot_open(path, what);
+  std::string text;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec) {
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  // What is left (a file that grew, or one whose size is not known: /proc files say 0).
+  std::array<char, 1 << 16> buffer{};
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  return text;
+}
+
+FileDigest digest_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw cannot_open(path, what);
+  std::vector<char> buffer(std::size_t{1} << 20);
+  std::uint64_t h = kFnvOffset;
+  FileDigest out;
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    h = fnv1a(h, buffer.data(), got);
+    out.bytes += got;
+  }
+  out.hex = hex16(mix64(h));
+  return out;
 }
 
 }  // namespace fieldcov::core

@@ -1,6 +1,7 @@
 #pragma once
 // File output that never leaves a truncated result that looks valid, and input reading that
 // never hangs on a folder, a FIFO or a device and never reads more than a bound.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -13,6 +14,20 @@ namespace fieldcov::core {
 /// missing parent folders. Throws std::runtime_error on failure (the temporary file is removed).
 /// An open core::RunDir (core/run_dir.h) whose folder holds `path` records the file.
 void write_file_atomic(const std::string& path, const std::string& bytes);
+
+/// Where write_file_atomic_stream's producer puts the file's bytes: each call hands `n` bytes to
+/// the file (no copy is kept beyond the stream's own few KiB) and throws std::runtime_error when
+/// they cannot be written.
+using ByteSink = std::function<void(const char* data, std::size_t n)>;
+
+/// write_file_atomic for a file that is not built in memory first: `produce` writes the bytes
+/// through the sink it is given, in pieces of any size (a producer of many small pieces buffers
+/// them itself: each call costs a std::function call and a stream write). The same temporary
+/// file, rename, parent folders, RunDir record and messages as write_file_atomic. When a write
+/// fails or `produce` throws, the temporary file is removed, `path` is left as it was and the
+/// exception propagates.
+void write_file_atomic_stream(const std::string& path,
+                              const std::function<void(const ByteSink& sink)>& produce);
 
 /// A temporary name for writing `path` that no other writer uses (this process's id and a
 /// counter): `.<name>.fieldcov-<pid>-<n>.tmp` in the same folder. For writers that cannot go
@@ -56,7 +71,17 @@ std::string digest_hex(const std::string& bytes);
 std::uint64_t digest64(const std::string& bytes);
 
 /// Reads a whole file; throws InputError (naming the file) when it cannot be read. For files
-/// fieldcov wrote itself; user input goes through read_file_bounded.
+/// fieldcov wrote itself; user input goes through read_file_bounded. The string is sized from
+/// the file's size up front: the file's bytes are held once, not in a growing buffer and a copy.
 std::string read_file(const std::string& path, const std::string& what);
+
+/// The size and digest of a whole file.
+struct FileDigest {
+  std::uint64_t bytes = 0;
+  std::string hex;  ///< digest_hex of the file's bytes
+};
+/// The size and digest_hex of the file `path`, read through a 1 MiB buffer instead of into
+/// memory (the figures of read_file, then size and digest_hex). Throws as read_file does.
+FileDigest digest_file(const std::string& path, const std::string& what);
 
 }  // namespace fieldcov::core

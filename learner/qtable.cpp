@@ -27,13 +27,6 @@ constexpr std::size_t kFieldBytes = 4 + 4 + 8;
 constexpr std::uint32_t kStateLast = kStateDesigns - 1;
 
 template <typename T>
-void put(std::string& out, T v) {
-  char buf[sizeof(T)];
-  std::memcpy(buf, &v, sizeof(T));
-  out.append(buf, sizeof(T));
-}
-
-template <typename T>
 T get(const std::string& in, std::size_t& at) {
   T v;
   std::memcpy(&v, in.data() + at, sizeof(T));
@@ -41,16 +34,109 @@ T get(const std::string& in, std::size_t& at) {
   return v;
 }
 
-std::uint32_t crc(const char* data, std::size_t n) {
-  uLong c = crc32(0L, Z_NULL, 0);
-  // zlib takes uInt lengths; feed in chunks.
+// The running CRC-32 `c` continued over `n` bytes (zlib takes uInt lengths: fed in chunks).
+uLong crc_update(uLong c, const char* data, std::size_t n) {
   while (n > 0) {
     const uInt chunk = static_cast<uInt>(std::min<std::size_t>(n, 1u << 30));
     c = crc32(c, reinterpret_cast<const Bytef*>(data), chunk);
     data += chunk;
     n -= chunk;
   }
-  return static_cast<std::uint32_t>(c);
+  return c;
+}
+
+std::uint32_t crc(const char* data, std::size_t n) {
+  return static_cast<std::uint32_t>(crc_update(crc32(0L, Z_NULL, 0), data, n));
+}
+
+// Where write_table puts a table's bytes, and the CRC-32 of all it was given. StringOut appends
+// them to a string (append_qtable; the CRC is taken over the string at the end); SinkOut sends
+// them through a bounded buffer to a core::ByteSink (save_qtable; the CRC is updated each time
+// the buffer is emptied). Both see the same calls, so both get the same bytes.
+class StringOut {
+ public:
+  explicit StringOut(std::string& out) : m_out(out), m_start(out.size()) {}
+  void reserve(std::size_t bytes) { m_out.reserve(m_start + bytes); }
+  void write(const void* data, std::size_t n) { m_out.append(static_cast<const char*>(data), n); }
+  std::uint32_t checksum() const { return crc(m_out.data() + m_start, m_out.size() - m_start); }
+
+ private:
+  std::string& m_out;
+  std::size_t m_start;
+};
+
+class SinkOut {
+ public:
+  SinkOut(const core::ByteSink& sink, std::size_t buffer_bytes)
+      : m_sink(sink), m_buffer(buffer_bytes), m_crc(crc32(0L, Z_NULL, 0)) {}
+  void reserve(std::size_t) {}
+  void write(const void* data, std::size_t n) {
+    if (n > m_buffer.size() - m_used) drain();
+    if (n > m_buffer.size()) {  // larger than the whole buffer: passed on as it is
+      m_crc = crc_update(m_crc, static_cast<const char*>(data), n);
+      m_sink(static_cast<const char*>(data), n);
+      return;
+    }
+    std::memcpy(m_buffer.data() + m_used, data, n);
+    m_used += n;
+  }
+  std::uint32_t checksum() {
+    drain();
+    return static_cast<std::uint32_t>(m_crc);
+  }
+  /// Sends what the buffer holds.
+  void drain() {
+    if (m_used == 0) return;
+    m_crc = crc_update(m_crc, m_buffer.data(), m_used);
+    m_sink(m_buffer.data(), m_used);
+    m_used = 0;
+  }
+
+ private:
+  const core::ByteSink& m_sink;
+  std::vector<char> m_buffer;
+  std::size_t m_used = 0;
+  uLong m_crc;
+};
+
+template <typename T, class Out>
+void put(Out& out, T v) {
+  out.write(&v, sizeof(T));
+}
+
+// The bytes of qtable.bin (the one definition of its layout): header, entries sorted by key,
+// CRC-32 of all before it.
+template <int W, int A, class Out>
+void write_table(const QTable<W, A>& q, Out& out) {
+  const auto keys = q.sorted_keys();
+  // (+ 16: room for a caller's trailer, such as a checkpoint's digest, without a copy)
+  out.reserve(kHeaderBytes + kFieldBytes + keys.size() * (W * 8 + A * 8) + 4 + 16);
+  out.write(kMagic, sizeof(kMagic));
+  // Location tables that know their field are version 2 with the field after the header;
+  // every other table is written as before (version 1).
+  const bool with_field = q.design() == StateDesign::Location && q.field().has_value();
+  put<std::uint32_t>(out, with_field ? kFieldFormatVersion : kFormatVersion);
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(q.delta()));
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(discretizer::window_side(q.delta())));
+  put<std::uint32_t>(out, discretizer::kCellTypes);
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(A));
+  put<std::uint32_t>(out, W);
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(q.design()));
+  put<std::uint64_t>(out, keys.size());
+  if (with_field) {
+    put<std::uint32_t>(out, static_cast<std::uint32_t>(q.field()->cols));
+    put<std::uint32_t>(out, static_cast<std::uint32_t>(q.field()->rows));
+    put<std::uint64_t>(out, q.field()->hash);
+  }
+  // An entry: the key's words, then the row's values (both little-endian, as in memory).
+  char entry[W * 8 + A * 8];
+  for (const auto& k : keys) {
+    static_assert(sizeof(k.w) == W * 8 && sizeof(typename QTable<W, A>::Row) == A * 8);
+    std::memcpy(entry, k.w.data(), W * 8);
+    std::memcpy(entry + W * 8, q.find(k)->data(), A * 8);
+    out.write(entry, sizeof(entry));
+  }
+  put<std::uint32_t>(out, out.checksum());
 }
 
 core::InputError corrupt(const std::string& name, const std::string& key,
@@ -172,34 +258,8 @@ double table_bytes_per_state(const AnyQTable& t) {
 void append_qtable(const AnyQTable& any, std::string& out) {
   std::visit(
       [&out](const auto& q) {
-        constexpr int W = std::decay_t<decltype(q)>::kWords;
-        const std::size_t start = out.size();
-        const auto keys = q.sorted_keys();
-        // (+ 16: room for a caller's trailer, such as a checkpoint's digest, without a copy)
-        out.reserve(start + kHeaderBytes + kFieldBytes + keys.size() * (W * 8 + q.actions() * 8) +
-                    4 + 16);
-        out.append(kMagic, sizeof(kMagic));
-        // Location tables that know their field are version 2 with the field after the
-        // header; every other table is written as before (version 1).
-        const bool with_field = q.design() == StateDesign::Location && q.field().has_value();
-        put<std::uint32_t>(out, with_field ? kFieldFormatVersion : kFormatVersion);
-        put<std::uint32_t>(out, static_cast<std::uint32_t>(q.delta()));
-        put<std::uint32_t>(out, static_cast<std::uint32_t>(discretizer::window_side(q.delta())));
-        put<std::uint32_t>(out, discretizer::kCellTypes);
-        put<std::uint32_t>(out, static_cast<std::uint32_t>(q.actions()));
-        put<std::uint32_t>(out, W);
-        put<std::uint32_t>(out, static_cast<std::uint32_t>(q.design()));
-        put<std::uint64_t>(out, keys.size());
-        if (with_field) {
-          put<std::uint32_t>(out, static_cast<std::uint32_t>(q.field()->cols));
-          put<std::uint32_t>(out, static_cast<std::uint32_t>(q.field()->rows));
-          put<std::uint64_t>(out, q.field()->hash);
-        }
-        for (const auto& k : keys) {
-          for (int j = 0; j < W; ++j) put<std::uint64_t>(out, k.w[j]);
-          for (double v : *q.find(k)) put<double>(out, v);
-        }
-        put<std::uint32_t>(out, crc(out.data() + start, out.size() - start));
+        StringOut to(out);
+        write_table(q, to);
       },
       any);
 }
@@ -210,8 +270,17 @@ std::string serialize_qtable(const AnyQTable& any) {
   return out;
 }
 
-void save_qtable(const AnyQTable& table, const std::string& path) {
-  core::write_file_atomic(path, serialize_qtable(table));
+void save_qtable(const AnyQTable& any, const std::string& path, std::size_t buffer_bytes) {
+  FIELDCOV_ASSERT(buffer_bytes > 0);
+  core::write_file_atomic_stream(path, [&any, buffer_bytes](const core::ByteSink& sink) {
+    std::visit(
+        [&sink, buffer_bytes](const auto& q) {
+          SinkOut to(sink, buffer_bytes);
+          write_table(q, to);
+          to.drain();
+        },
+        any);
+  });
 }
 
 namespace {

@@ -162,9 +162,18 @@ struct QTableInfo {
   std::optional<FieldRaster> field;
 };
 
+/// The buffer save_qtable writes through by default.
+inline constexpr std::size_t kSaveBufferBytes = std::size_t{1} << 20;
+
 /// Writes the table to `path` atomically: header, entries sorted by key, CRC-32 trailer (a
 /// location table with a field: format version 2, the field after the header; else version 1).
-void save_qtable(const AnyQTable& table, const std::string& path);
+/// The bytes are serialize_qtable's, streamed through a buffer of `buffer_bytes` to the file
+/// (core::write_file_atomic_stream) instead of built in memory: besides the table it holds a
+/// sorted copy of the keys (8 bytes a key word, 16 a state at the claimed designs' 2 words) and
+/// the buffer. Throws std::runtime_error when the file cannot be written (no temporary file and
+/// no part of the new file is left; a file `path` already was stays as it was).
+void save_qtable(const AnyQTable& table, const std::string& path,
+                 std::size_t buffer_bytes = kSaveBufferBytes);
 /// Reads a table; throws core::InputError naming the file and what is wrong with it. The
 /// file's size is checked against its header before the rest is read; a folder, a FIFO or a
 /// device is refused unread.
@@ -174,8 +183,7 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
                             QTableInfo* info = nullptr);
 /// The bytes save_qtable writes.
 std::string serialize_qtable(const AnyQTable& table);
-/// The same bytes appended to `out` (a checkpoint embeds them without a second, temporary copy;
-/// the peak RSS of a 256² run capped at 3.5 M states stayed 575 MiB: its peak is elsewhere).
+/// The same bytes appended to `out` (a checkpoint embeds them without a second, temporary copy).
 void append_qtable(const AnyQTable& table, std::string& out);
 
 /// Radius, action count and state count of any table.

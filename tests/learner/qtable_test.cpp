@@ -1,10 +1,14 @@
 #include "learner/qtable.h"
 
+#include <signal.h>
+#include <sys/resource.h>
+
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include <zlib.h>
 
@@ -276,6 +280,104 @@ TEST(QTableField, TheFileSizeIsCheckedAgainstTheHeaderBeforeReading) {
               std::string::npos)
         << e.what();
   }
+}
+
+// --- save_qtable streams the file: serialize_qtable's bytes, no temporary left on failure ---
+
+// A table of `states` entries of each key width and action count (keys valid for their design:
+// small first words, the rest zero), the values distinct.
+template <int W, int A>
+AnyQTable filled(int delta, StateDesign design, std::uint64_t states) {
+  QTable<W, A> t(delta, design);
+  for (std::uint64_t i = 0; i < states; ++i) {
+    typename QTable<W, A>::Key k{};
+    k.w[0] = (i * 7919) % (states * 3 + 1);  // inserted out of order
+    if (design == StateDesign::ObservationClaimed && W > 1) k.w[1] = i % kDirections;
+    auto& row = *t.find_or_insert(k);
+    for (int a = 0; a < A; ++a) row[a] = static_cast<double>(i) * 0.25 - a;
+  }
+  return t;
+}
+
+std::vector<std::pair<std::string, AnyQTable>> tables_of_every_width() {
+  std::vector<std::pair<std::string, AnyQTable>> out;
+  out.emplace_back("empty", make_qtable(2, 4));
+  out.emplace_back("small", small_table());
+  out.emplace_back("1x8", filled<1, 8>(2, StateDesign::Observation, 50));
+  out.emplace_back("2x4 claimed", filled<2, 4>(2, StateDesign::ObservationClaimed, 60));
+  out.emplace_back("2x8", filled<2, 8>(3, StateDesign::Observation, 30));
+  out.emplace_back("4x4", filled<4, 4>(4, StateDesign::Observation, 20));
+  out.emplace_back("8x8", filled<8, 8>(5, StateDesign::Observation, 20));
+  AnyQTable located = location_table();
+  record_field(located, two_cells(CellClass::Obstacle));
+  out.emplace_back("location with field", std::move(located));
+  // 40 bytes an entry: 1.5 MiB, more than the 1 MiB buffer holds.
+  out.emplace_back("large", filled<1, 4>(2, StateDesign::Observation, 40000));
+  return out;
+}
+
+TEST(QTableSave, TheStreamedFileIsSerializeQtablesBytesForEveryBuffer) {
+  const testing::TestDir dir;
+  for (const auto& [name, table] : tables_of_every_width()) {
+    const std::string bytes = serialize_qtable(table);
+    std::string with_prefix = "prefix";
+    append_qtable(table, with_prefix);
+    EXPECT_EQ(with_prefix, "prefix" + bytes) << name;
+    for (const std::size_t buffer :
+         {std::size_t{1}, std::size_t{7}, std::size_t{100}, std::size_t{4096}, kSaveBufferBytes}) {
+      const std::string path = (dir / "qtable.bin").string();
+      save_qtable(table, path, buffer);
+      EXPECT_EQ(testing::slurp(path), bytes) << name << ", buffer " << buffer;
+    }
+    const std::string path = (dir / "default" / "qtable.bin").string();
+    save_qtable(table, path);
+    ASSERT_EQ(testing::slurp(path), bytes) << name;
+    EXPECT_EQ(serialize_qtable(load_qtable(path)), bytes) << name;
+  }
+  EXPECT_EQ(testing::files_of(dir).size(), 2u) << "no temporary file left";
+}
+
+TEST(QTableSave, AFolderThatIsAFileIsRefusedAndNothingIsWritten) {
+  const testing::TestDir dir;
+  testing::spit(dir / "run", "a file, not a folder");
+  try {
+    save_qtable(small_table(), (dir / "run" / "qtable.bin").string());
+    FAIL() << "saved";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create folder"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(testing::files_of(dir).size(), 1u);
+}
+
+// A write refused halfway (past RLIMIT_FSIZE, SIGXFSZ ignored: write() fails with EFBIG) throws
+// naming the temporary file, removes it and leaves the qtable.bin already there as it was.
+TEST(QTableSave, AWriteRefusedHalfwayLeavesTheOldFileAndNoTemporary) {
+  const testing::TestDir dir;
+  const std::string path = (dir / "qtable.bin").string();
+  save_qtable(small_table(), path);
+  const std::string old_bytes = testing::slurp(path);
+  const AnyQTable large = filled<1, 4>(2, StateDesign::Observation, 40000);
+  rlimit old_limit{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  if (old_limit.rlim_max != RLIM_INFINITY && old_limit.rlim_max < (1 << 22))
+    GTEST_SKIP() << "file size limit already below 4 MiB";
+  const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old_limit;
+  small.rlim_cur = 256 << 10;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string err;
+  try {
+    save_qtable(large, path, 64 << 10);
+  } catch (const std::runtime_error& e) {
+    err = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &old_limit);
+  ::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(err.find("cannot write "), std::string::npos) << err;
+  EXPECT_NE(err.find(".qtable.bin.fieldcov-"), std::string::npos) << err;
+  const auto files = testing::files_of(dir);
+  ASSERT_EQ(files.size(), 1u) << files.rbegin()->first;
+  EXPECT_EQ(files.at("qtable.bin"), old_bytes);
 }
 
 }  // namespace
