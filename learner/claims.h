@@ -112,6 +112,7 @@ class ClaimSplit {
     m_mark.assign(padded, 0);
     m_marked.clear();
     m_pending.clear();
+    m_start_robots.clear();
     m_batch.assign(n, {});
     m_at.assign(n, 0);
     m_claimed.assign(n, 0);
@@ -142,6 +143,7 @@ class ClaimSplit {
       --m_alive;
       m_target[static_cast<std::size_t>(robots[ju])] = 0;
       m_split_step = -1;
+      m_start_robots.clear();
     }
   }
 
@@ -186,7 +188,23 @@ class ClaimSplit {
   void update(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t step) {
     const int n = m_robots;
     if (step == 0 || m_split_step < 0 || step < m_split_step) {
-      compute(robots, visits, true);
+      if (m_exact && same_start(robots, visits)) {
+        // The start of the last first split again (every episode of a training run starts so):
+        // its balanced weights, and one search with them.
+        m_units = m_start_units;
+        for (std::size_t j = 0; j < m_units.size(); ++j) {
+          m_weight[j] = static_cast<double>(m_units[j]) / static_cast<double>(kUnit);
+        }
+        std::int64_t uncovered = 0;
+        for (const std::int32_t p : m_cells) uncovered += visits[static_cast<std::size_t>(p)] == 0;
+        split_exact(robots, visits, uncovered);
+        for (int i = 0; i < n; ++i) {
+          m_digit[static_cast<std::size_t>(i)] = failed(i) ? 0 : search_path(robots, visits, i);
+        }
+      } else {
+        compute(robots, visits, true);
+        if (m_exact) remember_start(robots, visits);
+      }
       m_split_step = step;
       return;
     }
@@ -271,6 +289,32 @@ class ClaimSplit {
         m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
       }
     }
+  }
+
+  // With exact keys, the start of update()'s last first split (the robots' cells and which
+  // target cells were uncovered) and the weights its balancing rounds found: a split from the
+  // same start is the same, so its rounds need not run again (cleared by build() and failures).
+  template <class Visits>
+  bool same_start(std::span<const std::int32_t> robots, const Visits& visits) const {
+    if (m_start_robots.empty() || !std::equal(robots.begin(), robots.end(),
+                                              m_start_robots.begin(), m_start_robots.end())) {
+      return false;
+    }
+    for (std::size_t k = 0; k < m_cells.size(); ++k) {
+      if ((visits[static_cast<std::size_t>(m_cells[k])] == 0) != (m_start_open[k] != 0)) {
+        return false;
+      }
+    }
+    return true;
+  }
+  template <class Visits>
+  void remember_start(std::span<const std::int32_t> robots, const Visits& visits) {
+    m_start_robots.assign(robots.begin(), robots.end());
+    m_start_open.resize(m_cells.size());
+    for (std::size_t k = 0; k < m_cells.size(); ++k) {
+      m_start_open[k] = visits[static_cast<std::size_t>(m_cells[k])] == 0;
+    }
+    m_start_units = m_units;
   }
 
   // A new split generation (the stamps cleared when they wrap).
@@ -879,6 +923,9 @@ class ClaimSplit {
   using LevelCell = std::pair<std::int32_t, std::int32_t>;  // (level, padded cell): an offer
   std::vector<std::vector<LevelCell>> m_batch;  ///< per robot: repair()'s offers, by level
   std::vector<std::size_t> m_at;                ///< per robot: its next offer in m_batch
+  std::vector<std::int32_t> m_start_robots;     ///< update()'s last first split: robots' cells
+  std::vector<std::uint8_t> m_start_open;       ///< per target cell: uncovered there
+  std::vector<std::int64_t> m_start_units;      ///< the weights its rounds found
   std::vector<int> m_claimed;    ///< per robot: uncovered cells claimed in the last split
   std::vector<int> m_reached;    ///< per robot: of those, the ones it reaches
   std::vector<int> m_digit;      ///< per robot: the claimed direction digit

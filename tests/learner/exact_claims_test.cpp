@@ -176,6 +176,42 @@ TEST(ExactClaims, RepairedRoundsGiveTheSplitOfAWholeSearchInThePhysicsWorld) {
   }
 }
 
+TEST(ExactClaims, AnEpisodeFromTheLastStartReusesItsWeightsAndGivesTheSameClaims) {
+  // Every training episode starts from the same cells: the second episode's first split takes
+  // the weights the first episode's balancing rounds found (no rounds: no repairs at step 0)
+  // and gives, step by step, the claims of a split that never saw the first episode.
+  const env::GridWorld world(generated(48, 12, "rooms"));
+  ClaimSplit reused = exact_split(world, true);
+  const int n = world.robots();
+  std::vector<env::Action> actions(static_cast<std::size_t>(n));
+  std::vector<double> rewards(static_cast<std::size_t>(n));
+  core::Rng rng(8, "exact-claims-test");
+  for (int episode = 0; episode < 3; ++episode) {
+    SCOPED_TRACE(episode);
+    ClaimSplit fresh = exact_split(world, true);
+    env::GridState state;
+    world.reset(state);
+    for (int t = 0; t < 300 && !world.is_done(state); ++t) {
+      const std::vector<std::int32_t> cells = robot_cells(world, state);
+      const std::int64_t before = reused.repairs();
+      reused.update(cells, state.visits, state.steps);
+      fresh.update(cells, state.visits, state.steps);
+      if (t == 0) {
+        EXPECT_EQ(fresh.repairs(), ClaimSplit::kBalanceRounds);
+        EXPECT_EQ(reused.repairs() - before, episode == 0 ? ClaimSplit::kBalanceRounds : 0);
+      }
+      ASSERT_EQ(differences(world, state, reused, fresh), 0);
+      for (int i = 0; i < n; ++i) {
+        const int digit = reused.digits()[static_cast<std::size_t>(i)];
+        const bool random = digit == 0 || rng.below(5) == 0;
+        actions[static_cast<std::size_t>(i)] =
+            static_cast<env::Action>(random ? rng.below(4) : digit - 1);
+      }
+      world.step(state, actions, rewards);
+    }
+  }
+}
+
 // BFS distances over target cells from padded cell `from` (-1: not reached); a robot off the
 // target cells searches from its cell all the same.
 std::vector<int> distances_from(std::int32_t from, std::int32_t stride,
