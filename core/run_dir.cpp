@@ -608,8 +608,10 @@ void RunDir::write_manifest(const std::string& status) {
       std::error_code ec;
       const fs::path p = fs::path(m_dir) / name;
       if (!fs::is_regular_file(p, ec)) continue;  // written, then removed by the run
-      const std::string bytes = read_file(p.string(), "run");
-      files[name] = {{"bytes", bytes.size()}, {"digest", digest_hex(bytes)}};
+      // Through a buffer: a run's largest file (a Q-table of millions of states) is not read
+      // into memory again to be digested.
+      const FileDigest d = digest_file(p.string(), "run");
+      files[name] = {{"bytes", d.bytes}, {"digest", d.hex}};
     }
   }
   nlohmann::ordered_json j;

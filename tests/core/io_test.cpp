@@ -125,7 +125,9 @@ TEST(ReadFile, WholeFilesOfAnySizeAndProcFilesThatStateNoSize) {
   for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{65536},
                               std::size_t{(1 << 20) + 3}, std::size_t{3} << 20}) {
     const std::string bytes = some_bytes(n);
-    const std::string path = spit(dir / ("f" + std::to_string(n)), bytes);
+    std::string name = "f";  // not "f" + ...: GCC 12 -Wrestrict false positive when inlined
+    name += std::to_string(n);
+    const std::string path = spit(dir / name, bytes);
     EXPECT_EQ(read_file(path, "test"), bytes) << n;
     const FileDigest d = digest_file(path, "test");
     EXPECT_EQ(d.bytes, n);
