@@ -45,7 +45,9 @@
 // of the border cells and the cells that change owner (measured on 64 x 64 with 16 robots: a
 // border of a fifth of the field, 5 % of it changing owner per round).
 // Against the exact design's floating-point weights, the rounding moves an owner only where two
-// robots' costs tie to within the rounding (at most 2^-33 per round).
+// robots' costs tie to within the rounding (at most 2^-33 per round). And since every training
+// episode starts from the same cells, update()'s first split of an episode that starts where the
+// last one did takes the weights that one's rounds found and searches once.
 //
 // Failures ([failures], env/realism.h): set_failed() takes robots out of the split. A failed
 // robot's cell stops being a target cell, its front is never started (it claims nothing, its
