@@ -4,6 +4,7 @@
 //   - a repaired split equals a whole search, every joint step of whole episodes (owners of the
 //     uncovered cells, weights bit for bit, digits), on every library scenario, generated fields
 //     with many robots, with failures, and in the physics world;
+//   - an episode from the last episode's start reuses its balanced weights, with the same claims;
 //   - the split is the least-key owner computed by one BFS per robot.
 #include <gtest/gtest.h>
 
