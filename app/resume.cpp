@@ -149,7 +149,10 @@ bool Checkpointer::at_boundary(const learner::TrainPoint& point) {
           ? point.done % m_every.episodes == 0
           : std::chrono::duration<double>(now - m_last).count() >= m_every.seconds;
   if (!due && signal == 0) return false;
-  m_dir.write(kCheckpointFile, learner::serialize_checkpoint(m_run_text, point, m_table));
+  // Streamed: a checkpoint of a table of millions of states is not built in memory first.
+  core::write_file_atomic_stream(m_dir.path(kCheckpointFile), [&](const core::ByteSink& sink) {
+    learner::write_checkpoint(sink, m_run_text, point, m_table);
+  });
   m_last = std::chrono::steady_clock::now();
   ++m_written;
   if (signal != 0) m_signal = signal;

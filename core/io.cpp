@@ -207,6 +207,10 @@ std::uint64_t digest64(const std::string& bytes) {
 
 std::string digest_hex(const std::string& bytes) { return hex16(digest64(bytes)); }
 
+void Digest64::add(const char* data, std::size_t n) { m_h = fnv1a(m_h, data, n); }
+
+std::uint64_t Digest64::value() const { return mix64(m_h); }
+
 std::string read_file(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw cannot_open(path, what);

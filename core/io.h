@@ -69,6 +69,15 @@ std::string byte_count_text(std::uint64_t bytes);
 std::string digest_hex(const std::string& bytes);
 /// The same digest as a number.
 std::uint64_t digest64(const std::string& bytes);
+/// digest64 of bytes given in pieces: add() them in order, then value().
+class Digest64 {
+ public:
+  void add(const char* data, std::size_t n);
+  std::uint64_t value() const;
+
+ private:
+  std::uint64_t m_h = 0xcbf29ce484222325ull;  // FNV-1a's offset basis
+};
 
 /// Reads a whole file; throws InputError (naming the file) when it cannot be read. For files
 /// fieldcov wrote itself; user input goes through read_file_bounded. The string is sized from

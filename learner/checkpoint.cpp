@@ -212,8 +212,8 @@ std::uint64_t header_size(const std::string& head, const std::string& name) {
 
 }  // namespace
 
-std::string serialize_checkpoint(const std::string& run_text, const TrainPoint& point,
-                                 const AnyQTable& table) {
+void write_checkpoint(const core::ByteSink& sink, const std::string& run_text,
+                      const TrainPoint& point, const AnyQTable& table) {
   Writer w;
   for (const char c : kMagic) w.u8(static_cast<std::uint8_t>(c));
   w.u32(kCheckpointVersion);
@@ -228,20 +228,34 @@ std::string serialize_checkpoint(const std::string& run_text, const TrainPoint& 
   w.u32(kEpisodeRecordBytes);
   FIELDCOV_ASSERT(point.result.episodes.size() == static_cast<std::size_t>(point.done));
   for (const EpisodeStats& e : point.result.episodes) write_episode(w, e);
-  // The table's bytes with their length in front (as Reader::bytes reads them), written in place.
-  std::string& out = w.out();
-  w.u64(0);
-  const std::size_t table_at = out.size();
-  append_qtable(table, out);
-  const std::uint64_t table_bytes = out.size() - table_at;
-  for (std::size_t i = 0; i < 8; ++i) {
-    out[table_at - 8 + i] = static_cast<char>((table_bytes >> (8 * i)) & 0xff);
-  }
-  const std::uint64_t size = out.size() + 8;
-  for (std::size_t i = 0; i < 8; ++i) out[12 + i] = static_cast<char>((size >> (8 * i)) & 0xff);
-  const std::uint64_t digest = core::digest64(out);
-  w.u64(digest);
-  return std::move(w.out());
+  // The table's bytes with their length in front (as Reader::bytes reads them), streamed.
+  const std::uint64_t table_bytes = serialized_qtable_bytes(table);
+  w.u64(table_bytes);
+  std::string& head = w.out();
+  const std::uint64_t size = head.size() + table_bytes + 8;
+  for (std::size_t i = 0; i < 8; ++i) head[12 + i] = static_cast<char>((size >> (8 * i)) & 0xff);
+  core::Digest64 digest;
+  digest.add(head.data(), head.size());
+  sink(head.data(), head.size());
+  std::uint64_t streamed = 0;
+  stream_qtable(table, [&](const char* data, std::size_t n) {
+    digest.add(data, n);
+    sink(data, n);
+    streamed += n;
+  });
+  FIELDCOV_ASSERT(streamed == table_bytes);
+  char trailer[8];
+  const std::uint64_t d = digest.value();
+  for (std::size_t i = 0; i < 8; ++i) trailer[i] = static_cast<char>((d >> (8 * i)) & 0xff);
+  sink(trailer, sizeof(trailer));
+}
+
+std::string serialize_checkpoint(const std::string& run_text, const TrainPoint& point,
+                                 const AnyQTable& table) {
+  std::string out;
+  write_checkpoint([&out](const char* data, std::size_t n) { out.append(data, n); }, run_text,
+                   point, table);
+  return out;
 }
 
 Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name) {

@@ -47,6 +47,10 @@ struct Checkpoint {
 /// table `table` of that point.
 std::string serialize_checkpoint(const std::string& run_text, const TrainPoint& point,
                                  const AnyQTable& table);
+/// The same bytes given to `sink` as they are made, the table streamed through a buffer instead
+/// of built as one string beside it (what `train` writes its checkpoint files with).
+void write_checkpoint(const core::ByteSink& sink, const std::string& run_text,
+                      const TrainPoint& point, const AnyQTable& table);
 /// Parses checkpoint bytes; throws core::InputError naming `name` when they are not a checkpoint
 /// of this format (wrong magic, version or size, a damaged digest, a bad table).
 Checkpoint parse_checkpoint(const std::string& bytes, const std::string& name);

@@ -270,16 +270,33 @@ std::string serialize_qtable(const AnyQTable& any) {
   return out;
 }
 
-void save_qtable(const AnyQTable& any, const std::string& path, std::size_t buffer_bytes) {
+void stream_qtable(const AnyQTable& any, const core::ByteSink& sink, std::size_t buffer_bytes) {
   FIELDCOV_ASSERT(buffer_bytes > 0);
+  std::visit(
+      [&sink, buffer_bytes](const auto& q) {
+        SinkOut to(sink, buffer_bytes);
+        write_table(q, to);
+        to.drain();
+      },
+      any);
+}
+
+std::uint64_t serialized_qtable_bytes(const AnyQTable& any) {
+  return std::visit(
+      [](const auto& q) -> std::uint64_t {
+        constexpr int W = std::decay_t<decltype(q)>::kWords;
+        const bool with_field = q.design() == StateDesign::Location && q.field().has_value();
+        return kHeaderBytes + (with_field ? kFieldBytes : 0) +
+               static_cast<std::uint64_t>(q.states()) *
+                   static_cast<std::uint64_t>(W * 8 + q.actions() * 8) +
+               4;
+      },
+      any);
+}
+
+void save_qtable(const AnyQTable& any, const std::string& path, std::size_t buffer_bytes) {
   core::write_file_atomic_stream(path, [&any, buffer_bytes](const core::ByteSink& sink) {
-    std::visit(
-        [&sink, buffer_bytes](const auto& q) {
-          SinkOut to(sink, buffer_bytes);
-          write_table(q, to);
-          to.drain();
-        },
-        any);
+    stream_qtable(any, sink, buffer_bytes);
   });
 }
 

@@ -14,6 +14,7 @@
 #include <absl/container/flat_hash_map.h>
 
 #include "core/error.h"
+#include "core/io.h"
 #include "core/scenario.h"
 #include "discretizer/grid_map.h"
 #include "discretizer/observation.h"
@@ -183,8 +184,14 @@ AnyQTable load_qtable_bytes(const std::string& bytes, const std::string& name,
                             QTableInfo* info = nullptr);
 /// The bytes save_qtable writes.
 std::string serialize_qtable(const AnyQTable& table);
-/// The same bytes appended to `out` (a checkpoint embeds them without a second, temporary copy).
+/// The same bytes appended to `out`.
 void append_qtable(const AnyQTable& table, std::string& out);
+/// The same bytes given to `sink` through a buffer of `buffer_bytes` (save_qtable's stream; a
+/// checkpoint file embeds the table so).
+void stream_qtable(const AnyQTable& table, const core::ByteSink& sink,
+                   std::size_t buffer_bytes = kSaveBufferBytes);
+/// How many bytes serialize_qtable gives for `table`.
+std::uint64_t serialized_qtable_bytes(const AnyQTable& table);
 
 /// Radius, action count and state count of any table.
 int table_delta(const AnyQTable& t);

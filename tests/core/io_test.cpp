@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
@@ -118,6 +119,21 @@ TEST(WriteFileAtomicStream, ARefusedWriteThrowsAndRemovesTheTemporary) {
   const auto files = files_of(dir);
   ASSERT_EQ(files.size(), 1u) << files.rbegin()->first;
   EXPECT_EQ(files.at("out.bin"), "the old file");
+}
+
+TEST(Digest64, PiecesGiveTheDigestOfTheWhole) {
+  const std::string bytes = some_bytes(100000);
+  for (const std::size_t piece : {std::size_t{1}, std::size_t{7}, std::size_t{4096}}) {
+    Digest64 d;
+    for (std::size_t at = 0; at < bytes.size(); at += piece) {
+      d.add(bytes.data() + at, std::min(piece, bytes.size() - at));
+    }
+    EXPECT_EQ(d.value(), digest64(bytes)) << piece;
+  }
+  EXPECT_EQ(Digest64().value(), digest64(""));
+  Digest64 one;
+  one.add("a", 1);
+  EXPECT_NE(one.value(), digest64(""));
 }
 
 TEST(ReadFile, WholeFilesOfAnySizeAndProcFilesThatStateNoSize) {

@@ -320,6 +320,10 @@ TEST(QTableSave, TheStreamedFileIsSerializeQtablesBytesForEveryBuffer) {
   const testing::TestDir dir;
   for (const auto& [name, table] : tables_of_every_width()) {
     const std::string bytes = serialize_qtable(table);
+    EXPECT_EQ(serialized_qtable_bytes(table), bytes.size()) << name;
+    std::string streamed;  // stream_qtable's pieces (a checkpoint embeds the table so)
+    stream_qtable(table, [&](const char* data, std::size_t n) { streamed.append(data, n); }, 1000);
+    EXPECT_EQ(streamed, bytes) << name;
     std::string with_prefix = "prefix";
     append_qtable(table, with_prefix);
     EXPECT_EQ(with_prefix, "prefix" + bytes) << name;
