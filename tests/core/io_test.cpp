@@ -5,9 +5,6 @@
 // through a buffer.
 #include "core/io.h"
 
-#include <signal.h>
-#include <sys/resource.h>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +14,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/file_limit.h"
 #include "support/tmpdir.h"
 
 namespace fieldcov::core {
@@ -99,21 +97,16 @@ TEST(WriteFileAtomicStream, ARefusedWriteThrowsAndRemovesTheTemporary) {
   const testing::TestDir dir;
   const std::string path = spit(dir / "out.bin", "the old file");
   const std::string bytes = some_bytes(1 << 20);
-  rlimit old_limit{};
-  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
-  if (old_limit.rlim_max != RLIM_INFINITY && old_limit.rlim_max < (1 << 22))
-    GTEST_SKIP() << "file size limit already below 4 MiB";
-  const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
-  rlimit small = old_limit;
-  small.rlim_cur = 64 << 10;
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  const std::string err = runtime_error_of([&] {
-    write_file_atomic_stream(path, [&](const ByteSink& sink) {
-      for (std::size_t at = 0; at < bytes.size(); at += 4096) sink(bytes.data() + at, 4096);
+  std::string err;
+  {
+    const testing::FileSizeLimit limit(64 << 10);
+    if (!limit.active()) GTEST_SKIP() << "file size limit already below 4 MiB";
+    err = runtime_error_of([&] {
+      write_file_atomic_stream(path, [&](const ByteSink& sink) {
+        for (std::size_t at = 0; at < bytes.size(); at += 4096) sink(bytes.data() + at, 4096);
+      });
     });
-  });
-  ::setrlimit(RLIMIT_FSIZE, &old_limit);
-  ::signal(SIGXFSZ, old_handler);
+  }
   EXPECT_NE(err.find("cannot write "), std::string::npos) << err;
   EXPECT_NE(err.find(".out.bin.fieldcov-"), std::string::npos) << err;
   const auto files = files_of(dir);

@@ -18,6 +18,7 @@
 #include "learner/runner.h"
 #include "learner/state_keys.h"
 #include "reference/claimed_reference.h"
+#include "support/library.h"
 #include "support/paper_field.h"
 
 namespace fieldcov::learner {
@@ -84,17 +85,8 @@ std::int64_t compare_episode(const World& world, std::uint64_t seed, std::int64_
   return steps;
 }
 
-std::vector<fs::path> library_scenarios() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios")) {
-    if (e.is_regular_file() && e.path().extension() == ".toml") out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 TEST(ClaimSplit, MatchesTheReferenceOnEveryLibraryScenarioInTheGridWorld) {
-  const std::vector<fs::path> files = library_scenarios();
+  const std::vector<fs::path> files = testing::library_scenarios();
   ASSERT_GE(files.size(), 10u);
   for (const fs::path& file : files) {
     for (const int robots : {0, 1, 2, 5, 8}) {

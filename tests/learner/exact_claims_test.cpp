@@ -20,6 +20,7 @@
 #include "env/physics_world.h"
 #include "learner/claims.h"
 #include "learner/state_keys.h"
+#include "support/library.h"
 
 namespace fieldcov::learner {
 namespace {
@@ -130,11 +131,7 @@ core::Scenario generated(int side, int robots, const char* kind = "scatter") {
 }
 
 TEST(ExactClaims, RepairedRoundsGiveTheSplitOfAWholeSearchOnEveryLibraryScenario) {
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(fs::path(FIELDCOV_SOURCE_DIR) / "scenarios")) {
-    if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = testing::library_scenarios();
   ASSERT_GE(files.size(), 10u);
   for (const fs::path& file : files) {
     for (const int robots : {0, 2, 8}) {

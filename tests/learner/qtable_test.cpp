@@ -1,8 +1,5 @@
 #include "learner/qtable.h"
 
-#include <signal.h>
-#include <sys/resource.h>
-
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -13,6 +10,7 @@
 #include <zlib.h>
 
 #include "core/io.h"
+#include "support/file_limit.h"
 #include "support/tmpdir.h"
 
 namespace fieldcov::learner {
@@ -361,22 +359,16 @@ TEST(QTableSave, AWriteRefusedHalfwayLeavesTheOldFileAndNoTemporary) {
   save_qtable(small_table(), path);
   const std::string old_bytes = testing::slurp(path);
   const AnyQTable large = filled<1, 4>(2, StateDesign::Observation, 40000);
-  rlimit old_limit{};
-  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
-  if (old_limit.rlim_max != RLIM_INFINITY && old_limit.rlim_max < (1 << 22))
-    GTEST_SKIP() << "file size limit already below 4 MiB";
-  const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
-  rlimit small = old_limit;
-  small.rlim_cur = 256 << 10;
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string err;
-  try {
-    save_qtable(large, path, 64 << 10);
-  } catch (const std::runtime_error& e) {
-    err = e.what();
+  {
+    const testing::FileSizeLimit limit(256 << 10);
+    if (!limit.active()) GTEST_SKIP() << "file size limit already below 4 MiB";
+    try {
+      save_qtable(large, path, 64 << 10);
+    } catch (const std::runtime_error& e) {
+      err = e.what();
+    }
   }
-  ::setrlimit(RLIMIT_FSIZE, &old_limit);
-  ::signal(SIGXFSZ, old_handler);
   EXPECT_NE(err.find("cannot write "), std::string::npos) << err;
   EXPECT_NE(err.find(".qtable.bin.fieldcov-"), std::string::npos) << err;
   const auto files = testing::files_of(dir);
