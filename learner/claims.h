@@ -103,10 +103,10 @@ class ClaimSplit {
         1, static_cast<int>(std::lround(
                2.0 * std::sqrt(static_cast<double>(m_cells.size()) / std::max(1, robots)))));
     m_advance = 0;
-    m_bfs.assign(padded, BfsCell{});
-    m_queue.assign(padded, 0);
+    m_seen.assign(padded, 0);
+    m_tree.assign(padded + 1, TreeCell{});  // every target cell, and the slot after the last
     m_generation = 0;
-    m_bfs_generation = 0;
+    m_seen_generation = 0;
     const auto n = static_cast<std::size_t>(robots);
     m_weight.assign(n, 0.0);
     m_units.assign(n, 0);
@@ -426,14 +426,17 @@ class ClaimSplit {
         for (const std::int32_t step : offset) {
           const std::int32_t q = p + step;
           const auto qi = static_cast<std::size_t>(q);
-          if (!target[qi]) continue;
           SplitCell& d = cell[qi];
-          if (d.settled != generation) {
-            if (d.queued != advance) {
-              d.queued = advance;
-              next[queued++] = q;
-            }
-          } else if (d.owner != j && target[pi]) {
+          const bool free = target[qi] != 0;
+          const bool settled = d.settled == generation;
+          // Branch-free (whether a neighbour is queued is unpredictable): the slot after the last
+          // is written either way, and the stamp too (a settled or non-target cell's stamp is
+          // read by nothing in this split, and a repair takes stamps of its own).
+          const bool enter = free & !settled & (d.queued != advance);
+          d.queued = advance;
+          next[queued] = q;
+          queued += enter;
+          if (free & settled & (d.owner != j) & (target[pi] != 0)) {
             mark(p);
             mark(q);
           }
@@ -723,75 +726,106 @@ class ClaimSplit {
   }
 
   // The digit of robot i from a search (see the top of this file); `cell` (when not null) gets
-  // the cell it points at, and m_bfs holds the search tree back to the robot.
+  // the cell it points at, and m_tree_at where that cell is in m_tree, the search tree back to
+  // the robot (-1: a neighbour of the robot).
   template <class Visits>
   int digit(std::span<const std::int32_t> robots, const Visits& visits, int i,
             std::int32_t* cell = nullptr) {
     const std::int32_t start = robots[static_cast<std::size_t>(i)];
     const bool claims = m_reached[static_cast<std::size_t>(i)] > 0;
-    if (++m_bfs_generation == 0) {  // the stamps wrapped: clear them
-      for (BfsCell& c : m_bfs) c.seen = 0;
-      m_bfs_generation = 1;
-    }
-    // Locals, as in split(); the queue holds each cell at most once (m_queue has a slot per
-    // padded cell).
-    BfsCell* const bfs = m_bfs.data();
+    m_tree_at = -1;
+    // Locals, as in split().
     const SplitCell* const split_cell = m_cell.data();
     const std::uint8_t* const target = m_target.data();
     const auto* const visit = std::data(visits);
-    const std::uint32_t seen = m_bfs_generation;
     const std::uint32_t generation = m_generation;
     const std::array<std::int32_t, 4> offset = neighbour_offsets();
-    std::int32_t* const queue = m_queue.data();
+    if (visit[static_cast<std::size_t>(start)] != 0) {
+      // The search's first level on its own: when a neighbour is uncovered and the robot's (or,
+      // for a robot that claims nothing, uncovered at all), the search would end with that level
+      // and point where this does (the robot has just covered the end of its way: most searches).
+      int best = 0, best_open = 5;
+      std::int32_t best_cell = -1;
+      for (int a = 0; a < 4; ++a) {
+        const std::int32_t q = start + offset[static_cast<std::size_t>(a)];
+        const auto qi = static_cast<std::size_t>(q);
+        if (!target[qi] || visit[qi] != 0) continue;
+        if (!claims) {
+          best = 1 + a;
+          best_cell = q;
+          break;
+        }
+        if ((split_cell[qi].settled == generation ? split_cell[qi].owner : 0) != i) continue;
+        int open = 0;
+        for (const std::int32_t step : offset) {
+          const auto ri = static_cast<std::size_t>(q + step);
+          open += target[ri] && visit[ri] == 0;
+        }
+        if (open < best_open) {
+          best = 1 + a;
+          best_cell = q;
+          best_open = open;
+        }
+      }
+      if (best != 0) {
+        if (cell != nullptr) *cell = best_cell;
+        return best;
+      }
+    }
+    if (++m_seen_generation == 0) {  // the stamps wrapped: clear them
+      std::fill(m_seen.begin(), m_seen.end(), 0);
+      m_seen_generation = 1;
+    }
+    // The search tree in BFS order: a cell is entered once (its stamp set), and a neighbour is
+    // written to the slot after the last entry whether it is entered or not (the stamp and the
+    // slot are written either way, the count advances only when it is entered): no branch on
+    // whether a neighbour is new, which is unpredictable.
+    std::uint32_t* const stamp = m_seen.data();
+    const std::uint32_t seen = m_seen_generation;
+    TreeCell* const tree = m_tree.data();
     std::size_t tail = 0;
-    queue[tail++] = start;
-    bfs[static_cast<std::size_t>(start)].seen = seen;
-    bfs[static_cast<std::size_t>(start)].dist = 0;
-    bfs[static_cast<std::size_t>(start)].first = -1;
+    tree[tail++] = {start, -1, 0, -1};
+    stamp[static_cast<std::size_t>(start)] = seen;
     int digit = 0, nearest = 0;
-    std::int32_t digit_cell = -1, nearest_cell = -1;
+    std::int32_t digit_at = -1, nearest_at = -1;
     std::int32_t digit_dist = std::numeric_limits<std::int32_t>::max();
     int digit_open = 5;
     for (std::size_t head = 0; head < tail; ++head) {
-      const std::int32_t p = queue[head];
-      const auto pi = static_cast<std::size_t>(p);
-      const BfsCell at = bfs[pi];
+      const TreeCell at = tree[head];
+      const auto pi = static_cast<std::size_t>(at.cell);
       if (at.dist > digit_dist) break;  // past the nearest claimed cells
       if (visit[pi] == 0) {
         const int move = 1 + at.first;
         if (nearest == 0) {
           nearest = move;
-          nearest_cell = p;
+          nearest_at = static_cast<std::int32_t>(head);
           if (!claims && nearest != 0) break;  // claims nothing: the nearest is the answer
         }
         if ((split_cell[pi].settled == generation ? split_cell[pi].owner : 0) == i) {  // owner()
           int open = 0;
           for (const std::int32_t step : offset) {
-            const auto qi = static_cast<std::size_t>(p + step);
+            const auto qi = static_cast<std::size_t>(at.cell + step);
             open += target[qi] && visit[qi] == 0;
           }
           if (open < digit_open) {
             digit = move;
-            digit_cell = p;
+            digit_at = static_cast<std::int32_t>(head);
             digit_dist = at.dist;
             digit_open = open;
           }
         }
       }
       for (int a = 0; a < 4; ++a) {
-        const std::int32_t q = p + offset[static_cast<std::size_t>(a)];
+        const std::int32_t q = at.cell + offset[static_cast<std::size_t>(a)];
         const auto qi = static_cast<std::size_t>(q);
-        BfsCell& b = bfs[qi];
-        if (target[qi] && b.seen != seen) {
-          b.seen = seen;
-          b.dist = at.dist + 1;
-          b.first = p == start ? static_cast<std::int8_t>(a) : at.first;
-          b.parent = p;
-          queue[tail++] = q;
-        }
+        const bool enter = target[qi] != 0 && stamp[qi] != seen;
+        stamp[qi] = seen;  // also harmless where not entered: a non-target cell or one seen
+        tree[tail] = {q, static_cast<std::int32_t>(head), at.dist + 1, head == 0 ? a : at.first};
+        tail += enter;
       }
     }
-    if (cell != nullptr) *cell = digit != 0 ? digit_cell : nearest_cell;
+    m_tree_at = digit != 0 ? digit_at : nearest_at;
+    if (cell != nullptr) *cell = m_tree_at < 0 ? -1 : tree[static_cast<std::size_t>(m_tree_at)].cell;
     return digit != 0 ? digit : nearest;
   }
 
@@ -806,12 +840,15 @@ class ClaimSplit {
     m_path_pos[iu] = 0;
     m_detours[iu] = 0;
     if (d == 0 || cell < 0) return d;
-    const std::int32_t start = robots[iu];
-    for (std::int32_t p = cell; p != start; p = m_bfs[static_cast<std::size_t>(p)].parent) {
-      path.push_back(p);
+    if (m_tree_at < 0) {
+      path.push_back(robots[iu]);  // a neighbour
+      path.push_back(cell);
+    } else {
+      for (std::int32_t k = m_tree_at; k >= 0; k = m_tree[static_cast<std::size_t>(k)].parent) {
+        path.push_back(m_tree[static_cast<std::size_t>(k)].cell);
+      }
+      std::reverse(path.begin(), path.end());
     }
-    path.push_back(start);
-    std::reverse(path.begin(), path.end());
     m_path_generation[iu] = m_generation;
     return d;
   }
@@ -931,17 +968,19 @@ class ClaimSplit {
   std::vector<int> m_claimed;    ///< per robot: uncovered cells claimed in the last split
   std::vector<int> m_reached;    ///< per robot: of those, the ones it reaches
   std::vector<int> m_digit;      ///< per robot: the claimed direction digit
-  // The digit BFS, per padded cell: distance, first move and predecessor in the search tree,
-  // valid where seen == m_bfs_generation.
-  struct BfsCell {
-    std::uint32_t seen = 0;
-    std::int32_t dist = 0;
-    std::int32_t parent = -1;
-    std::int8_t first = -1;
+  // The digit search: per padded cell the stamp of the last search that entered it; the search
+  // tree in BFS order (a cell, the entry it was entered from, its distance, the first move
+  // towards it); where the cell the last search points at is in it (-1: a neighbour).
+  struct TreeCell {
+    std::int32_t cell;
+    std::int32_t parent;
+    std::int32_t dist;
+    std::int32_t first;
   };
-  std::vector<BfsCell> m_bfs;
-  std::uint32_t m_bfs_generation = 0;
-  std::vector<std::int32_t> m_queue;
+  std::vector<std::uint32_t> m_seen;
+  std::uint32_t m_seen_generation = 0;
+  std::vector<TreeCell> m_tree;
+  std::int32_t m_tree_at = -1;
   // update()'s kept paths, per robot: the cells from where it was when its digit was searched to
   // the cell the digit points at, its position on it, and the split it was made in.
   std::vector<std::vector<std::int32_t>> m_path;
