@@ -127,6 +127,8 @@ class ClaimSplit {
     m_path_pos.assign(n, 0);
     m_detours.assign(n, 0);
     m_path_generation.assign(n, 0);
+    m_prev_cell.clear();
+    m_heading.assign(n, 0);
     m_failed.clear();
     m_alive = robots;
   }
@@ -189,6 +191,7 @@ class ClaimSplit {
   template <class Visits>
   void update(std::span<const std::int32_t> robots, const Visits& visits, std::int64_t step) {
     const int n = m_robots;
+    track_headings(robots, step);
     if (step == 0 || m_split_step < 0 || step < m_split_step) {
       if (m_exact && same_start(robots, visits)) {
         // The start of the last first split again (every episode of a training run starts so):
@@ -733,6 +736,7 @@ class ClaimSplit {
             std::int32_t* cell = nullptr) {
     const std::int32_t start = robots[static_cast<std::size_t>(i)];
     const bool claims = m_reached[static_cast<std::size_t>(i)] > 0;
+    const int heading = m_heading[static_cast<std::size_t>(i)];  // 0 but in update()
     m_tree_at = -1;
     // Locals, as in split().
     const SplitCell* const split_cell = m_cell.data();
@@ -761,7 +765,7 @@ class ClaimSplit {
           const auto ri = static_cast<std::size_t>(q + step);
           open += target[ri] && visit[ri] == 0;
         }
-        if (open < best_open) {
+        if (open < best_open || (open == best_open && 1 + a == heading && best != heading)) {
           best = 1 + a;
           best_cell = q;
           best_open = open;
@@ -807,7 +811,8 @@ class ClaimSplit {
             const auto qi = static_cast<std::size_t>(at.cell + step);
             open += target[qi] && visit[qi] == 0;
           }
-          if (open < digit_open) {
+          if (open < digit_open ||
+              (open == digit_open && at.dist == digit_dist && move == heading && digit != heading)) {
             digit = move;
             digit_at = static_cast<std::int32_t>(head);
             digit_dist = at.dist;
@@ -896,6 +901,28 @@ class ClaimSplit {
     }
     m_path_pos[iu] = pos;
     return move_digit(path[pos + 1] - path[pos]);
+  }
+
+  // update()'s headings: per robot the digit of the last move it made (kept while it stands;
+  // 0 at an episode's start and after a move that is not one of the four, as in the physics
+  // world). A digit search prefers, among the nearest claimed cells with the fewest uncovered
+  // neighbours, one the robot's heading leads towards (docs/tuned-learner.md: fewer revisits).
+  void track_headings(std::span<const std::int32_t> robots, std::int64_t step) {
+    if (step == 0 || m_prev_cell.size() != robots.size()) {
+      m_prev_cell.assign(robots.begin(), robots.end());
+      std::fill(m_heading.begin(), m_heading.end(), 0);
+      return;
+    }
+    const std::array<std::int32_t, 4> offset = neighbour_offsets();
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const std::int32_t moved = robots[i] - m_prev_cell[i];
+      if (moved == 0) continue;
+      m_heading[i] = 0;
+      for (int a = 0; a < 4; ++a) {
+        if (offset[static_cast<std::size_t>(a)] == moved) m_heading[i] = 1 + a;
+      }
+      m_prev_cell[i] = robots[i];
+    }
   }
 
   // Padded-index steps of the four moves, in action order.
@@ -987,7 +1014,9 @@ class ClaimSplit {
   std::vector<std::size_t> m_path_pos;
   std::vector<int> m_detours;  ///< per robot: detours rejoined since its path was searched
   std::vector<std::uint32_t> m_path_generation;
-  std::vector<std::uint8_t> m_failed;  ///< per robot: failed (empty: none)
+  std::vector<std::int32_t> m_prev_cell;  ///< per robot: its cell at the last update()
+  std::vector<int> m_heading;             ///< per robot: the digit of its last move (0: none)
+  std::vector<std::uint8_t> m_failed;     ///< per robot: failed (empty: none)
   int m_alive = 0;                     ///< robots not failed
 };
 

@@ -221,10 +221,10 @@ std::vector<int> distances_from(const env::GridWorld& world, std::int32_t from,
 TEST(IncrementalClaims, KeptPathsPointAlongAShortestPathToANearestClaim) {
   // update() keeps each robot's path to its target between searches. Robots that do what their
   // digits say (here: every move, whatever the world refuses) never leave their paths, and then
-  // every digit must still be the first move of a shortest path to one of the robot's nearest
-  // claimed uncovered cells (or, for a robot that claims none it reaches, to a nearest uncovered
-  // cell), as the searched digits are. (A robot that steps off its path rejoins it: the test
-  // below.)
+  // every digit of a robot that claims an uncovered cell it reaches must still be the first move
+  // of a shortest path to one of its nearest claimed uncovered cells, as the searched digits are.
+  // (A robot that claims none keeps its way to the uncovered cells it headed for, which may have
+  // been covered since, and a robot that steps off its path rejoins it: the tests below.)
   const core::Scenario s = core::load_scenario_string(
       "name = \"g\"\nseed = 5\n[field.random]\ncols = 32\nrows = 32\nobstacles = 90\n"
       "[robots]\ncount = 6\n[sensing]\nradius = 2\n",
@@ -246,7 +246,7 @@ TEST(IncrementalClaims, KeptPathsPointAlongAShortestPathToANearestClaim) {
       const int d = inc.digits()[i];
       actions[i] = static_cast<env::Action>(d != 0 ? d - 1 : rng.below(4));
     }
-    world.step(state, actions, rewards);
+    if (world.step(state, actions, rewards)) break;
     inc.prepare(world, state);
     for (int i = 0; i < 6; ++i) {
       const int d = inc.digits()[i];
@@ -261,18 +261,18 @@ TEST(IncrementalClaims, KeptPathsPointAlongAShortestPathToANearestClaim) {
         if (any < 0 || dist[ci] < any) any = dist[ci];
         if (inc.claimant(c, 6) == i && (claimed < 0 || dist[ci] < claimed)) claimed = dist[ci];
       }
-      const int goal = claimed >= 0 ? claimed : any;
-      ASSERT_GE(goal, 1) << "step " << state.steps << " robot " << i;
+      ASSERT_GE(any, 1) << "step " << state.steps << " robot " << i;
       const std::int32_t next =
           at + env::kActionDRow[d - 1] * world.stride() + env::kActionDCol[d - 1];
       ASSERT_TRUE(target[static_cast<std::size_t>(next)]) << "the digit moves onto the field";
+      if (claimed < 0) continue;
+      const int goal = claimed;
       // From the next cell, some such cell is goal - 1 moves away.
       const std::vector<int> from_next = distances_from(world, next, target);
       bool closer = false;
       for (const std::int32_t c : cells) {
         const auto ci = static_cast<std::size_t>(c);
-        if (state.visits[ci] != 0 || dist[ci] != goal) continue;
-        if (claimed >= 0 && inc.claimant(c, 6) != i) continue;
+        if (state.visits[ci] != 0 || dist[ci] != goal || inc.claimant(c, 6) != i) continue;
         closer = closer || from_next[ci] == goal - 1;
       }
       EXPECT_TRUE(closer) << "step " << state.steps << " robot " << i << " digit " << d;
@@ -320,6 +320,55 @@ TEST(IncrementalClaims, ARobotThatStepsOffItsPathRejoinsIt) {
   // The ClaimSplit::kDetours rejoins are spent: the next step off the path is searched again,
   // and the search from (1, 1) says right.
   EXPECT_EQ(digit_at(at(1, 1), 5), kRight);
+}
+
+TEST(IncrementalClaims, AtATieTheDigitKeepsTheRobotsHeading) {
+  // A junction J with three one-cell arms (left, up, right) and the robot's start S below it
+  // (padded: stride 5). From J the three arms are equally near and have no uncovered neighbour:
+  // the exact design's search takes the first in action order (left); update() prefers the one
+  // the robot's last move heads into (it came up from S: up).
+  constexpr std::int32_t kStride = 5;
+  auto at = [](int col, int row) { return row * kStride + col; };
+  std::vector<std::uint8_t> target(static_cast<std::size_t>(kStride * 5), 0);
+  std::vector<std::int32_t> cells;
+  const std::int32_t junction = at(2, 2), start = at(2, 3);
+  for (const std::int32_t c : {at(1, 2), at(2, 1), junction, at(3, 2), start}) {
+    target[static_cast<std::size_t>(c)] = 1;
+    cells.push_back(c);
+  }
+  std::vector<int> visits(target.size(), 0);
+  visits[static_cast<std::size_t>(start)] = 1;
+  constexpr int kLeft = 1 + static_cast<int>(env::Action::Left);
+  constexpr int kUp = 1 + static_cast<int>(env::Action::Up);
+  constexpr int kRight = 1 + static_cast<int>(env::Action::Right);
+  ClaimSplit split;
+  split.build(target, cells, kStride, 1, true);
+  std::vector<std::int32_t> robot{start};
+  split.update(robot, visits, 0);
+  EXPECT_EQ(split.digits()[0], kUp);  // the junction, the only cell one move away
+  robot[0] = junction;
+  visits[static_cast<std::size_t>(junction)] = 1;
+  split.update(robot, visits, 1);
+  EXPECT_EQ(split.digits()[0], kUp);
+  ClaimSplit exact;
+  exact.build(target, cells, kStride, 1);
+  exact.compute(robot, visits);
+  EXPECT_EQ(exact.digits()[0], kLeft);
+  // Heading right instead (from the left arm, covered): right. And a new episode forgets the
+  // heading: from the junction at step 0, left.
+  ClaimSplit other;
+  other.build(target, cells, kStride, 1, true);
+  std::vector<int> other_visits = visits;
+  other_visits[static_cast<std::size_t>(at(1, 2))] = 1;
+  other_visits[static_cast<std::size_t>(junction)] = 0;
+  robot[0] = at(1, 2);
+  other.update(robot, other_visits, 0);
+  robot[0] = junction;
+  other_visits[static_cast<std::size_t>(junction)] = 1;
+  other.update(robot, other_visits, 1);
+  EXPECT_EQ(other.digits()[0], kRight);
+  other.update(robot, other_visits, 0);
+  EXPECT_EQ(other.digits()[0], kUp);  // no heading: up before right (left is covered)
 }
 
 TEST(IncrementalClaims, ARobotThatClaimsNothingKeepsItsWayToTheUncoveredCells) {
