@@ -19,7 +19,8 @@
 //
 // The digit of robot i: a BFS from its cell over target cells, stopped as soon as the level of
 // its nearest claimed uncovered cells is done; among those the one with the fewest uncovered
-// neighbours (first in BFS order at a tie), the digit 1 + the first move towards it. A robot that
+// neighbours (first in BFS order at a tie; update()'s searches first prefer one the robot's last
+// move heads into, see track_headings()), the digit 1 + the first move towards it. A robot that
 // claims no uncovered cell points at the nearest uncovered one (its BFS stops there); 0: nothing
 // uncovered is reachable. tests/learner/claims_test.cpp compares all of it, step by step, with
 // the one-BFS-per-robot implementation this replaced.
