@@ -502,6 +502,7 @@ class ClaimSplit {
     const auto wins = [&](int j, std::int32_t level, std::size_t q) {
       const SplitCell& d = cell[q];
       if (d.settled != generation) return true;
+      if (d.owner == j) return level < d.last;  // one weight on both sides of the comparison
       const std::int64_t k = key_of(d.last, d.owner);
       const std::int64_t key = key_of(level, j);
       return key < k || (key == k && j < d.owner);
