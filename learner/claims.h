@@ -430,20 +430,21 @@ class ClaimSplit {
         for (const std::int32_t step : offset) {
           const std::int32_t q = p + step;
           const auto qi = static_cast<std::size_t>(q);
+          if (!target[qi]) continue;
           SplitCell& d = cell[qi];
-          const bool free = target[qi] != 0;
-          const bool settled = d.settled == generation;
-          // Branch-free (whether a neighbour is queued is unpredictable): the slot after the last
-          // is written either way, and the stamp too (a settled or non-target cell's stamp is
-          // read by nothing in this split, and a repair takes stamps of its own).
-          const bool enter = free & !settled & (d.queued != advance);
+          if (d.settled == generation) {
+            if (d.owner != j && target[pi]) {
+              mark(p);
+              mark(q);
+            }
+            continue;
+          }
+          // Whether another cell of this level queued it already is unpredictable: the slot
+          // after the last is written either way, the count advances only for a new one.
+          const bool enter = d.queued != advance;
           d.queued = advance;
           next[queued] = q;
           queued += enter;
-          if (free & settled & (d.owner != j) & (target[pi] != 0)) {
-            mark(p);
-            mark(q);
-          }
         }
       }
       m_reached[ju] += claimed;
