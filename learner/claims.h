@@ -80,9 +80,6 @@ class ClaimSplit {
   /// (docs/tuned-learner.md: 1, 3, 5 and 10 were measured; 5 is as good as 10 on generated fields
   /// at 1.5 times the speed).
   static constexpr int kIncrementalRounds = 5;
-  /// Rate of those rounds (kBalanceRate for the exact design and for update()'s first split;
-  /// docs/tuned-learner.md: 0.35 to 1.0 measured, 0.6 to 0.8 best on the generated fields).
-  static constexpr double kIncrementalRate = 0.7;
   /// Keys this close to a cell's owner's count as tied (see split()).
   static constexpr double kTie = 1e-9;
 
@@ -184,10 +181,9 @@ class ClaimSplit {
 
   /// The incremental claims (StateDesign::ObservationClaimedIncremental): at joint step 0 the
   /// claims and weights of compute(); after that the weights are carried from split to split and
-  /// a split is redone, with kIncrementalRounds balancing rounds at kIncrementalRate, only every
-  /// period() joint steps (the robots' claims are kept in between, and each robot's claimed
-  /// uncovered cells counted down as they are covered); each robot's digit is searched as in
-  /// compute() (but for the heading at a tie) and the path of the
+  /// a split is redone, with kIncrementalRounds balancing rounds, only every period() joint steps
+  /// (the robots' claims are kept in between, and each robot's claimed uncovered cells counted down
+  /// as they are covered); each robot's digit is searched as in compute() and the path of the
   /// search kept: while the robot moves along it (or rejoins it after a step off it, follow()), its
   /// end is uncovered and no split has happened, the digit is the next move on it (between splits
   /// the end stays one of the robot's nearest claimed uncovered cells, so on the path the digit is
@@ -224,7 +220,7 @@ class ClaimSplit {
       for (int round = 0; round < kIncrementalRounds; ++round) {
         split_round(robots, visits, uncovered, round == 0);
         if (m_alive < 2 || uncovered == 0) break;
-        move_weights(static_cast<double>(uncovered) / m_alive, kIncrementalRate);
+        move_weights(static_cast<double>(uncovered) / m_alive);
       }
       m_split_step = step;
     } else {
@@ -285,18 +281,18 @@ class ClaimSplit {
     }
   }
 
-  // One balancing step: w_j += rate (claimed_j − mean) / mean (with exact keys rounded to the
-  // unit).
-  void move_weights(double mean, double rate = kBalanceRate) {
+  // One balancing step: w_j += kBalanceRate (claimed_j − mean) / mean (with exact keys rounded
+  // to the unit).
+  void move_weights(double mean) {
     for (int j = 0; j < m_robots; ++j) {
       const auto ju = static_cast<std::size_t>(j);
       if (failed(j)) continue;
       if (m_exact) {
-        m_units[ju] +=
-            std::llround(rate * (m_claimed[ju] - mean) / mean * static_cast<double>(kUnit));
+        m_units[ju] += std::llround(kBalanceRate * (m_claimed[ju] - mean) / mean *
+                                    static_cast<double>(kUnit));
         m_weight[ju] = static_cast<double>(m_units[ju]) / static_cast<double>(kUnit);
       } else {
-        m_weight[ju] += rate * (m_claimed[ju] - mean) / mean;
+        m_weight[ju] += kBalanceRate * (m_claimed[ju] - mean) / mean;
       }
     }
   }
