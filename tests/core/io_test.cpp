@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "support/file_limit.h"
+#include "support/input_error.h"
 #include "support/tmpdir.h"
 
 namespace fieldcov::core {
@@ -34,12 +35,7 @@ std::string some_bytes(std::size_t n) {
 // The message of the std::runtime_error `f` throws ("" when it throws none).
 template <class F>
 std::string runtime_error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_of<std::runtime_error>(f);
 }
 
 TEST(WriteFileAtomicStream, PiecesOfAnySizeGiveWriteFileAtomicsBytes) {

@@ -48,6 +48,16 @@ std::vector<std::int32_t> robot_cells(const World& world, const typename World::
   return out;
 }
 
+// The robots' actions: each follows `split`'s digit, but one in five (and a robot with digit 0)
+// moves at random, so that episodes also leave the kept paths.
+void follow_digits(const ClaimSplit& split, core::Rng& rng, std::vector<env::Action>& actions) {
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    const int digit = split.digits()[i];
+    const bool random = digit == 0 || rng.below(5) == 0;
+    actions[i] = static_cast<env::Action>(random ? rng.below(4) : digit - 1);
+  }
+}
+
 // The differences between two splits of `state` (reported): digits, weights, owners of the
 // uncovered target cells.
 template <class World>
@@ -106,12 +116,7 @@ std::int64_t compare_episode(const World& world, std::uint64_t seed, std::int64_
     searched.update(cells, state.visits, state.steps);
     if (differences(world, state, repaired, searched) != 0) break;
     if (world.is_done(state)) break;
-    for (int i = 0; i < n; ++i) {
-      const int digit = repaired.digits()[static_cast<std::size_t>(i)];
-      const bool random = digit == 0 || rng.below(5) == 0;
-      actions[static_cast<std::size_t>(i)] =
-          static_cast<env::Action>(random ? rng.below(4) : digit - 1);
-    }
+    follow_digits(repaired, rng, actions);
     world.step(state, actions, rewards);
   }
   EXPECT_GT(repaired.repairs(), 0) << "the rounds after a split's first were repaired";
@@ -199,12 +204,7 @@ TEST(ExactClaims, AnEpisodeFromTheLastStartReusesItsWeightsAndGivesTheSameClaims
         EXPECT_EQ(reused.repairs() - before, episode == 0 ? ClaimSplit::kBalanceRounds : 0);
       }
       ASSERT_EQ(differences(world, state, reused, fresh), 0);
-      for (int i = 0; i < n; ++i) {
-        const int digit = reused.digits()[static_cast<std::size_t>(i)];
-        const bool random = digit == 0 || rng.below(5) == 0;
-        actions[static_cast<std::size_t>(i)] =
-            static_cast<env::Action>(random ? rng.below(4) : digit - 1);
-      }
+      follow_digits(reused, rng, actions);
       world.step(state, actions, rewards);
     }
   }
